@@ -1,0 +1,560 @@
+"""The one strict configuration loader of cpgwalk.
+
+Every parameter of the model lives once, in a typed, frozen dataclass below, with its unit and allowed range
+in the field metadata. YAML files under ``configs/`` are parsed into these classes by :func:`load_config`,
+which
+
+* rejects unknown keys (and lists the valid ones),
+* rejects wrong types and values outside their allowed range, naming the dotted key, the value and the range,
+* resolves a body preset given by path (``body: body/winter_h0918.yaml``, relative to the including file),
+* checks that every delay is a whole number of integration steps.
+
+Nothing is written on error. :func:`dump_config` writes the fully resolved copy (body inline) atomically.
+
+Paper references are to Aoi et al. (2010), Biol. Cybern. 102:373-387 ("the paper").
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+import os
+import re
+import tempfile
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+MUSCLES: tuple[str, ...] = ("IL", "GM", "VA", "BFS", "TA", "SO", "RF", "BFL", "GC")
+"""Muscle order of one leg (paper Sect. 2.2)."""
+N_PULSES = 5
+RESET_MODES: tuple[str, ...] = ("none", "off", "contact", "both")
+
+
+class ConfigError(ValueError):
+    """A configuration value is missing, unknown, of the wrong type or out of range."""
+
+
+def _f(unit: str, lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
+       hi_open: bool = False, doc: str = "", default: Any = dataclasses.MISSING) -> Any:
+    """A float field with unit and range metadata."""
+    meta = {"unit": unit, "lo": lo, "hi": hi, "lo_open": lo_open, "hi_open": hi_open, "doc": doc}
+    if default is dataclasses.MISSING:
+        return field(metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+def _choice(*choices: str, default: Any = dataclasses.MISSING, doc: str = "") -> Any:
+    meta = {"choices": choices, "doc": doc}
+    if default is dataclasses.MISSING:
+        return field(metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+# --------------------------------------------------------------------------------------------- body
+@dataclass(frozen=True)
+class HatSegment:
+    """Head-arms-trunk link. COM position is given in the HAT frame (x forward, y up) from the hip joint."""
+
+    mass_kg: float = _f("kg", 0, lo_open=True)
+    inertia_kgm2: float = _f("kg m^2", 0, lo_open=True, doc="about the COM")
+    com_x_m: float = _f("m", -1, 1)
+    com_y_m: float = _f("m", 0, 2, lo_open=True)
+
+
+@dataclass(frozen=True)
+class LimbSegment:
+    """Thigh or shank: a straight link; the COM lies on the link axis, ``com_m`` from the proximal joint."""
+
+    mass_kg: float = _f("kg", 0, lo_open=True)
+    inertia_kgm2: float = _f("kg m^2", 0, lo_open=True, doc="about the COM")
+    length_m: float = _f("m", 0, 2, lo_open=True)
+    com_m: float = _f("m", 0, 2)
+
+
+@dataclass(frozen=True)
+class FootSegment:
+    """Foot link; COM in the foot frame (x forward along the sole, y up) from the ankle joint."""
+
+    mass_kg: float = _f("kg", 0, lo_open=True)
+    inertia_kgm2: float = _f("kg m^2", 0, lo_open=True)
+    com_x_m: float = _f("m", -0.5, 0.5)
+    com_y_m: float = _f("m", -0.5, 0.5)
+
+
+@dataclass(frozen=True)
+class Segments:
+    source: str
+    hat: HatSegment
+    thigh: LimbSegment
+    shank: LimbSegment
+    foot: FootSegment
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Four sole points per foot (paper Sect. 2.1), each a linear spring-damper against the ground.
+
+    Points are ``[x, y]`` in the foot frame relative to the ankle (x forward, y up), in the order heel,
+    heel_inner, toe_inner, toe. The horizontal spring is anchored at the point's touchdown position; see
+    ``cpgwalk/core/contact.py`` for anchoring and slip.
+    """
+
+    source: str
+    heel_m: tuple[float, float]
+    heel_inner_m: tuple[float, float]
+    toe_inner_m: tuple[float, float]
+    toe_m: tuple[float, float]
+    k_vertical_N_per_m: float = _f("N/m", 0, lo_open=True)
+    c_vertical_Ns_per_m: float = _f("N s/m", 0)
+    k_horizontal_N_per_m: float = _f("N/m", 0, lo_open=True)
+    c_horizontal_Ns_per_m: float = _f("N s/m", 0)
+    friction_mu: float = _f("-", 0, lo_open=True, doc="Coulomb limit |Fh| <= mu Fv; .inf disables slip")
+
+
+@dataclass(frozen=True)
+class JointTriple:
+    hip: float = _f("", None, None)
+    knee: float = _f("", None, None)
+    ankle: float = _f("", None, None)
+
+
+@dataclass(frozen=True)
+class Joints:
+    """Joint viscosity and the knee/ankle range-of-motion spring-dampers (paper Sect. 2.1)."""
+
+    source: str
+    viscosity_Nms_per_rad: JointTriple
+    neutral_rad: JointTriple
+    knee_range_rad: tuple[float, float]
+    ankle_range_rad: tuple[float, float]
+    knee_limit_stiffness_Nm_per_rad: float = _f("N m/rad", 0)
+    knee_limit_damping_Nms_per_rad: float = _f("N m s/rad", 0)
+    ankle_limit_stiffness_Nm_per_rad: float = _f("N m/rad", 0)
+    ankle_limit_damping_Nms_per_rad: float = _f("N m s/rad", 0)
+
+
+@dataclass(frozen=True)
+class Muscle:
+    """One Hill-type muscle with constant moment arms (paper eq. 1)."""
+
+    f_max_N: float = _f("N", 0)
+    l_opt_m: float = _f("m", 0, lo_open=True, doc="optimal fibre length")
+    l_mtu_neutral_m: float = _f("m", 0, lo_open=True, doc="musculotendon length at the neutral posture")
+    v_max_lopt_per_s: float = _f("l_opt/s", 0, lo_open=True)
+    c_pd_Ns_per_m: float = _f("N s/m", 0, doc="F_PD = c_PD dL/dt (eq. 1); unknown in every source")
+    k_pe_N: float = _f("N", 0, doc="F_PE = k_PE (exp(15 (L - Lbar)) - 1) (eq. 1); unknown in every source")
+    moment_arm_m: tuple[float, float, float] = field(
+        default=(0.0, 0.0, 0.0), metadata={"unit": "m", "doc": "[hip, knee, ankle]; r > 0 shortens as the angle grows"})
+
+
+@dataclass(frozen=True)
+class Muscles:
+    source: str
+    length_model: str = _choice("fibre", "mtu", doc=(
+        "fibre: L and Lbar are fibre lengths with a rigid tendon (Lbar = l_opt); "
+        "mtu: L and Lbar are whole musculotendon lengths (Lbar = l_mtu_neutral)"))
+    passive_length_unit: str = _choice("m", "normalized", doc=(
+        "units of (L - Lbar) inside eq. 1's exp(15 (L - Lbar)): metres, or normalised by Lbar"))
+    rho_rad_s: float = _f("rad/s", 0, lo_open=True, doc="activation filter corner, eq. 2")
+    IL: Muscle = None  # type: ignore[assignment]
+    GM: Muscle = None  # type: ignore[assignment]
+    VA: Muscle = None  # type: ignore[assignment]
+    BFS: Muscle = None  # type: ignore[assignment]
+    TA: Muscle = None  # type: ignore[assignment]
+    SO: Muscle = None  # type: ignore[assignment]
+    RF: Muscle = None  # type: ignore[assignment]
+    BFL: Muscle = None  # type: ignore[assignment]
+    GC: Muscle = None  # type: ignore[assignment]
+
+    def get(self, name: str) -> Muscle:
+        return getattr(self, name)
+
+
+@dataclass(frozen=True)
+class Body:
+    """A body preset: segments, contact, joints and muscles, every group with its source."""
+
+    preset: str
+    source: str
+    gravity_m_s2: float = _f("m/s^2", 0)
+    segments: Segments = None  # type: ignore[assignment]
+    contact: Contact = None  # type: ignore[assignment]
+    joints: Joints = None  # type: ignore[assignment]
+    muscles: Muscles = None  # type: ignore[assignment]
+
+
+# ------------------------------------------------------------------------------------- nervous system
+@dataclass(frozen=True)
+class Pulses:
+    """The five rectangular pulses CPG_i (eq. 5), Appendix A.1."""
+
+    start_rad: tuple[float, float, float, float, float]
+    width_rad: tuple[float, float, float, float, float]
+
+
+@dataclass(frozen=True)
+class PhaseReset:
+    """Phase resetting at foot-off and foot-contact (eq. 7), Appendix A.2."""
+
+    mode: str = _choice(*RESET_MODES)
+    phi_off_rad: float = _f("rad", 0, 2 * math.pi)
+    phi_contact_rad: float = _f("rad", 0, 2 * math.pi)
+    tau_tactile_s: float = _f("s", 0, 1)
+
+
+@dataclass(frozen=True)
+class Posture:
+    """Posture control of trunk pitch (eq. 8) and COM velocity (eq. 9), delayed (eq. 10). Appendix A.3."""
+
+    theta_trunk_ref_rad: float = _f("rad", -1, 1)
+    v_com_ref_m_s: float = _f("m/s", -5, 5)
+    K_trunk_IL: float = _f("1/rad", None, None)
+    K_trunk_GM: float = _f("1/rad", None, None)
+    D_trunk_IL: float = _f("s/rad", None, None)
+    D_trunk_GM: float = _f("s/rad", None, None)
+    K_com_TA: float = _f("s/m", None, None)
+    K_com_SO: float = _f("s/m", None, None)
+    delay_s: float = _f("s", 0, 1, doc="tau_Somato + tau_Descend (eq. 10)")
+    trunk_enabled: bool = True
+    com_enabled: bool = True
+
+
+@dataclass(frozen=True)
+class Nervous:
+    """All 66 nervous-system parameters of the paper (Sect. 2.4), plus omega and the delays."""
+
+    omega_rad_s: float = _f("rad/s", 0, lo_open=True, doc="basic frequency of eq. 4")
+    K_phi: float = _f("rad/s", 0, 100, doc="interlimb coupling gain of eq. 4")
+    pulses: Pulses = None  # type: ignore[assignment]
+    weights: dict[str, tuple[float, float, float, float, float]] = None  # type: ignore[assignment]
+    phase_reset: PhaseReset = None  # type: ignore[assignment]
+    posture: Posture = None  # type: ignore[assignment]
+
+
+# ------------------------------------------------------------------------------- integrator, scenario
+@dataclass(frozen=True)
+class Integrator:
+    method: str = _choice("rk4")
+    dt_s: float = _f("s", 0, 0.01, lo_open=True)
+    record_dt_s: float = _f("s", 0, 1, lo_open=True, doc="sampling period of the stored trajectory")
+
+
+@dataclass(frozen=True)
+class Ground:
+    """Flat ground, changing to a constant slope at ``slope_start_m`` (paper Sect. 3.3.4)."""
+
+    slope_start_m: float = _f("m", None, None, default=1.0e9)
+    slope_deg: float = _f("deg", -30, 30, default=0.0)
+
+
+@dataclass(frozen=True)
+class Push:
+    """Horizontal force on the HAT COM over a window (paper Sect. 3.3.1)."""
+
+    force_N: float = _f("N", -5000, 5000, default=0.0)
+    start_s: float = _f("s", 0, None, default=0.0)
+    duration_s: float = _f("s", 0, None, default=0.0)
+
+
+@dataclass(frozen=True)
+class MassChange:
+    """Sudden HAT mass increase at a given time (paper Sect. 3.3.3)."""
+
+    delta_kg: float = _f("kg", -20, 100, default=0.0)
+    time_s: float = _f("s", 0, None, default=1.0e9)
+
+
+@dataclass(frozen=True)
+class FallCriterion:
+    """The run ends with status ``fell`` when the hip joint's height above the ground drops below
+    ``hip_height_m`` or the trunk pitch leaves +-``pitch_rad``."""
+
+    hip_height_m: float = _f("m", 0, 2, default=0.6)
+    pitch_rad: float = _f("rad", 0, math.pi, lo_open=True, default=0.8)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    duration_s: float = _f("s", 0, None, lo_open=True)
+    initial_state: str = field(default="winter_heel_contact", metadata={"doc": (
+        "'winter_heel_contact' (built from Winter's angles at right heel contact) or a path to a saved state .npz")})
+    initial_speed_m_s: float = _f("m/s", 0, 5, default=1.4)
+    ground: Ground = field(default_factory=Ground)
+    push: Push = field(default_factory=Push)
+    mass: MassChange = field(default_factory=MassChange)
+    fall: FallCriterion = field(default_factory=FallCriterion)
+
+
+@dataclass(frozen=True)
+class Config:
+    """A whole, resolved cpgwalk configuration."""
+
+    name: str
+    body: Body
+    nervous: Nervous
+    integrator: Integrator
+    scenario: Scenario
+
+    # derived quantities are computed, never stored
+    def steps(self, seconds: float) -> int:
+        return int(round(seconds / self.integrator.dt_s))
+
+
+# ============================================================================================ loader
+def _type_name(tp: Any) -> str:
+    return getattr(tp, "__name__", str(tp))
+
+
+def _fail(path: str, value: Any, allowed: str) -> typing.NoReturn:
+    raise ConfigError(f"{path} = {value!r}: {allowed}")
+
+
+def _check_range(path: str, value: float, meta: dict) -> None:
+    lo, hi = meta.get("lo"), meta.get("hi")
+    unit = meta.get("unit", "")
+    bad = (lo is not None and (value < lo or (meta.get("lo_open") and value == lo))) or (
+        hi is not None and (value > hi or (meta.get("hi_open") and value == hi)))
+    if bad or (isinstance(value, float) and math.isnan(value)):
+        lb = "(" if meta.get("lo_open") else "["
+        rb = ")" if meta.get("hi_open") else "]"
+        rng = f"{lb}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}{rb}"
+        _fail(path, value, f"allowed range is {rng} {unit}".rstrip())
+
+
+def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
+    origin = typing.get_origin(tp)
+    if dataclasses.is_dataclass(tp):
+        if not isinstance(value, dict):
+            _fail(path, value, f"expected a mapping for {_type_name(tp)}")
+        return _build(tp, value, path)
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            _fail(path, value, "expected a number" + (f" in {meta['unit']}" if meta.get("unit") else ""))
+        value = float(value)
+        _check_range(path, value, meta)
+        return value
+    if tp is bool:
+        if not isinstance(value, bool):
+            _fail(path, value, "expected true or false")
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            _fail(path, value, "expected a string")
+        choices = meta.get("choices")
+        if choices and value not in choices:
+            _fail(path, value, f"allowed values are {', '.join(choices)}")
+        return value
+    if origin is tuple:
+        args = typing.get_args(tp)
+        if not isinstance(value, (list, tuple)) or len(value) != len(args):
+            _fail(path, value, f"expected a list of {len(args)} numbers")
+        return tuple(_coerce(a, v, f"{path}[{i}]", {**meta, "lo": meta.get("item_lo"), "hi": None})
+                     for i, (a, v) in enumerate(zip(args, value)))
+    if origin is dict:
+        _, vt = typing.get_args(tp)
+        if not isinstance(value, dict):
+            _fail(path, value, "expected a mapping")
+        return {str(k): _coerce(vt, v, f"{path}.{k}", meta) for k, v in value.items()}
+    raise TypeError(f"unsupported schema type {tp!r} at {path}")  # pragma: no cover
+
+
+def _build(cls: type, data: dict, path: str) -> Any:
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = sorted(set(data) - set(fields))
+    if unknown:
+        where = path or "top level"
+        raise ConfigError(f"{where}: unknown key(s) {', '.join(unknown)}; valid keys are {', '.join(fields)}")
+    kwargs = {}
+    for name, f in fields.items():
+        sub = f"{path}.{name}" if path else name
+        if name in data:
+            kwargs[name] = _coerce(hints[name], data[name], sub, dict(f.metadata))
+        elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+            raise ConfigError(f"{sub}: missing required key ({_type_name(hints[name])})")
+        elif f.default is None:
+            raise ConfigError(f"{sub}: missing required key")
+    return cls(**kwargs)
+
+
+# --------------------------------------------------------------------------------- cross-field checks
+def _validate(cfg: Config) -> None:
+    nv = cfg.nervous
+    for i, (s, w) in enumerate(zip(nv.pulses.start_rad, nv.pulses.width_rad)):
+        if not 0.0 <= s < 2 * math.pi:
+            _fail(f"nervous.pulses.start_rad[{i}]", s, "allowed range is [0, 2 pi) rad")
+        if not 0.0 < w < 2 * math.pi:
+            _fail(f"nervous.pulses.width_rad[{i}]", w, "allowed range is (0, 2 pi) rad")
+    if set(nv.weights) != set(MUSCLES):
+        missing = sorted(set(MUSCLES) - set(nv.weights))
+        extra = sorted(set(nv.weights) - set(MUSCLES))
+        raise ConfigError(f"nervous.weights: needs exactly the muscles {', '.join(MUSCLES)}"
+                          + (f"; missing {', '.join(missing)}" if missing else "")
+                          + (f"; unknown {', '.join(extra)}" if extra else ""))
+    for m, row in nv.weights.items():
+        for i, w in enumerate(row):
+            if not w >= 0.0:
+                _fail(f"nervous.weights.{m}[{i}]", w, "allowed range is [0, inf) (w_mi >= 0, eq. 6)")
+    dt = cfg.integrator.dt_s
+    for key, val in (("nervous.phase_reset.tau_tactile_s", nv.phase_reset.tau_tactile_s),
+                     ("nervous.posture.delay_s", nv.posture.delay_s),
+                     ("integrator.record_dt_s", cfg.integrator.record_dt_s)):
+        n = val / dt
+        if abs(n - round(n)) > 1e-6 * max(1.0, n):
+            _fail(key, val, f"must be a whole number of integration steps (integrator.dt_s = {dt})")
+    m = cfg.body.muscles
+    for name in MUSCLES:
+        if m.get(name) is None:
+            raise ConfigError(f"body.muscles.{name}: missing required key")
+    j = cfg.body.joints
+    for key, rng in (("body.joints.knee_range_rad", j.knee_range_rad),
+                     ("body.joints.ankle_range_rad", j.ankle_range_rad)):
+        if not rng[0] < rng[1]:
+            _fail(key, list(rng), "must be [lower, upper] with lower < upper")
+    if cfg.scenario.duration_s < dt:
+        _fail("scenario.duration_s", cfg.scenario.duration_s, f"must be at least one step ({dt} s)")
+
+
+# --------------------------------------------------------------------------------------- public API
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that also reads YAML 1.2 floats such as ``2.5e4`` and ``1e-4`` as numbers."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+    |\.[0-9_]+(?:[eE][-+][0-9]+)?
+    |[-+]?\.(?:inf|Inf|INF)
+    |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."))
+
+
+def _read_yaml(path: Path) -> dict:
+    try:
+        with open(path) as fh:
+            data = yaml.load(fh, Loader=_Loader)
+    except FileNotFoundError:
+        raise ConfigError(f"config file not found: {path}") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: top level must be a mapping")
+    return data
+
+
+def _set_dotted(data: dict, dotted: str, value: Any) -> None:
+    keys = dotted.split(".")
+    node = data
+    for k in keys[:-1]:
+        if not isinstance(node.get(k), dict):
+            raise ConfigError(f"override {dotted}: {k} is not a section")
+        node = node[k]
+    if keys[-1] not in node:
+        raise ConfigError(f"override {dotted}: unknown key {keys[-1]}")
+    node[keys[-1]] = value
+
+
+def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None) -> dict:
+    """Read a config (path or mapping) into a plain dict with the body preset inlined."""
+    if isinstance(source, dict):
+        data = copy.deepcopy(source)
+        base = base_dir or Path.cwd()
+    else:
+        path = Path(source)
+        data = _read_yaml(path)
+        base = path.parent
+    body = data.get("body")
+    if isinstance(body, str):
+        bpath = (base / body) if not Path(body).is_absolute() else Path(body)
+        data["body"] = _read_yaml(bpath)
+    return data
+
+
+def config_from_dict(data: dict) -> Config:
+    """Build and validate a :class:`Config` from a resolved mapping (body inline)."""
+    cfg = _build(Config, data, "")
+    _validate(cfg)
+    return cfg
+
+
+def load_config(source: str | os.PathLike | dict, overrides: dict[str, Any] | None = None,
+                base_dir: Path | None = None) -> Config:
+    """Load, resolve and validate a configuration.
+
+    Parameters
+    ----------
+    source : path or dict
+        A YAML file (``configs/paper.yaml``) or an equivalent mapping.
+    overrides : dict, optional
+        Dotted keys to replace before validation, e.g. ``{"nervous.phase_reset.mode": "none"}``.
+
+    Raises
+    ------
+    ConfigError
+        Naming the key, the value and what is allowed.
+    """
+    data = resolve_dict(source, base_dir)
+    for k, v in (overrides or {}).items():
+        _set_dotted(data, k, v)
+    return config_from_dict(data)
+
+
+def to_dict(cfg: Any) -> Any:
+    """Plain (YAML-safe) nested dict of a config dataclass."""
+    if dataclasses.is_dataclass(cfg):
+        return {f.name: to_dict(getattr(cfg, f.name)) for f in dataclasses.fields(cfg)}
+    if isinstance(cfg, tuple):
+        return [to_dict(v) for v in cfg]
+    if isinstance(cfg, dict):
+        return {k: to_dict(v) for k, v in cfg.items()}
+    return cfg
+
+
+def replace(cfg: Config, **dotted: Any) -> Config:
+    """A validated copy of ``cfg`` with dotted keys replaced (``replace(cfg, **{"nervous.K_phi": 2.0})``)."""
+    return load_config(to_dict(cfg), overrides=dotted)
+
+
+def atomic_write_text(path: str | os.PathLike, text: str) -> None:
+    """Write ``text`` to ``path`` atomically (temporary file in the same folder, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def dump_config(cfg: Config, path: str | os.PathLike, header: str = "") -> None:
+    """Write the resolved config (body inline) as YAML, atomically."""
+    text = yaml.safe_dump(to_dict(cfg), sort_keys=False, width=110)
+    if header:
+        text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
+    atomic_write_text(path, text)
+
+
+def describe_schema(cls: type = Config, prefix: str = "") -> list[tuple[str, str, str]]:
+    """(dotted key, unit, doc) for every leaf of the schema; used by the docs."""
+    rows = []
+    hints = typing.get_type_hints(cls)
+    for f in dataclasses.fields(cls):
+        key = f"{prefix}{f.name}"
+        tp = hints[f.name]
+        if dataclasses.is_dataclass(tp):
+            rows += describe_schema(tp, key + ".")
+        else:
+            rows.append((key, f.metadata.get("unit", ""), f.metadata.get("doc", "")))
+    return rows

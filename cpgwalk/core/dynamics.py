@@ -1,0 +1,455 @@
+"""Equations of motion of the 7-link planar skeleton (paper Sect. 2.1). Compiled with numba.
+
+Method
+------
+Lagrange's equations in the generalised coordinates of :mod:`cpgwalk.core.layout`, assembled numerically from
+the link Jacobians (equivalent to the symbolic derivation, and the standard composite form):
+
+    M(q) qdd = sum_i J_i^T (F_i - m_i Jdot_i qd) + tau,
+    M(q)     = sum_i m_i J_i^T J_i + I_i j_i^T j_i,
+
+where ``J_i`` (2x9) is the Jacobian of the COM of link ``i``, ``j_i`` (1x9) that of its absolute angle, ``F_i`` the
+external forces at the COM (gravity, the push on the HAT) and ``tau`` the generalised joint torques. In the
+plane every link vector ``v`` rotates with its absolute angular rate ``w``, so ``Jdot qd = -sum w_k^2 v_k`` along
+the chain (centripetal terms). The contact forces enter as ``J_p^T F_p`` at each sole point.
+``M`` is symmetric positive definite and is solved by Cholesky factorisation.
+
+Link geometry: the HAT COM is at ``R(theta_trunk) (cx, cy)`` from the hip joint; thigh and shank are straight
+links pointing down at zero angle; foot-frame vectors (COM, sole points) are rotated by the foot's absolute
+angle. ``R(a)`` is the anticlockwise rotation by ``a``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from .contact import point_force
+from .layout import (
+    D_ANCH_X,
+    D_ANCHED,
+    ND,
+    NPT,
+    NQ,
+    P_C_SH,
+    P_C_TH,
+    P_CFT_X,
+    P_CFT_Y,
+    P_CHAT_X,
+    P_CHAT_Y,
+    P_CONTACT_ON,
+    P_G,
+    P_I_FT,
+    P_I_HAT,
+    P_I_SH,
+    P_I_TH,
+    P_L_SH,
+    P_L_TH,
+    P_M_FT,
+    P_M_HAT,
+    P_M_SH,
+    P_M_TH,
+    P_MASS_DELTA,
+    P_MASS_T,
+    P_PT_X,
+    P_PT_Y,
+    P_PUSH_F,
+    P_PUSH_T0,
+    P_PUSH_T1,
+    X_Q,
+    X_QD,
+)
+
+JIT = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"}, error_model="numpy")
+
+
+@nb.njit(**JIT)
+def hat_mass(t, P):
+    """HAT mass [kg] at time ``t`` (sudden increase of Sect. 3.3.3)."""
+    return P[P_M_HAT] + (P[P_MASS_DELTA] if t >= P[P_MASS_T] else 0.0)
+
+
+@nb.njit(**JIT)
+def assemble(x, P, t, D, tau, M, h, grf):
+    """Mass matrix ``M`` (9x9) and right-hand side ``h`` (9) at state ``x``; foot GRFs into ``grf`` (4).
+
+    ``tau`` (9) holds the generalised joint torques already accumulated (muscles, viscosity, limits).
+
+    The Jacobian of a point at vector ``r`` from the hip along a leg has the column ``perp(r) = (-r_y, r_x)``
+    for the trunk angle and for every joint proximal to it, with ``r`` measured from that joint. Hence
+    ``M[x, j] = -sum m r_y``, ``M[y, j] = sum m r_x``, ``M[j, k] = sum m r_j . r_k + I`` and the generalised
+    force of ``g = F - m a_bias`` is ``h_j = sum r_j x g``. The two legs' joints do not couple in ``M``.
+    """
+    for i in range(NQ):
+        h[i] = tau[i]
+        for j in range(NQ):
+            M[i, j] = 0.0
+    for i in range(4):
+        grf[i] = 0.0
+    g = P[P_G]
+    hipx = x[X_Q]
+    hipy = x[X_Q + 1]
+    th0 = x[X_Q + 2]
+    vbx = x[X_QD]
+    vby = x[X_QD + 1]
+    w0 = x[X_QD + 2]
+    c0 = math.cos(th0)
+    s0 = math.sin(th0)
+
+    # --- HAT (base link): COM at R(th0)(cx, cy) from the hip; push force at its COM (Sect. 3.3.1)
+    mh = hat_mass(t, P)
+    hx = P[P_CHAT_X] * c0 - P[P_CHAT_Y] * s0
+    hy = P[P_CHAT_X] * s0 + P[P_CHAT_Y] * c0
+    mleg = P[P_M_TH] + P[P_M_SH] + P[P_M_FT]
+    mt = mh + 2.0 * mleg
+    M[0, 0] = mt
+    M[1, 1] = mt
+    M[0, 2] = -mh * hy
+    M[1, 2] = mh * hx
+    M[2, 2] = mh * (hx * hx + hy * hy) + P[P_I_HAT]
+    fpush = P[P_PUSH_F] if (t >= P[P_PUSH_T0] and t < P[P_PUSH_T1]) else 0.0
+    gx = fpush + mh * w0 * w0 * hx
+    gy = -mh * g + mh * w0 * w0 * hy
+    h[0] += gx
+    h[1] += gy
+    h[2] += hx * gy - hy * gx
+
+    m1 = P[P_M_TH]
+    m2 = P[P_M_SH]
+    m3 = P[P_M_FT]
+    i1 = P[P_I_TH]
+    i2 = P[P_I_SH]
+    i3 = P[P_I_FT]
+    contact_on = P[P_CONTACT_ON] > 0.5
+    for leg in range(2):
+        j1 = 3 + 3 * leg
+        j2 = j1 + 1
+        j3 = j1 + 2
+        a1 = th0 + x[X_Q + j1]
+        a2 = a1 + x[X_Q + j2]
+        a3 = a2 + x[X_Q + j3]
+        w1 = w0 + x[X_QD + j1]
+        w2 = w1 + x[X_QD + j2]
+        w3 = w2 + x[X_QD + j3]
+        s1 = math.sin(a1)
+        c1 = math.cos(a1)
+        s2 = math.sin(a2)
+        c2 = math.cos(a2)
+        s3 = math.sin(a3)
+        c3 = math.cos(a3)
+        kx = P[P_L_TH] * s1  # hip -> knee
+        ky = -P[P_L_TH] * c1
+        nx = P[P_L_SH] * s2  # knee -> ankle
+        ny = -P[P_L_SH] * c2
+        # COM vectors: thigh from the hip (p1); shank from the knee (q2); foot from the ankle (f3)
+        p1x = P[P_C_TH] * s1
+        p1y = -P[P_C_TH] * c1
+        q2x = P[P_C_SH] * s2
+        q2y = -P[P_C_SH] * c2
+        f3x = P[P_CFT_X] * c3 - P[P_CFT_Y] * s3
+        f3y = P[P_CFT_X] * s3 + P[P_CFT_Y] * c3
+        p2x = kx + q2x  # shank COM from the hip
+        p2y = ky + q2y
+        q3x = nx + f3x  # foot COM from the knee
+        q3y = ny + f3y
+        p3x = kx + q3x  # foot COM from the hip
+        p3y = ky + q3y
+        # translation-rotation coupling
+        sx1 = m1 * p1x + m2 * p2x + m3 * p3x
+        sy1 = m1 * p1y + m2 * p2y + m3 * p3y
+        sx2 = m2 * q2x + m3 * q3x
+        sy2 = m2 * q2y + m3 * q3y
+        sx3 = m3 * f3x
+        sy3 = m3 * f3y
+        M[0, 2] -= sy1
+        M[1, 2] += sx1
+        M[0, j1] = -sy1
+        M[1, j1] = sx1
+        M[0, j2] = -sy2
+        M[1, j2] = sx2
+        M[0, j3] = -sy3
+        M[1, j3] = sx3
+        # rotation block
+        A11 = (m1 * (p1x * p1x + p1y * p1y) + m2 * (p2x * p2x + p2y * p2y) + m3 * (p3x * p3x + p3y * p3y)
+               + i1 + i2 + i3)
+        A12 = m2 * (p2x * q2x + p2y * q2y) + m3 * (p3x * q3x + p3y * q3y) + i2 + i3
+        A13 = m3 * (p3x * f3x + p3y * f3y) + i3
+        A22 = m2 * (q2x * q2x + q2y * q2y) + m3 * (q3x * q3x + q3y * q3y) + i2 + i3
+        A23 = m3 * (q3x * f3x + q3y * f3y) + i3
+        A33 = m3 * (f3x * f3x + f3y * f3y) + i3
+        M[2, 2] += A11
+        M[2, j1] = A11
+        M[j1, j1] = A11
+        M[2, j2] = A12
+        M[j1, j2] = A12
+        M[2, j3] = A13
+        M[j1, j3] = A13
+        M[j2, j2] = A22
+        M[j2, j3] = A23
+        M[j3, j3] = A33
+        # gravity and centripetal bias: g_i = F_i - m_i (Jdot qd)_i, Jdot qd = -sum w_k^2 v_k
+        g1x = m1 * (w1 * w1 * p1x)
+        g1y = m1 * (-g + w1 * w1 * p1y)
+        g2x = m2 * (w1 * w1 * kx + w2 * w2 * q2x)
+        g2y = m2 * (-g + w1 * w1 * ky + w2 * w2 * q2y)
+        g3x = m3 * (w1 * w1 * kx + w2 * w2 * nx + w3 * w3 * f3x)
+        g3y = m3 * (-g + w1 * w1 * ky + w2 * w2 * ny + w3 * w3 * f3y)
+        h[0] += g1x + g2x + g3x
+        h[1] += g1y + g2y + g3y
+        T1 = (p1x * g1y - p1y * g1x) + (p2x * g2y - p2y * g2x) + (p3x * g3y - p3y * g3x)
+        h[2] += T1
+        h[j1] += T1
+        h[j2] += (q2x * g2y - q2y * g2x) + (q3x * g3y - q3y * g3x)
+        h[j3] += f3x * g3y - f3y * g3x
+
+        # contact points (massless): generalised force J_p^T F_p
+        if contact_on:
+            for k in range(NPT):
+                lx = P[P_PT_X + k]
+                ly = P[P_PT_Y + k]
+                pvx = lx * c3 - ly * s3
+                pvy = lx * s3 + ly * c3
+                px = hipx + kx + nx + pvx
+                py = hipy + ky + ny + pvy
+                velx = vbx - w1 * ky - w2 * ny - w3 * pvy
+                vely = vby + w1 * kx + w2 * nx + w3 * pvx
+                idx = NPT * leg + k
+                fx, fy = point_force(px, py, velx, vely, D[D_ANCHED + idx], D[D_ANCH_X + idx], P)
+                if fx != 0.0 or fy != 0.0:
+                    grf[2 * leg] += fx
+                    grf[2 * leg + 1] += fy
+                    h[0] += fx
+                    h[1] += fy
+                    tq = (kx + nx + pvx) * fy - (ky + ny + pvy) * fx
+                    h[2] += tq
+                    h[j1] += tq
+                    h[j2] += (nx + pvx) * fy - (ny + pvy) * fx
+                    h[j3] += pvx * fy - pvy * fx
+    for i in range(NQ):  # symmetric fill
+        for j in range(i + 1, NQ):
+            M[j, i] = M[i, j]
+
+
+# elimination order for the block-arrow structure: right joints, left joints, then the base (x, y, trunk)
+_PERM = (3, 4, 5, 6, 7, 8, 0, 1, 2)
+
+
+@nb.njit(**JIT)
+def solve_spd(M, h, out, Lf):
+    """Solve ``M out = h`` for the symmetric positive definite mass matrix (Cholesky).
+
+    The legs' joints are eliminated first, so the factor ``Lf`` (9x9 scratch, permuted order) has no fill-in
+    between the two legs and those products are skipped. Returns False if ``M`` is not positive definite.
+    """
+    for jj in range(NQ):
+        j = _PERM[jj]
+        k0 = 3 if (jj >= 3 and jj < 6) else 0
+        s = M[j, j]
+        for kk in range(k0, jj):
+            s -= Lf[jj, kk] * Lf[jj, kk]
+        if not s > 0.0:
+            return False
+        d = math.sqrt(s)
+        Lf[jj, jj] = d
+        for ii in range(jj + 1, NQ):
+            if jj < 3 and ii >= 3 and ii < 6:
+                Lf[ii, jj] = 0.0
+                continue
+            s = M[_PERM[ii], j]
+            for kk in range(k0, jj):
+                s -= Lf[ii, kk] * Lf[jj, kk]
+            Lf[ii, jj] = s / d
+    y = out  # forward substitution (permuted), then backward, in place
+    for ii in range(NQ):
+        s = h[_PERM[ii]]
+        k0 = 3 if (ii >= 3 and ii < 6) else 0
+        for kk in range(k0, ii):
+            s -= Lf[ii, kk] * y[kk]
+        y[ii] = s / Lf[ii, ii]
+    for ii in range(NQ - 1, -1, -1):
+        s = y[ii]
+        for kk in range(ii + 1, NQ):
+            if ii < 3 and kk >= 3 and kk < 6:
+                continue
+            s -= Lf[kk, ii] * y[kk]
+        y[ii] = s / Lf[ii, ii]
+    # un-permute: y is in elimination order; out must be in coordinate order
+    t0 = y[6]
+    t1 = y[7]
+    t2 = y[8]
+    for ii in range(5, -1, -1):
+        y[ii + 3] = y[ii]
+    y[0] = t0
+    y[1] = t1
+    y[2] = t2
+    return True
+
+
+@nb.njit(**JIT)
+def link_frames(q, P, out):
+    """Positions of the model's landmarks for drawing and measures.
+
+    ``out`` (2, 13, 2) [m]: out[leg, k] for k = 0 hip, 1 knee, 2 ankle, 3 heel, 4 heel_inner, 5 toe_inner, 6 toe, 7 thigh COM,
+    8 shank COM, 9 foot COM, 10 HAT COM, 11 HAT top (2 * COM height), 12 unused.
+    """
+    th0 = q[2]
+    c0 = math.cos(th0)
+    s0 = math.sin(th0)
+    hx = P[P_CHAT_X] * c0 - P[P_CHAT_Y] * s0
+    hy = P[P_CHAT_X] * s0 + P[P_CHAT_Y] * c0
+    for leg in range(2):
+        j1 = 3 + 3 * leg
+        a1 = th0 + q[j1]
+        a2 = a1 + q[j1 + 1]
+        a3 = a2 + q[j1 + 2]
+        s1, c1 = math.sin(a1), math.cos(a1)
+        s2, c2 = math.sin(a2), math.cos(a2)
+        s3, c3 = math.sin(a3), math.cos(a3)
+        out[leg, 0, 0] = q[0]
+        out[leg, 0, 1] = q[1]
+        out[leg, 1, 0] = q[0] + P[P_L_TH] * s1
+        out[leg, 1, 1] = q[1] - P[P_L_TH] * c1
+        out[leg, 2, 0] = out[leg, 1, 0] + P[P_L_SH] * s2
+        out[leg, 2, 1] = out[leg, 1, 1] - P[P_L_SH] * c2
+        for k in range(NPT):
+            lx = P[P_PT_X + k]
+            ly = P[P_PT_Y + k]
+            out[leg, 3 + k, 0] = out[leg, 2, 0] + lx * c3 - ly * s3
+            out[leg, 3 + k, 1] = out[leg, 2, 1] + lx * s3 + ly * c3
+        out[leg, 7, 0] = q[0] + P[P_C_TH] * s1
+        out[leg, 7, 1] = q[1] - P[P_C_TH] * c1
+        out[leg, 8, 0] = out[leg, 1, 0] + P[P_C_SH] * s2
+        out[leg, 8, 1] = out[leg, 1, 1] - P[P_C_SH] * c2
+        out[leg, 9, 0] = out[leg, 2, 0] + P[P_CFT_X] * c3 - P[P_CFT_Y] * s3
+        out[leg, 9, 1] = out[leg, 2, 1] + P[P_CFT_X] * s3 + P[P_CFT_Y] * c3
+        out[leg, 10, 0] = q[0] + hx
+        out[leg, 10, 1] = q[1] + hy
+        out[leg, 11, 0] = q[0] + 2.0 * hx
+        out[leg, 11, 1] = q[1] + 2.0 * hy
+        out[leg, 12, 0] = 0.0
+        out[leg, 12, 1] = 0.0
+
+
+@nb.njit(**JIT)
+def com_state(x, P, t, out):
+    """Whole-body COM ``[x, y, vx, vy]`` (m, m/s) into ``out`` (4)."""
+    q = x[X_Q:X_Q + NQ]
+    qd = x[X_QD:X_QD + NQ]
+    th0 = q[2]
+    w0 = qd[2]
+    c0 = math.cos(th0)
+    s0 = math.sin(th0)
+    mh = hat_mass(t, P)
+    hx = P[P_CHAT_X] * c0 - P[P_CHAT_Y] * s0
+    hy = P[P_CHAT_X] * s0 + P[P_CHAT_Y] * c0
+    mt = mh
+    sx = mh * (q[0] + hx)
+    sy = mh * (q[1] + hy)
+    svx = mh * (qd[0] - w0 * hy)
+    svy = mh * (qd[1] + w0 * hx)
+    for leg in range(2):
+        j1 = 3 + 3 * leg
+        a1 = th0 + q[j1]
+        a2 = a1 + q[j1 + 1]
+        a3 = a2 + q[j1 + 2]
+        w1 = w0 + qd[j1]
+        w2 = w1 + qd[j1 + 1]
+        w3 = w2 + qd[j1 + 2]
+        s1, c1 = math.sin(a1), math.cos(a1)
+        s2, c2 = math.sin(a2), math.cos(a2)
+        s3, c3 = math.sin(a3), math.cos(a3)
+        kx, ky = P[P_L_TH] * s1, -P[P_L_TH] * c1
+        ax_, ay_ = P[P_L_SH] * s2, -P[P_L_SH] * c2
+        # thigh
+        vx, vy = P[P_C_TH] * s1, -P[P_C_TH] * c1
+        m = P[P_M_TH]
+        mt += m
+        sx += m * (q[0] + vx)
+        sy += m * (q[1] + vy)
+        svx += m * (qd[0] - w1 * vy)
+        svy += m * (qd[1] + w1 * vx)
+        # shank
+        vx, vy = P[P_C_SH] * s2, -P[P_C_SH] * c2
+        m = P[P_M_SH]
+        mt += m
+        sx += m * (q[0] + kx + vx)
+        sy += m * (q[1] + ky + vy)
+        svx += m * (qd[0] - w1 * ky - w2 * vy)
+        svy += m * (qd[1] + w1 * kx + w2 * vx)
+        # foot
+        fxv = P[P_CFT_X] * c3 - P[P_CFT_Y] * s3
+        fyv = P[P_CFT_X] * s3 + P[P_CFT_Y] * c3
+        m = P[P_M_FT]
+        mt += m
+        sx += m * (q[0] + kx + ax_ + fxv)
+        sy += m * (q[1] + ky + ay_ + fyv)
+        svx += m * (qd[0] - w1 * ky - w2 * ay_ - w3 * fyv)
+        svy += m * (qd[1] + w1 * kx + w2 * ax_ + w3 * fxv)
+    out[0] = sx / mt
+    out[1] = sy / mt
+    out[2] = svx / mt
+    out[3] = svy / mt
+
+
+def mass_matrix(x: np.ndarray, P: np.ndarray, t: float = 0.0) -> np.ndarray:
+    """The 9x9 mass matrix at state ``x`` (Python helper for tests and analysis)."""
+    M = np.zeros((NQ, NQ))
+    h = np.zeros(NQ)
+    P2 = P.copy()
+    P2[P_CONTACT_ON] = 0.0
+    assemble(x, P2, t, np.zeros(ND), np.zeros(NQ), M, h, np.zeros(4))
+    return M
+
+
+@nb.njit(**JIT)
+def foot_points(x, P, out):
+    """Sole-point positions and velocities ``out[NPT * leg + k] = [x, y, vx, vy]`` (8, 4) in m, m/s."""
+    q = x[X_Q:X_Q + NQ]
+    qd = x[X_QD:X_QD + NQ]
+    th0 = q[2]
+    w0 = qd[2]
+    for leg in range(2):
+        j1 = 3 + 3 * leg
+        a1 = th0 + q[j1]
+        a2 = a1 + q[j1 + 1]
+        a3 = a2 + q[j1 + 2]
+        w1 = w0 + qd[j1]
+        w2 = w1 + qd[j1 + 1]
+        w3 = w2 + qd[j1 + 2]
+        s1, c1 = math.sin(a1), math.cos(a1)
+        s2, c2 = math.sin(a2), math.cos(a2)
+        s3, c3 = math.sin(a3), math.cos(a3)
+        kx, ky = P[P_L_TH] * s1, -P[P_L_TH] * c1
+        ax_, ay_ = P[P_L_SH] * s2, -P[P_L_SH] * c2
+        for k in range(NPT):
+            lx = P[P_PT_X + k]
+            ly = P[P_PT_Y + k]
+            pvx = lx * c3 - ly * s3
+            pvy = lx * s3 + ly * c3
+            i = NPT * leg + k
+            out[i, 0] = q[0] + kx + ax_ + pvx
+            out[i, 1] = q[1] + ky + ay_ + pvy
+            out[i, 2] = qd[0] - w1 * ky - w2 * ay_ - w3 * pvy
+            out[i, 3] = qd[1] + w1 * kx + w2 * ax_ + w3 * pvx
+
+
+@nb.njit(**JIT)
+def energy(x, P, t):
+    """(kinetic, potential) energy [J] of the skeleton; potential relative to y = 0."""
+    M = np.zeros((NQ, NQ))
+    h = np.zeros(NQ)
+    P2 = P.copy()
+    P2[P_CONTACT_ON] = 0.0
+    D = np.zeros(ND)
+    assemble(x, P2, t, D, np.zeros(NQ), M, h, np.zeros(4))
+    qd = x[X_QD:X_QD + NQ]
+    ke = 0.0
+    for i in range(NQ):
+        for j in range(NQ):
+            ke += 0.5 * qd[i] * M[i, j] * qd[j]
+    com = np.zeros(4)
+    com_state(x, P, t, com)
+    mt = hat_mass(t, P) + 2.0 * (P[P_M_TH] + P[P_M_SH] + P[P_M_FT])
+    return ke, mt * P[P_G] * com[1]

@@ -1,0 +1,139 @@
+"""Hill-type muscles with constant moment arms (paper Sect. 2.2, eq. 1) and joint passive torques. numba.
+
+Muscle ``m`` of a leg has constant moment arms ``r_mj`` about hip, knee and ankle (``r > 0``: the muscle
+shortens as the joint angle grows). Its length and rate follow from the joint angles:
+
+    L_m = Lbar_m - sum_j r_mj (theta_j - theta_j^neutral),     dL_m/dt = - sum_j r_mj dtheta_j/dt
+
+so that at the neutral posture (hip 0, knee -0.52, ankle 0 rad) the muscle is at ``Lbar_m`` (Sect. 2.2). By
+virtual work the joint torque of tension ``F_m`` is ``tau_j = r_mj F_m``.
+
+Eq. 1:  F = Fmax k(xi) h(eta) a + c_PD dL/dt + k_PE (exp(b (L - Lbar)) - 1)
+        k(xi) = 0.32 + 0.71 exp(-1.112 (xi - 1)) sin(3.722 (xi - 0.656)),  xi = L / Lbar
+        h(eta) = 1 + tanh(3 eta),  eta = (dL/dt) / v_max   (lengthening > 0)
+with ``b = 15`` per metre (``passive_length_unit: m``) or ``15 / Lbar`` (``normalized``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+
+from .layout import (
+    NMUS_LEG,
+    P_ANK_HI,
+    P_ANK_LC,
+    P_ANK_LK,
+    P_ANK_LO,
+    P_BJ,
+    P_CPD,
+    P_FMAX,
+    P_KNEE_HI,
+    P_KNEE_LC,
+    P_KNEE_LK,
+    P_KNEE_LO,
+    P_KPE,
+    P_L0,
+    P_NEUTRAL,
+    P_PE_EXP,
+    P_R,
+    P_SERVO_KD,
+    P_SERVO_KP,
+    P_SERVO_REF,
+    P_VMAX,
+    X_ACT,
+    X_Q,
+    X_QD,
+)
+
+JIT = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"}, error_model="numpy")
+
+
+@nb.njit(**JIT)
+def force_length(xi):
+    """k(xi) of eq. 1."""
+    return 0.32 + 0.71 * math.exp(-1.112 * (xi - 1.0)) * math.sin(3.722 * (xi - 0.656))
+
+
+@nb.njit(**JIT)
+def force_velocity(eta):
+    """h(eta) of eq. 1: 1 + tanh(3 eta), evaluated as the identical 2 / (1 + exp(-6 eta)) (one exp)."""
+    return 2.0 / (1.0 + math.exp(-6.0 * eta))
+
+
+@nb.njit(**JIT)
+def muscle_forces(x, P, force, tau):
+    """Tensions of all 18 muscles (eq. 1) and their joint torques.
+
+    Parameters
+    ----------
+    x : (NX,) state; P : (NP,) parameters
+    force : (18,) out, N; right-leg muscles 0..8, left 9..17
+    tau : (9,) generalised-force accumulator, N m (joint rows 3..8 are added to)
+    """
+    for leg in range(2):
+        jq = X_Q + 3 + 3 * leg
+        jqd = X_QD + 3 + 3 * leg
+        d0 = x[jq] - P[P_NEUTRAL]
+        d1 = x[jq + 1] - P[P_NEUTRAL + 1]
+        d2 = x[jq + 2] - P[P_NEUTRAL + 2]
+        w0 = x[jqd]
+        w1 = x[jqd + 1]
+        w2 = x[jqd + 2]
+        t0 = 0.0
+        t1 = 0.0
+        t2 = 0.0
+        for m in range(NMUS_LEG):
+            r0 = P[P_R + 3 * m]
+            r1 = P[P_R + 3 * m + 1]
+            r2 = P[P_R + 3 * m + 2]
+            lbar = P[P_L0 + m]
+            L = lbar - (r0 * d0 + r1 * d1 + r2 * d2)
+            Ld = -(r0 * w0 + r1 * w1 + r2 * w2)
+            a = x[X_ACT + NMUS_LEG * leg + m]
+            fce = P[P_FMAX + m] * force_length(L / lbar) * force_velocity(Ld / P[P_VMAX + m]) * a
+            fpd = P[P_CPD + m] * Ld
+            fpe = P[P_KPE + m] * (math.exp(P[P_PE_EXP + m] * (L - lbar)) - 1.0)
+            F = fce + fpd + fpe
+            force[NMUS_LEG * leg + m] = F
+            t0 += r0 * F
+            t1 += r1 * F
+            t2 += r2 * F
+        tau[3 + 3 * leg] += t0
+        tau[4 + 3 * leg] += t1
+        tau[5 + 3 * leg] += t2
+
+
+@nb.njit(**JIT)
+def _limit(theta, omega, lo, hi, k, c):
+    """Range-of-motion torque: a linear spring-damper acting only beyond [lo, hi] (Sect. 2.1).
+
+    The torque is clipped so that it only pushes back towards the range (never pulls into the limit)."""
+    if theta > hi:
+        t = -k * (theta - hi) - c * omega
+        return t if t < 0.0 else 0.0
+    if theta < lo:
+        t = -k * (theta - lo) - c * omega
+        return t if t > 0.0 else 0.0
+    return 0.0
+
+
+@nb.njit(**JIT)
+def joint_torques(x, P, tau):
+    """Joint viscosity, knee/ankle limits and the (diagnostic, default-off) joint servo, added to ``tau``."""
+    kp = P[P_SERVO_KP]
+    kd = P[P_SERVO_KD]
+    for leg in range(2):
+        for j in range(3):
+            i = 3 + 3 * leg + j
+            th = x[X_Q + i]
+            om = x[X_QD + i]
+            t = -P[P_BJ + j] * om  # linear joint viscosity (Sect. 2.1)
+            if j == 1:
+                t += _limit(th, om, P[P_KNEE_LO], P[P_KNEE_HI], P[P_KNEE_LK], P[P_KNEE_LC])
+            elif j == 2:
+                t += _limit(th, om, P[P_ANK_LO], P[P_ANK_HI], P[P_ANK_LK], P[P_ANK_LC])
+            if kp != 0.0 or kd != 0.0:
+                t += kp * (P[P_SERVO_REF + 3 * leg + j] - th) - kd * om
+            tau[i] += t

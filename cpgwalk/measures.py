@@ -1,0 +1,127 @@
+"""Gait measures of a trajectory, as named terms (used by the CLI summary, the tuner and the experiments).
+
+Definitions
+-----------
+* time walked: from the start of the trajectory to its end (a fall or divergence ends it).
+* distance: forward displacement of the whole-body COM over the trajectory [m].
+* heel contact / foot off: the foot's vertical GRF becoming positive / zero (the same events that trigger
+  phase resetting). For gait measures, bounces are removed: a contact counts as a new step only after the
+  foot was off the ground for at least ``min_swing_s``.
+* gait cycle: time between successive counted contacts of the same foot, both feet pooled [s].
+* stance fraction: for each counted cycle, the time until the first foot-off lasting ``min_swing_s``,
+  divided by the cycle.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .core import layout as L
+from .sim.trajectory import Trajectory
+
+
+def steps(traj: Trajectory, leg: int, min_swing_s: float = 0.1) -> tuple[np.ndarray, np.ndarray]:
+    """Debounced (contact times, off times) of one foot: off periods shorter than ``min_swing_s`` are ignored."""
+    e = traj.events
+    if len(e) == 0:
+        return np.zeros(0), np.zeros(0)
+    sel = (e[:, 1] == leg) & ((e[:, 2] == L.EV_CONTACT) | (e[:, 2] == L.EV_OFF))
+    ev = e[sel]
+    contacts, offs = [], []
+    pending_off = None
+    in_contact = None
+    for t, _, kind, _ in ev:
+        if kind == L.EV_OFF:
+            pending_off = t
+            in_contact = False
+        else:
+            if pending_off is None or t - pending_off >= min_swing_s:
+                if pending_off is not None:
+                    offs.append(pending_off)
+                contacts.append(t)
+            pending_off = None
+            in_contact = True
+    if in_contact is False and pending_off is not None and traj.end_time - pending_off >= min_swing_s:
+        offs.append(pending_off)
+    return np.asarray(contacts), np.asarray(offs)
+
+
+def gait_cycles(traj: Trajectory, t_from: float = 0.0, min_swing_s: float = 0.1) -> dict[str, np.ndarray]:
+    """Per-cycle durations and stance fractions of both feet for cycles starting at or after ``t_from``."""
+    cyc, stance = [], []
+    for leg in (0, 1):
+        c, o = steps(traj, leg, min_swing_s)
+        for a, b in zip(c[:-1], c[1:]):
+            if a < t_from:
+                continue
+            cyc.append(b - a)
+            off = o[(o > a) & (o < b)]
+            if len(off):
+                stance.append((off[0] - a) / (b - a))
+    return {"cycle_s": np.asarray(cyc), "stance_fraction": np.asarray(stance)}
+
+
+def _mean(a: np.ndarray) -> float:
+    return float(np.mean(a)) if len(a) else math.nan
+
+
+def _std(a: np.ndarray) -> float:
+    return float(np.std(a)) if len(a) > 1 else math.nan
+
+
+def summarize(traj: Trajectory, transient_s: float = 0.0, min_swing_s: float = 0.1) -> dict:
+    """The run summary written to ``summary.json``.
+
+    Keys: status, time_walked_s, distance_m, mean_speed_mps, gait_cycle_s, gait_cycle_std_s,
+    stance_fraction, n_cycles, trunk_pitch_max_abs_rad, trunk_pitch_mean_rad, com_speed_std_mps,
+    mean_activation_sq (effort), steps_right, steps_left. NaN (JSON null) where undefined.
+    Cycle-based measures use cycles starting at or after ``start + transient_s``.
+    """
+    t0 = traj.start_time
+    dur = traj.end_time - t0
+    dist = float(traj.com[-1, 0] - traj.com[0, 0]) if len(traj.t) else 0.0
+    gc = gait_cycles(traj, t0 + transient_s, min_swing_s)
+    late = traj.t >= t0 + transient_s
+    out = {
+        "status": traj.status,
+        "time_walked_s": float(dur),
+        "distance_m": dist,
+        "mean_speed_mps": dist / dur if dur > 0 else math.nan,
+        "gait_cycle_s": _mean(gc["cycle_s"]),
+        "gait_cycle_std_s": _std(gc["cycle_s"]),
+        "stance_fraction": _mean(gc["stance_fraction"]),
+        "n_cycles": int(len(gc["cycle_s"])),
+        "trunk_pitch_max_abs_rad": float(np.max(np.abs(traj.trunk_pitch))) if len(traj.t) else math.nan,
+        "trunk_pitch_mean_rad": float(np.mean(traj.trunk_pitch[late])) if late.any() else math.nan,
+        "com_speed_std_mps": float(np.std(traj.com_vx[late])) if late.any() else math.nan,
+        "mean_activation_sq": float(np.mean(np.sum(traj.act ** 2, axis=1))) if len(traj.t) else math.nan,
+        "steps_right": int(len(steps(traj, 0, min_swing_s)[0])),
+        "steps_left": int(len(steps(traj, 1, min_swing_s)[0])),
+    }
+    return out
+
+
+def posture_share(traj: Trajectory, muscles: tuple[str, ...] = ("IL", "GM", "TA", "SO"), leg: int = 0,
+                  t_from: float | None = None) -> dict[str, float]:
+    """Eq. 11: int |Pos_m| / int (|Mov_m| + |Pos_m|) over one gait cycle of ``leg`` (the last full one
+    starting at or after ``t_from``; default: the last full cycle)."""
+    from .config import MUSCLES
+
+    c, _ = steps(traj, leg)
+    if len(c) < 2:
+        return {m: math.nan for m in muscles}
+    starts = c[:-1] if t_from is None else c[:-1][c[:-1] >= t_from]
+    if len(starts) == 0:
+        return {m: math.nan for m in muscles}
+    a = starts[-1] if t_from is None else starts[0]
+    b = c[np.searchsorted(c, a) + 1]
+    sel = (traj.t >= a) & (traj.t < b)
+    out = {}
+    for m in muscles:
+        i = L.NMUS_LEG * leg + MUSCLES.index(m)
+        pos = np.abs(traj.pos[sel, i]).sum()
+        mov = np.abs(traj.mov[sel, i]).sum()
+        out[m] = float(pos / (pos + mov)) if pos + mov > 0 else math.nan
+    return out

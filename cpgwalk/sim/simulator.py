@@ -1,0 +1,242 @@
+"""The simulator API: build from config, reset, step, rollout (one copy of the physics: ``cpgwalk.core``).
+
+Example
+-------
+>>> from cpgwalk import Simulator
+>>> sim = Simulator.from_config("configs/paper.yaml")
+>>> traj = sim.rollout(2.0)
+>>> traj.status in ("walking", "fell", "diverged")
+True
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+import numpy as np
+
+from ..config import Config, ConfigError, load_config, to_dict
+from ..core import layout as L
+from ..core.integrator import prime, run
+from ..params import build_params, delay_steps
+from .initial import winter_heel_contact
+from .state import SimState
+from .trajectory import Trajectory
+
+
+def _progress(total: float, enabled: bool, desc: str):
+    if not enabled:
+        return None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:  # pragma: no cover - tqdm is a core dependency
+        return None
+    return tqdm(total=round(total, 3), unit="sim s", desc=desc, leave=False,
+                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
+
+
+class Simulator:
+    """The Aoi et al. (2010) walker: 7-link body, 18 muscles, CPG with phase resetting and posture control.
+
+    Parameters
+    ----------
+    config : Config
+        A validated configuration (see :func:`cpgwalk.config.load_config`).
+
+    Notes
+    -----
+    The whole inner loop (dynamics, muscles, CPG, delays, events) runs in the compiled core
+    (:func:`cpgwalk.core.integrator.run`); Python only runs once per :meth:`step` call.
+    """
+
+    def __init__(self, config: Config):
+        self.config = config
+        self.P = build_params(config)
+        self.dt = config.integrator.dt_s
+        self.n_pos = delay_steps(config.nervous.posture.delay_s, self.dt)
+        self.n_tac = delay_steps(config.nervous.phase_reset.tau_tactile_s, self.dt)
+        self.record_every = delay_steps(config.integrator.record_dt_s, self.dt)
+        self._zero = np.zeros(L.NMUS)
+        self._ev = np.zeros((256, L.EV_COLS))
+        self.state: SimState
+        self.reset()
+
+    @classmethod
+    def from_config(cls, source: str | os.PathLike | dict | Config,
+                    overrides: dict[str, Any] | None = None) -> "Simulator":
+        """Build from a YAML path, a mapping or a :class:`Config`, with optional dotted overrides."""
+        if isinstance(source, Config):
+            cfg = source if not overrides else load_config(to_dict(source), overrides)
+        else:
+            cfg = load_config(source, overrides)
+        return cls(cfg)
+
+    # ------------------------------------------------------------------ state
+    def initial_state(self) -> SimState:
+        """The configured initial state (``scenario.initial_state``), primed and ready to step."""
+        spec = self.config.scenario.initial_state
+        if spec == "winter_heel_contact":
+            return self.make_state(winter_heel_contact(self.config, self.P))
+        st = SimState.load(spec)
+        self._check_state(st)
+        return st
+
+    def make_state(self, x: np.ndarray) -> SimState:
+        """A primed state (delay lines with constant history, contact anchors) from a continuous state."""
+        if x.shape != (L.NX,):
+            raise ValueError(f"x must have shape ({L.NX},), got {x.shape}")
+        st = SimState(np.array(x, float), np.zeros(L.ND), np.zeros((max(self.n_pos, 1), L.NMUS)),
+                      np.zeros((max(self.n_tac, 1), 2)), self.dt)
+        prime(st.x, st.D, st.pos_buf, st.tac_buf, self.P, self._zero)
+        return st
+
+    def _check_state(self, st: SimState) -> None:
+        if abs(st.dt - self.dt) > 1e-15 or st.pos_buf.shape[0] != max(self.n_pos, 1) \
+                or st.tac_buf.shape[0] != max(self.n_tac, 1):
+            raise ConfigError(f"saved state (dt={st.dt}, delay lines {st.pos_buf.shape[0]}/{st.tac_buf.shape[0]} "
+                              f"steps) does not match this config (dt={self.dt}, {self.n_pos}/{self.n_tac} steps)")
+
+    def reset(self, state: SimState | None = None) -> SimState:
+        """Reset to ``state`` (copied) or to the configured initial state; returns the live state."""
+        if state is None:
+            self.state = self.initial_state()
+        else:
+            self._check_state(state)
+            self.state = state.copy()
+        self._ev_count0 = int(self.state.D[L.D_NEV])
+        return self.state
+
+    def get_state(self) -> SimState:
+        """A copy of the current state (save it with :meth:`SimState.save`)."""
+        return self.state.copy()
+
+    # ------------------------------------------------------------------ properties
+    @property
+    def time(self) -> float:
+        return float(self.state.D[L.D_T])
+
+    @property
+    def status(self) -> str:
+        return L.STATUS_NAMES[int(self.state.D[L.D_STATUS])]
+
+    @property
+    def q(self) -> np.ndarray:
+        return self.state.x[L.X_Q:L.X_Q + L.NQ]
+
+    @property
+    def qd(self) -> np.ndarray:
+        return self.state.x[L.X_QD:L.X_QD + L.NQ]
+
+    @property
+    def phi(self) -> np.ndarray:
+        return self.state.x[L.X_PHI:L.X_PHI + 2]
+
+    @property
+    def activation(self) -> np.ndarray:
+        return self.state.x[L.X_ACT:L.X_ACT + L.NMUS]
+
+    @property
+    def grf(self) -> np.ndarray:
+        """(2, 2) foot GRF [N]: [leg, (horizontal, vertical)]."""
+        return self.state.D[L.D_GRF:L.D_GRF + 4].reshape(2, 2)
+
+    @property
+    def com(self) -> np.ndarray:
+        """Whole-body COM [x, y, vx, vy]."""
+        return self.state.D[L.D_COM:L.D_COM + 4]
+
+    @property
+    def contact(self) -> np.ndarray:
+        return self.state.D[L.D_CONTACT:L.D_CONTACT + 2]
+
+    @property
+    def command(self) -> dict[str, np.ndarray]:
+        D = self.state.D
+        return {"mov": D[L.D_MOV:L.D_MOV + L.NMUS], "pos": D[L.D_POS:L.D_POS + L.NMUS],
+                "u": D[L.D_U:L.D_U + L.NMUS]}
+
+    # ------------------------------------------------------------------ stepping
+    def _residual(self, residual: np.ndarray | None) -> np.ndarray:
+        if residual is None:
+            return self._zero
+        r = np.asarray(residual, dtype=float)
+        if r.shape != (L.NMUS,):
+            raise ValueError(f"residual must have shape ({L.NMUS},), got {r.shape}")
+        if not np.all(np.isfinite(r)):
+            raise ValueError("residual contains non-finite values")
+        return r
+
+    def step(self, n_steps: int, residual: np.ndarray | None = None) -> str:
+        """Advance ``n_steps`` integration steps with a constant residual muscle input; returns the status.
+
+        Events are kept in a log that grows as needed; see :meth:`events`.
+        """
+        st = self.state
+        r = self._residual(residual)
+        empty = np.zeros((0, L.NREC))
+        self._ensure_event_room(n_steps)
+        run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, int(n_steps), r, 0, empty, 0, self._ev)
+        return self.status
+
+    def step_seconds(self, seconds: float, residual: np.ndarray | None = None) -> str:
+        return self.step(self._n_steps(seconds), residual)
+
+    def _n_steps(self, seconds: float) -> int:
+        n = seconds / self.dt
+        if n < 0 or not np.isfinite(n):
+            raise ValueError(f"seconds must be a finite number >= 0, got {seconds}")
+        return int(round(n))
+
+    def _ensure_event_room(self, n_steps: int) -> None:
+        need = int(self.state.D[L.D_NEV]) + 16 + int(40 * n_steps * self.dt)
+        if need > self._ev.shape[0]:
+            new = np.zeros((max(need, 2 * self._ev.shape[0]), L.EV_COLS))
+            new[:self._ev.shape[0]] = self._ev
+            self._ev = new
+
+    def events(self) -> np.ndarray:
+        """(k, 4) events since the last reset: [time, leg, kind, phase] (see :class:`Trajectory`)."""
+        n = min(int(self.state.D[L.D_NEV]), self._ev.shape[0])
+        return self._ev[self._ev_count0:n].copy()
+
+    def rollout(self, seconds: float | None = None, residual: np.ndarray | None = None,
+                progress: bool = False, chunk_s: float = 1.0) -> Trajectory:
+        """Run from the current state for ``seconds`` (default ``scenario.duration_s``) and record it.
+
+        The run stops early when the model falls or diverges; the trajectory then ends there.
+        """
+        seconds = self.config.scenario.duration_s if seconds is None else seconds
+        n_total = self._n_steps(seconds)
+        r = self._residual(residual)
+        st = self.state
+        t0 = self.time
+        ev0 = int(st.D[L.D_NEV])
+        n_rows = n_total // self.record_every + 2
+        rec = np.zeros((n_rows, L.NREC))
+        from ..core.integrator import record
+        record(st.x, st.D, self.P, rec, 0, np.zeros(L.NMUS), np.zeros(L.NQ))
+        rows = 1
+        chunk = max(1, self._n_steps(chunk_s)) if progress else n_total
+        bar = _progress(seconds, progress, self.config.name)
+        done = 0
+        try:
+            while done < n_total and self.status == "walking":
+                n = min(chunk, n_total - done)
+                self._ensure_event_room(n)
+                k, w, _ = run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, n, r, self.record_every, rec, rows,
+                              self._ev)
+                rows += w
+                done += k
+                if bar is not None:
+                    bar.update(round(k * self.dt, 3))
+                if k < n:
+                    break
+        finally:
+            if bar is not None:
+                bar.close()
+        n_ev = int(st.D[L.D_NEV])
+        ev = self._ev[ev0:n_ev]
+        meta = {"config": self.config.name, "dt_s": self.dt, "record_dt_s": self.config.integrator.record_dt_s,
+                "phase_reset": self.config.nervous.phase_reset.mode}
+        return Trajectory.from_buffer(rec[:rows], ev, self.status, self.time, t0, meta)
