@@ -331,7 +331,7 @@ def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
     if dataclasses.is_dataclass(tp):
         if not isinstance(value, dict):
             _fail(path, value, f"expected a mapping for {_type_name(tp)}")
-        return _build(tp, value, path)
+        return build_dataclass(tp, value, path)
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             _fail(path, value, "expected a number" + (f" in {meta['unit']}" if meta.get("unit") else ""))
@@ -363,7 +363,8 @@ def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
     raise TypeError(f"unsupported schema type {tp!r} at {path}")  # pragma: no cover
 
 
-def _build(cls: type, data: dict, path: str) -> Any:
+def build_dataclass(cls: type, data: dict, path: str = "") -> Any:
+    """Strictly build the (nested) dataclass ``cls`` from ``data``; ``path`` prefixes error keys."""
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(data) - set(fields))
@@ -435,7 +436,7 @@ _Loader.add_implicit_resolver(
     list("-+0123456789."))
 
 
-def _read_yaml(path: Path) -> dict:
+def read_yaml(path: Path) -> dict:
     try:
         with open(path) as fh:
             data = yaml.load(fh, Loader=_Loader)
@@ -467,18 +468,18 @@ def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None)
         base = base_dir or Path.cwd()
     else:
         path = Path(source)
-        data = _read_yaml(path)
+        data = read_yaml(path)
         base = path.parent
     body = data.get("body")
     if isinstance(body, str):
         bpath = (base / body) if not Path(body).is_absolute() else Path(body)
-        data["body"] = _read_yaml(bpath)
+        data["body"] = read_yaml(bpath)
     return data
 
 
 def config_from_dict(data: dict) -> Config:
     """Build and validate a :class:`Config` from a resolved mapping (body inline)."""
-    cfg = _build(Config, data, "")
+    cfg = build_dataclass(Config, data, "")
     _validate(cfg)
     return cfg
 

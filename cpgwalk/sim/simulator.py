@@ -156,6 +156,51 @@ class Simulator:
         return {"mov": D[L.D_MOV:L.D_MOV + L.NMUS], "pos": D[L.D_POS:L.D_POS + L.NMUS],
                 "u": D[L.D_U:L.D_U + L.NMUS]}
 
+    # ------------------------------------------------------------------ fast parameter changes
+    _POSTURE_INDEX = {
+        "theta_trunk_ref_rad": L.P_THETA_REF, "v_com_ref_m_s": L.P_V_REF,
+        "K_trunk_IL": L.P_K_TR_IL, "K_trunk_GM": L.P_K_TR_GM, "D_trunk_IL": L.P_D_TR_IL,
+        "D_trunk_GM": L.P_D_TR_GM, "K_com_TA": L.P_K_COM_TA, "K_com_SO": L.P_K_COM_SO,
+    }
+
+    @property
+    def weights(self) -> np.ndarray:
+        """(9, 5) CPG weights w_mi currently in use (eq. 6); rows in ``config.MUSCLES`` order. A copy."""
+        return self.P[L.P_W:L.P_W + 45].reshape(9, 5).copy()
+
+    def set_weights(self, w: np.ndarray) -> None:
+        """Replace the CPG weights w_mi (eq. 6) from the next step on. ``w``: (9, 5), all >= 0."""
+        w = np.asarray(w, dtype=float)
+        if w.shape != (9, 5):
+            raise ValueError(f"weights must have shape (9, 5), got {w.shape}")
+        if not np.all(np.isfinite(w)) or np.any(w < 0):
+            raise ValueError("weights must be finite and >= 0 (w_mi >= 0, eq. 6)")
+        self.P[L.P_W:L.P_W + 45] = w.ravel()
+
+    def posture_gains(self) -> dict[str, float]:
+        """The 8 posture parameters currently in use (eq. 8-9)."""
+        return {k: float(self.P[i]) for k, i in self._POSTURE_INDEX.items()}
+
+    def set_posture_gains(self, **gains: float) -> None:
+        """Replace posture parameters by name (``K_trunk_IL``, ..., ``v_com_ref_m_s``) from the next step."""
+        for k, v in gains.items():
+            if k not in self._POSTURE_INDEX:
+                raise ValueError(f"unknown posture parameter {k!r}; valid: {', '.join(self._POSTURE_INDEX)}")
+            if not np.isfinite(v):
+                raise ValueError(f"posture parameter {k} = {v!r} is not finite")
+            self.P[self._POSTURE_INDEX[k]] = float(v)
+
+    def set_config(self, config: Config) -> None:
+        """Switch to another config (e.g. a new push, slope or mass schedule) keeping the current state.
+
+        The integration step and both delays must be unchanged."""
+        P = build_params(config)
+        if (P[L.P_DT] != self.P[L.P_DT] or P[L.P_N_POS] != self.P[L.P_N_POS]
+                or P[L.P_N_TAC] != self.P[L.P_N_TAC]):
+            raise ConfigError("set_config: dt and the delays must match the running simulator")
+        self.config = config
+        self.P = P
+
     # ------------------------------------------------------------------ stepping
     def _residual(self, residual: np.ndarray | None) -> np.ndarray:
         if residual is None:
