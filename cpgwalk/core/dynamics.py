@@ -27,6 +27,7 @@ import numba as nb
 import numpy as np
 
 from .contact import point_force
+from .vmath import vsin
 from .layout import (
     D_ANCH_X,
     D_ANCHED,
@@ -72,10 +73,11 @@ def hat_mass(t, P):
 
 
 @nb.njit(**JIT)
-def assemble(x, P, t, D, tau, M, h, grf):
+def assemble(x, P, t, D, tau, M, h, grf, T):
     """Mass matrix ``M`` (9x9) and right-hand side ``h`` (9) at state ``x``; foot GRFs into ``grf`` (4).
 
     ``tau`` (9) holds the generalised joint torques already accumulated (muscles, viscosity, limits).
+    ``T`` (4, 16) is scratch for the lane-parallel sines and cosines of the 7 absolute link angles.
 
     The Jacobian of a point at vector ``r`` from the hip along a leg has the column ``perp(r) = (-r_y, r_x)``
     for the trunk angle and for every joint proximal to it, with ``r`` measured from that joint. Hence
@@ -95,8 +97,19 @@ def assemble(x, P, t, D, tau, M, h, grf):
     vbx = x[X_QD]
     vby = x[X_QD + 1]
     w0 = x[X_QD + 2]
-    c0 = math.cos(th0)
-    s0 = math.sin(th0)
+    ang = T[0]
+    ang[0] = th0
+    for leg in range(2):
+        a = th0
+        for j in range(3):
+            a += x[X_Q + 3 + 3 * leg + j]
+            ang[1 + 3 * leg + j] = a
+    for i in range(7):
+        ang[7 + i] = ang[i] + 0.5 * math.pi
+    vsin(ang, T[1], 14)
+    sn = T[1]  # sin of angles 0..6, cos of angles 0..6 at 7..13
+    c0 = sn[7]
+    s0 = sn[0]
 
     # --- HAT (base link): COM at R(th0)(cx, cy) from the hip; push force at its COM (Sect. 3.3.1)
     mh = hat_mass(t, P)
@@ -127,18 +140,16 @@ def assemble(x, P, t, D, tau, M, h, grf):
         j1 = 3 + 3 * leg
         j2 = j1 + 1
         j3 = j1 + 2
-        a1 = th0 + x[X_Q + j1]
-        a2 = a1 + x[X_Q + j2]
-        a3 = a2 + x[X_Q + j3]
         w1 = w0 + x[X_QD + j1]
         w2 = w1 + x[X_QD + j2]
         w3 = w2 + x[X_QD + j3]
-        s1 = math.sin(a1)
-        c1 = math.cos(a1)
-        s2 = math.sin(a2)
-        c2 = math.cos(a2)
-        s3 = math.sin(a3)
-        c3 = math.cos(a3)
+        b = 1 + 3 * leg
+        s1 = sn[b]
+        c1 = sn[b + 7]
+        s2 = sn[b + 1]
+        c2 = sn[b + 8]
+        s3 = sn[b + 2]
+        c3 = sn[b + 9]
         kx = P[P_L_TH] * s1  # hip -> knee
         ky = -P[P_L_TH] * c1
         nx = P[P_L_SH] * s2  # knee -> ankle
@@ -232,58 +243,115 @@ def assemble(x, P, t, D, tau, M, h, grf):
             M[j, i] = M[i, j]
 
 
-# elimination order for the block-arrow structure: right joints, left joints, then the base (x, y, trunk)
-_PERM = (3, 4, 5, 6, 7, 8, 0, 1, 2)
+
+
+@nb.njit(**JIT)
+def _chol3(c00, c01, c02, c11, c12, c22):
+    """Cholesky factor of a 3x3 SPD matrix: (l00, l10, l20, l11, l21, l22); l00 <= 0 flags failure."""
+    if not c00 > 0.0:
+        return -1.0, 0.0, 0.0, 1.0, 0.0, 1.0
+    l00 = math.sqrt(c00)
+    l10 = c01 / l00
+    l20 = c02 / l00
+    d = c11 - l10 * l10
+    if not d > 0.0:
+        return -1.0, 0.0, 0.0, 1.0, 0.0, 1.0
+    l11 = math.sqrt(d)
+    l21 = (c12 - l20 * l10) / l11
+    d = c22 - l20 * l20 - l21 * l21
+    if not d > 0.0:
+        return -1.0, 0.0, 0.0, 1.0, 0.0, 1.0
+    return l00, l10, l20, l11, l21, math.sqrt(d)
+
+
+@nb.njit(**JIT)
+def _fwd3(l00, l10, l20, l11, l21, l22, b0, b1, b2):
+    y0 = b0 / l00
+    y1 = (b1 - l10 * y0) / l11
+    return y0, y1, (b2 - l20 * y0 - l21 * y1) / l22
+
+
+@nb.njit(**JIT)
+def _bwd3(l00, l10, l20, l11, l21, l22, y0, y1, y2):
+    z2 = y2 / l22
+    z1 = (y1 - l21 * z2) / l11
+    return (y0 - l10 * z1 - l20 * z2) / l00, z1, z2
 
 
 @nb.njit(**JIT)
 def solve_spd(M, h, out, Lf):
-    """Solve ``M out = h`` for the symmetric positive definite mass matrix (Cholesky).
+    """Solve ``M out = h`` for the symmetric positive definite 9x9 mass matrix.
 
-    The legs' joints are eliminated first, so the factor ``Lf`` (9x9 scratch, permuted order) has no fill-in
-    between the two legs and those products are skipped. Returns False if ``M`` is not positive definite.
+    ``M`` has a block-arrow structure: the two legs' joint blocks do not couple. Each leg block ``C`` is
+    Cholesky-factored (``C = L L^T``) and eliminated (Schur complement onto the base), the 3x3 base system is
+    solved, and the legs are back-substituted; this is exactly the Cholesky factorisation of ``M`` in the
+    order (right joints, left joints, base), with the zero blocks skipped. ``Lf`` (9x9) is scratch.
+    Returns False if ``M`` is not positive definite.
     """
-    for jj in range(NQ):
-        j = _PERM[jj]
-        k0 = 3 if (jj >= 3 and jj < 6) else 0
-        s = M[j, j]
-        for kk in range(k0, jj):
-            s -= Lf[jj, kk] * Lf[jj, kk]
-        if not s > 0.0:
+    s00 = M[0, 0]
+    s01 = M[0, 1]
+    s02 = M[0, 2]
+    s11 = M[1, 1]
+    s12 = M[1, 2]
+    s22 = M[2, 2]
+    r0 = h[0]
+    r1 = h[1]
+    r2 = h[2]
+    for leg in range(2):
+        j = 3 + 3 * leg
+        l00, l10, l20, l11, l21, l22 = _chol3(M[j, j], M[j, j + 1], M[j, j + 2], M[j + 1, j + 1],
+                                               M[j + 1, j + 2], M[j + 2, j + 2])
+        if l00 <= 0.0:
             return False
-        d = math.sqrt(s)
-        Lf[jj, jj] = d
-        for ii in range(jj + 1, NQ):
-            if jj < 3 and ii >= 3 and ii < 6:
-                Lf[ii, jj] = 0.0
-                continue
-            s = M[_PERM[ii], j]
-            for kk in range(k0, jj):
-                s -= Lf[ii, kk] * Lf[jj, kk]
-            Lf[ii, jj] = s / d
-    y = out  # forward substitution (permuted), then backward, in place
-    for ii in range(NQ):
-        s = h[_PERM[ii]]
-        k0 = 3 if (ii >= 3 and ii < 6) else 0
-        for kk in range(k0, ii):
-            s -= Lf[ii, kk] * y[kk]
-        y[ii] = s / Lf[ii, ii]
-    for ii in range(NQ - 1, -1, -1):
-        s = y[ii]
-        for kk in range(ii + 1, NQ):
-            if ii < 3 and kk >= 3 and kk < 6:
-                continue
-            s -= Lf[kk, ii] * y[kk]
-        y[ii] = s / Lf[ii, ii]
-    # un-permute: y is in elimination order; out must be in coordinate order
-    t0 = y[6]
-    t1 = y[7]
-    t2 = y[8]
-    for ii in range(5, -1, -1):
-        y[ii + 3] = y[ii]
-    y[0] = t0
-    y[1] = t1
-    y[2] = t2
+        a0, a1, a2 = _fwd3(l00, l10, l20, l11, l21, l22, M[0, j], M[0, j + 1], M[0, j + 2])
+        b0, b1, b2 = _fwd3(l00, l10, l20, l11, l21, l22, M[1, j], M[1, j + 1], M[1, j + 2])
+        c0, c1, c2 = _fwd3(l00, l10, l20, l11, l21, l22, M[2, j], M[2, j + 1], M[2, j + 2])
+        v0, v1, v2 = _fwd3(l00, l10, l20, l11, l21, l22, h[j], h[j + 1], h[j + 2])
+        s00 -= a0 * a0 + a1 * a1 + a2 * a2
+        s01 -= a0 * b0 + a1 * b1 + a2 * b2
+        s02 -= a0 * c0 + a1 * c1 + a2 * c2
+        s11 -= b0 * b0 + b1 * b1 + b2 * b2
+        s12 -= b0 * c0 + b1 * c1 + b2 * c2
+        s22 -= c0 * c0 + c1 * c1 + c2 * c2
+        r0 -= a0 * v0 + a1 * v1 + a2 * v2
+        r1 -= b0 * v0 + b1 * v1 + b2 * v2
+        r2 -= c0 * v0 + c1 * v1 + c2 * v2
+        k = 3 * leg  # keep the leg's factor and projections for the back substitution
+        Lf[k, 0] = l00
+        Lf[k, 1] = l10
+        Lf[k, 2] = l20
+        Lf[k, 3] = l11
+        Lf[k, 4] = l21
+        Lf[k, 5] = l22
+        Lf[k + 1, 0] = a0
+        Lf[k + 1, 1] = a1
+        Lf[k + 1, 2] = a2
+        Lf[k + 1, 3] = b0
+        Lf[k + 1, 4] = b1
+        Lf[k + 1, 5] = b2
+        Lf[k + 2, 0] = c0
+        Lf[k + 2, 1] = c1
+        Lf[k + 2, 2] = c2
+        Lf[k + 2, 3] = v0
+        Lf[k + 2, 4] = v1
+        Lf[k + 2, 5] = v2
+    l00, l10, l20, l11, l21, l22 = _chol3(s00, s01, s02, s11, s12, s22)
+    if l00 <= 0.0:
+        return False
+    y0, y1, y2 = _fwd3(l00, l10, l20, l11, l21, l22, r0, r1, r2)
+    x0, x1, x2 = _bwd3(l00, l10, l20, l11, l21, l22, y0, y1, y2)
+    out[0] = x0
+    out[1] = x1
+    out[2] = x2
+    for leg in range(2):
+        k = 3 * leg
+        z0 = Lf[k + 2, 3] - (Lf[k + 1, 0] * x0 + Lf[k + 1, 3] * x1 + Lf[k + 2, 0] * x2)
+        z1 = Lf[k + 2, 4] - (Lf[k + 1, 1] * x0 + Lf[k + 1, 4] * x1 + Lf[k + 2, 1] * x2)
+        z2 = Lf[k + 2, 5] - (Lf[k + 1, 2] * x0 + Lf[k + 1, 5] * x1 + Lf[k + 2, 2] * x2)
+        q0, q1, q2 = _bwd3(Lf[k, 0], Lf[k, 1], Lf[k, 2], Lf[k, 3], Lf[k, 4], Lf[k, 5], z0, z1, z2)
+        out[3 + 3 * leg] = q0
+        out[4 + 3 * leg] = q1
+        out[5 + 3 * leg] = q2
     return True
 
 
@@ -399,7 +467,7 @@ def mass_matrix(x: np.ndarray, P: np.ndarray, t: float = 0.0) -> np.ndarray:
     h = np.zeros(NQ)
     P2 = P.copy()
     P2[P_CONTACT_ON] = 0.0
-    assemble(x, P2, t, np.zeros(ND), np.zeros(NQ), M, h, np.zeros(4))
+    assemble(x, P2, t, np.zeros(ND), np.zeros(NQ), M, h, np.zeros(4), np.zeros((4, 16)))
     return M
 
 
@@ -443,7 +511,7 @@ def energy(x, P, t):
     P2 = P.copy()
     P2[P_CONTACT_ON] = 0.0
     D = np.zeros(ND)
-    assemble(x, P2, t, D, np.zeros(NQ), M, h, np.zeros(4))
+    assemble(x, P2, t, D, np.zeros(NQ), M, h, np.zeros(4), np.zeros((4, 16)))
     qd = x[X_QD:X_QD + NQ]
     ke = 0.0
     for i in range(NQ):

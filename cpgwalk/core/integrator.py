@@ -80,7 +80,7 @@ from .layout import (
     X_Q,
     X_QD,
 )
-from .muscles import joint_torques, muscle_forces
+from .muscles import joint_torques, muscle_forces_ws
 from .neural import TWO_PI, movement, phase_rates, posture
 
 JIT = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"}, error_model="numpy")
@@ -88,14 +88,14 @@ QD_LIMIT = 1.0e4  # |qd| beyond this (m/s or rad/s) is treated as a numerical bl
 
 
 @nb.njit(**JIT)
-def deriv(x, u, P, t, D, dx, M, h, tau, force, Lf, grf, qdd):
+def deriv(x, u, P, t, D, dx, M, h, tau, force, Lf, grf, qdd, W):
     """dX/dt at state ``x`` with motor command ``u`` (18). Returns False if M is not positive definite."""
     for i in range(NQ):
         tau[i] = 0.0
     if P[P_MUSCLE_ON] > 0.5:
-        muscle_forces(x, P, force, tau)
+        muscle_forces_ws(x, P, force, tau, W)
     joint_torques(x, P, tau)
-    assemble(x, P, t, D, tau, M, h, grf)
+    assemble(x, P, t, D, tau, M, h, grf, W)
     ok = solve_spd(M, h, qdd, Lf)
     for i in range(NQ):
         dx[X_Q + i] = x[X_QD + i]
@@ -113,18 +113,18 @@ def deriv(x, u, P, t, D, dx, M, h, tau, force, Lf, grf, qdd):
 
 
 @nb.njit(**JIT)
-def rk4_step(x, u, P, t, dt, D, k1, k2, k3, k4, xt, M, h, tau, force, Lf, grf, qdd):
+def rk4_step(x, u, P, t, dt, D, k1, k2, k3, k4, xt, M, h, tau, force, Lf, grf, qdd, W):
     """Classical 4th-order Runge-Kutta step of length ``dt`` in place on ``x``."""
-    ok = deriv(x, u, P, t, D, k1, M, h, tau, force, Lf, grf, qdd)
+    ok = deriv(x, u, P, t, D, k1, M, h, tau, force, Lf, grf, qdd, W)
     for i in range(NX):
         xt[i] = x[i] + 0.5 * dt * k1[i]
-    ok &= deriv(xt, u, P, t + 0.5 * dt, D, k2, M, h, tau, force, Lf, grf, qdd)
+    ok &= deriv(xt, u, P, t + 0.5 * dt, D, k2, M, h, tau, force, Lf, grf, qdd, W)
     for i in range(NX):
         xt[i] = x[i] + 0.5 * dt * k2[i]
-    ok &= deriv(xt, u, P, t + 0.5 * dt, D, k3, M, h, tau, force, Lf, grf, qdd)
+    ok &= deriv(xt, u, P, t + 0.5 * dt, D, k3, M, h, tau, force, Lf, grf, qdd, W)
     for i in range(NX):
         xt[i] = x[i] + dt * k3[i]
-    ok &= deriv(xt, u, P, t + dt, D, k4, M, h, tau, force, Lf, grf, qdd)
+    ok &= deriv(xt, u, P, t + dt, D, k4, M, h, tau, force, Lf, grf, qdd, W)
     for i in range(NX):
         x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     return ok
@@ -245,8 +245,10 @@ def post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov):
                 x[X_PHI + leg] = P[P_PHI_OFF]
     if n_tac > 0:
         D[D_TAC_HEAD] = (head + 1) % n_tac
-    for leg in range(NLEG):
-        x[X_PHI + leg] = x[X_PHI + leg] % TWO_PI
+    for leg in range(NLEG):  # keep phases in [0, 2 pi)
+        p = x[X_PHI + leg]
+        if p >= TWO_PI or p < 0.0:
+            x[X_PHI + leg] = p % TWO_PI
     _command(x, D, pos_buf, P, residual, pos_now, mov, True)
     # fall criterion
     hip_h = x[X_Q + 1] - ground_height(x[X_Q], P)
@@ -256,7 +258,7 @@ def post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov):
 
 
 @nb.njit(**JIT)
-def record(x, D, P, rec, row, force, tau):
+def record(x, D, P, rec, row, force, tau, W):
     """Store one row of the trajectory (channels of :mod:`cpgwalk.core.layout`, ``R_*``)."""
     rec[row, R_T] = D[D_T]
     for i in range(NQ):
@@ -264,7 +266,7 @@ def record(x, D, P, rec, row, force, tau):
         rec[row, R_QD + i] = x[X_QD + i]
     rec[row, R_PHI] = x[X_PHI]
     rec[row, R_PHI + 1] = x[X_PHI + 1]
-    muscle_forces(x, P, force, tau)
+    muscle_forces_ws(x, P, force, tau, W)
     for m in range(NMUS):
         rec[row, R_ACT + m] = x[X_ACT + m]
         rec[row, R_FORCE + m] = force[m] if P[P_MUSCLE_ON] > 0.5 else 0.0
@@ -317,6 +319,7 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
     tau = np.empty(NQ)
     force = np.empty(NMUS)
     Lf = np.zeros((NQ, NQ))
+    W = np.zeros((4, 54))
     grf = np.empty(4)
     qdd = np.empty(NQ)
     pts = np.empty((NLEG * NPT, 4))
@@ -332,7 +335,7 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
         for m in range(NMUS):
             u[m] = D[D_U + m]
         t = D[D_T]
-        ok = rk4_step(x, u, P, t, dt, D, k1, k2, k3, k4, xt, M, h, tau, force, Lf, grf, qdd)
+        ok = rk4_step(x, u, P, t, dt, D, k1, k2, k3, k4, xt, M, h, tau, force, Lf, grf, qdd, W)
         step = D[D_STEP] + 1.0
         D[D_STEP] = step
         D[D_T] = step * dt
@@ -342,7 +345,7 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
             break
         status = post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov)
         if rec_every > 0 and int(step) % rec_every == 0 and row < rec.shape[0]:
-            record(x, D, P, rec, row, force, tau)
+            record(x, D, P, rec, row, force, tau, W)
             row += 1
         if status != STATUS_OK:
             break

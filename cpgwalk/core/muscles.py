@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 
 import numba as nb
+import numpy as np
 
 from .layout import (
     NMUS_LEG,
@@ -47,6 +48,8 @@ from .layout import (
     X_QD,
 )
 
+from .vmath import vexp, vsin
+
 JIT = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"}, error_model="numpy")
 
 
@@ -63,15 +66,18 @@ def force_velocity(eta):
 
 
 @nb.njit(**JIT)
-def muscle_forces(x, P, force, tau):
-    """Tensions of all 18 muscles (eq. 1) and their joint torques.
+def muscle_forces_ws(x, P, force, tau, W):
+    """Tensions of all 18 muscles (eq. 1) and their joint torques, with scratch ``W`` (4, 54).
 
     Parameters
     ----------
     x : (NX,) state; P : (NP,) parameters
     force : (18,) out, N; right-leg muscles 0..8, left 9..17
     tau : (9,) generalised-force accumulator, N m (joint rows 3..8 are added to)
+    W : (4, 54) scratch; the transcendental functions are evaluated lane-parallel (:mod:`.vmath`)
     """
+    ex = W[0]  # exp arguments: [0:18] force-length, [18:36] force-velocity, [36:54] passive elastic
+    sn = W[2]  # sin arguments [0:18]; L [18:36]; dL/dt [36:54]
     for leg in range(2):
         jq = X_Q + 3 + 3 * leg
         jqd = X_QD + 3 + 3 * leg
@@ -81,28 +87,48 @@ def muscle_forces(x, P, force, tau):
         w0 = x[jqd]
         w1 = x[jqd + 1]
         w2 = x[jqd + 2]
-        t0 = 0.0
-        t1 = 0.0
-        t2 = 0.0
         for m in range(NMUS_LEG):
+            i = NMUS_LEG * leg + m
             r0 = P[P_R + 3 * m]
             r1 = P[P_R + 3 * m + 1]
             r2 = P[P_R + 3 * m + 2]
             lbar = P[P_L0 + m]
-            L = lbar - (r0 * d0 + r1 * d1 + r2 * d2)
+            L = lbar - (r0 * d0 + r1 * d1 + r2 * d2)  # constant moment arms (Sect. 2.2)
             Ld = -(r0 * w0 + r1 * w1 + r2 * w2)
-            a = x[X_ACT + NMUS_LEG * leg + m]
-            fce = P[P_FMAX + m] * force_length(L / lbar) * force_velocity(Ld / P[P_VMAX + m]) * a
-            fpd = P[P_CPD + m] * Ld
-            fpe = P[P_KPE + m] * (math.exp(P[P_PE_EXP + m] * (L - lbar)) - 1.0)
-            F = fce + fpd + fpe
-            force[NMUS_LEG * leg + m] = F
-            t0 += r0 * F
-            t1 += r1 * F
-            t2 += r2 * F
+            xi = L / lbar
+            ex[i] = -1.112 * (xi - 1.0)  # k(xi), eq. 1
+            sn[i] = 3.722 * (xi - 0.656)
+            ex[18 + i] = -6.0 * (Ld / P[P_VMAX + m])  # h(eta) = 1 + tanh(3 eta) = 2 / (1 + exp(-6 eta))
+            ex[36 + i] = P[P_PE_EXP + m] * (L - lbar)  # F_PE, eq. 1
+            sn[18 + i] = L
+            sn[36 + i] = Ld
+    vexp(ex, W[1], 54)
+    vsin(sn, W[3], 18)
+    E = W[1]
+    S = W[3]
+    for leg in range(2):
+        t0 = 0.0
+        t1 = 0.0
+        t2 = 0.0
+        for m in range(NMUS_LEG):
+            i = NMUS_LEG * leg + m
+            k = 0.32 + 0.71 * E[i] * S[i]
+            h = 2.0 / (1.0 + E[18 + i])
+            a = x[X_ACT + i]
+            F = P[P_FMAX + m] * k * h * a + P[P_CPD + m] * sn[36 + i] + P[P_KPE + m] * (E[36 + i] - 1.0)
+            force[i] = F
+            t0 += P[P_R + 3 * m] * F
+            t1 += P[P_R + 3 * m + 1] * F
+            t2 += P[P_R + 3 * m + 2] * F
         tau[3 + 3 * leg] += t0
         tau[4 + 3 * leg] += t1
         tau[5 + 3 * leg] += t2
+
+
+@nb.njit(**JIT)
+def muscle_forces(x, P, force, tau):
+    """:func:`muscle_forces_ws` with its own scratch (convenience for tests and analysis)."""
+    muscle_forces_ws(x, P, force, tau, np.empty((4, 54)))
 
 
 @nb.njit(**JIT)

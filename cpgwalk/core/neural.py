@@ -52,8 +52,10 @@ def phase_rates(phi_r, phi_l, P):
 
 @nb.njit(**JIT)
 def pulse(phi, start, width):
-    """Eq. 5: 1 if ``start <= phi < start + width`` (mod 2 pi), else 0."""
-    d = (phi - start) % TWO_PI
+    """Eq. 5: 1 if ``start <= phi < start + width`` (mod 2 pi), else 0. ``phi``, ``start`` in [0, 2 pi)."""
+    d = phi - start
+    if d < 0.0:
+        d += TWO_PI
     return 1.0 if d < width else 0.0
 
 

@@ -260,7 +260,7 @@ class Simulator:
         n_rows = n_total // self.record_every + 2
         rec = np.zeros((n_rows, L.NREC))
         from ..core.integrator import record
-        record(st.x, st.D, self.P, rec, 0, np.zeros(L.NMUS), np.zeros(L.NQ))
+        record(st.x, st.D, self.P, rec, 0, np.zeros(L.NMUS), np.zeros(L.NQ), np.empty((4, 54)))
         rows = 1
         chunk = max(1, self._n_steps(chunk_s)) if progress else n_total
         bar = _progress(seconds, progress, self.config.name)

@@ -1,0 +1,130 @@
+"""Real-time factor of the compiled simulator (issue: core simulator, "Benchmark").
+
+Prints, and writes to ``--json FILE``:
+
+* ``rtf_single_core``: simulated seconds per wall second (median of ``--repeats``) of a ``--seconds`` rollout of
+  the full model with controller at dt = 0.1 ms RK4, in this process (one core);
+* ``rtf_batch_aggregate``: aggregate factor of a batch of ``2 * cores`` such rollouts on a process pool with
+  ``cores`` workers (total simulated seconds / wall seconds, median of repeats), and ``batch_speedup`` =
+  aggregate / single, both measured in this run;
+* ``cores``: the workers used;
+* ``rtf_dt_0p5ms``, ``rtf_dt_1ms`` and ``..._max_dev_rad``: the same single-core factor at dt = 0.5 ms and 1 ms,
+  and the largest joint-angle deviation from the 0.1 ms reference over the run (rad).
+
+The run keeps going after a fall (fall detection is switched off) so that every repeat simulates the same
+number of steps; ``status_reference`` and ``time_walked_reference_s`` say what the model did. Use a walking
+config (``--config configs/tuned.yaml``) for a representative load.
+
+Usage::
+
+    python bench/realtime.py [--config configs/paper.yaml] [--seconds 10] [--repeats 3] [--json FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from cpgwalk import Simulator, load_config  # noqa: E402
+from cpgwalk.config import atomic_write_text  # noqa: E402
+from cpgwalk.core import layout as L  # noqa: E402
+from cpgwalk.measures import summarize  # noqa: E402
+from cpgwalk.sim.batch import default_workers  # noqa: E402
+
+def _sim(path: str, overrides: dict) -> Simulator:
+    """A simulator whose fall check never fires, so every repeat runs the full number of steps."""
+    sim = Simulator.from_config(path, overrides)
+    sim.P[L.P_FALL_HIP_H] = -1e9
+    sim.P[L.P_FALL_PITCH] = 1e9
+    return sim
+
+
+def _timed_rollout(args: tuple[str, float, dict]) -> tuple[float, float]:
+    """(simulated s, wall s) of one rollout; top-level so a process pool can run it."""
+    path, seconds, overrides = args
+    sim = _sim(path, overrides)
+    t0 = time.perf_counter()
+    sim.step_seconds(seconds)
+    wall = time.perf_counter() - t0
+    return sim.time, wall
+
+
+def _warm(path: str) -> None:
+    _sim(path, {}).step(10)
+
+
+def single_core(path: str, seconds: float, repeats: int, overrides: dict | None = None) -> float:
+    rtfs = []
+    for _ in range(repeats):
+        simulated, wall = _timed_rollout((path, seconds, overrides or {}))
+        rtfs.append(simulated / wall)
+    return statistics.median(rtfs)
+
+
+def batch(path: str, seconds: float, repeats: int, workers: int) -> float:
+    jobs = [(path, seconds, {})] * (2 * workers)
+    rtfs = []
+    with ProcessPoolExecutor(max_workers=workers) as ex:
+        list(ex.map(_warm, [path] * workers))  # import + load the compiled cache in every worker first
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            results = list(ex.map(_timed_rollout, jobs))
+            wall = time.perf_counter() - t0
+            rtfs.append(sum(r[0] for r in results) / wall)
+    return statistics.median(rtfs)
+
+
+def max_deviation(path: str, seconds: float, dt: float, ref_q: np.ndarray, ref_t: np.ndarray) -> float:
+    tr = _sim(path, {"integrator.dt_s": dt}).rollout(seconds)
+    n = min(len(tr.t), len(ref_t))
+    return float(np.max(np.abs(tr.q[:n, 2:] - ref_q[:n, 2:])))
+
+
+def main(argv: list[str] | None = None) -> dict:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--config", default=str(Path(__file__).resolve().parents[1] / "configs" / "paper.yaml"))
+    ap.add_argument("--seconds", type=float, default=10.0)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--workers", type=int, default=default_workers())
+    ap.add_argument("--json", type=Path, default=None)
+    a = ap.parse_args(argv)
+    cfg = load_config(a.config)
+    if abs(cfg.integrator.dt_s - 1e-4) > 1e-12:
+        print(f"note: {a.config} has dt = {cfg.integrator.dt_s}; the reference is measured at dt = 1e-4")
+    _warm(a.config)
+    ref_sim = Simulator.from_config(a.config, {"integrator.dt_s": 1e-4})
+    ref_with_fall = summarize(ref_sim.rollout(a.seconds))
+    ref = _sim(a.config, {"integrator.dt_s": 1e-4}).rollout(a.seconds)
+
+    out: dict = {"config": a.config, "seconds": a.seconds, "repeats": a.repeats, "status_no_fall_run": ref.status,
+                 "simulated_s_no_fall_run": ref.end_time,
+                 "status_reference": ref_with_fall["status"],
+                 "time_walked_reference_s": ref_with_fall["time_walked_s"]}
+    out["rtf_single_core"] = single_core(a.config, a.seconds, a.repeats, {"integrator.dt_s": 1e-4})
+    out["cores"] = a.workers
+    out["rtf_batch_aggregate"] = batch(a.config, a.seconds, a.repeats, a.workers)
+    out["batch_speedup"] = out["rtf_batch_aggregate"] / out["rtf_single_core"]
+    for dt, key in ((5e-4, "rtf_dt_0p5ms"), (1e-3, "rtf_dt_1ms")):
+        _timed_rollout((a.config, 0.01, {"integrator.dt_s": dt}))
+        out[key] = single_core(a.config, a.seconds, a.repeats, {"integrator.dt_s": dt})
+        out[key + "_max_dev_rad"] = max_deviation(a.config, a.seconds, dt, ref.q, ref.t)
+    out["cpu_count"] = os.cpu_count()
+    for k, v in out.items():
+        print(f"{k:>28}: {v:.4g}" if isinstance(v, float) else f"{k:>28}: {v}")
+    if a.json:
+        atomic_write_text(a.json, json.dumps(out, indent=2) + "\n")
+    return out
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,14 @@
+"""Gymnasium adapters of the cpgwalk simulator (the only part of cpgwalk that imports gymnasium).
+
+``cpgwalk/CPGWalk-v0`` is registered in :mod:`cpgwalk` (``import cpgwalk``) with the string entry point
+``cpgwalk.envs.walk:CPGWalkEnv``; this package is imported only when the environment is made.
+
+* :class:`~cpgwalk.envs.walk.CPGWalkEnv` -- the walking task (observation, action modes, reward, termination).
+* :mod:`cpgwalk.envs.video` -- run an episode and save it as a GIF or MP4.
+"""
+
+from __future__ import annotations
+
+from .walk import ACTION_COMPONENTS, DEFAULT_REWARD_WEIGHTS, OBS_NAMES, CPGWalkEnv
+
+__all__ = ["ACTION_COMPONENTS", "DEFAULT_REWARD_WEIGHTS", "OBS_NAMES", "CPGWalkEnv"]
