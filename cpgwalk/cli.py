@@ -26,6 +26,7 @@ import argparse
 import importlib
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -83,6 +84,17 @@ def json_safe(obj: Any) -> Any:
     return obj
 
 
+def _usual_mode(*paths: Path) -> None:
+    """``atomic_write_text`` leaves mkstemp's 0600; give our outputs the permissions a plain open() would."""
+    m = os.umask(0)
+    os.umask(m)
+    for p in paths:
+        try:
+            os.chmod(p, 0o666 & ~m)
+        except OSError:
+            pass
+
+
 def _error(msg: str) -> int:
     print(f"cpgwalk: error: {msg}", file=sys.stderr)
     return EXIT_USAGE
@@ -123,7 +135,7 @@ def _add_simulate(sub) -> None:
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from . import __version__
-    from .config import ConfigError, dump_config, atomic_write_text, load_config
+    from .config import ConfigError, atomic_write_text, dump_config, load_config
     from .measures import summarize
     from .sim.simulator import Simulator
 
@@ -162,7 +174,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     traj.save(out / "trajectory.npz")
     dump_config(cfg, out / "config.resolved.yaml",
                 header=f"cpgwalk {__version__}: resolved config of {args.config}"
-                       + (f"\noverrides: {json.dumps(json_safe(overrides))}" if overrides else ""))
+                       + (f"\noverrides: {json.dumps(json_safe(overrides), default=str)}" if overrides else ""))
     if args.save_state is not None:
         sim.get_state().save(args.save_state)
 
@@ -200,7 +212,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             summary["plot_error"] = f"{type(exc).__name__}: {exc}"
             rc = EXIT_FAILED
     summary["plots"] = plots
-    atomic_write_text(out / "summary.json", json.dumps(json_safe(summary), indent=2) + "\n")
+    atomic_write_text(out / "summary.json", json.dumps(json_safe(summary), indent=2, default=str) + "\n")
+    _usual_mode(out / "summary.json", out / "config.resolved.yaml")
 
     if not args.quiet:
         _print_summary(summary, out)

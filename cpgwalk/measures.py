@@ -53,7 +53,7 @@ def gait_cycles(traj: Trajectory, t_from: float = 0.0, min_swing_s: float = 0.1)
     cyc, stance = [], []
     for leg in (0, 1):
         c, o = steps(traj, leg, min_swing_s)
-        for a, b in zip(c[:-1], c[1:]):
+        for a, b in zip(c[:-1], c[1:], strict=True):
             if a < t_from:
                 continue
             cyc.append(b - a)

@@ -101,7 +101,7 @@ class Cycles:
     def stack(self, t: np.ndarray, y: np.ndarray) -> np.ndarray:
         """(k, 101) samples of the series ``y(t)`` on each cycle's 0-100 % grid (linear interpolation)."""
         out = np.full((self.n, len(self.pct)), np.nan)
-        for i, (a, b) in enumerate(zip(self.start, self.end)):
+        for i, (a, b) in enumerate(zip(self.start, self.end, strict=True)):
             out[i] = np.interp(a + self.pct / 100.0 * (b - a), t, y)
         return out
 
@@ -128,7 +128,7 @@ def gait_cycles(traj: Trajectory, transient_s: float = 1.0, leg: int = 0, min_sw
     """
     c, o = steps(traj, leg, min_swing_s)
     t_last = float(traj.t[-1]) if len(traj.t) else -math.inf
-    pairs = [(a, b) for a, b in zip(c[:-1], c[1:]) if b <= t_last + 1e-12]
+    pairs = [(a, b) for a, b in zip(c[:-1], c[1:], strict=True) if b <= t_last + 1e-12]
     t_from = traj.start_time + transient_s
     use = [(a, b) for a, b in pairs if a >= t_from - 1e-12]
     included = False
@@ -223,12 +223,19 @@ def save_figure(fig, path: str | os.PathLike) -> Path:
             fig.savefig(fh, format="png")
             fh.flush()
             os.fsync(fh.fileno())
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; give the file the usual permissions
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
     return path
+
+
+def _umask() -> int:
+    m = os.umask(0)
+    os.umask(m)
+    return m
 
 
 def _status_text(traj: Trajectory) -> str:
@@ -317,7 +324,7 @@ def plot_joint_angles(traj: Trajectory, path: str | os.PathLike, transient_s: fl
     axes = fig.subplots(3, 1, sharex=True)
     names = {"hip": "Hip [rad]\n(+ flexion)", "knee": "Knee [rad]\n(- flexion)",
              "ankle": "Ankle [rad]\n(+ dorsiflexion)"}
-    for k, (ax, j) in enumerate(zip(axes, JOINTS)):
+    for k, (ax, j) in enumerate(zip(axes, JOINTS, strict=True)):
         ax.plot(ref["pct"], ref[j], color=_REF_COLOR, lw=1.5, ls="--", label=WINTER_LABEL, zorder=3)
         _draw_cycle_band(ax, cyc, cyc.stack(traj.t, traj.joint(j, leg)), "Simulation")
         _mark_events(ax, cyc, text=(k == 0))
@@ -358,8 +365,8 @@ def plot_grf(traj: Trajectory, P: np.ndarray, path: str | os.PathLike, transient
     ref = winter_cycle("appendixA")
     fig = _figure(6.4, 5.6)
     axes = fig.subplots(2, 1, sharex=True)
-    for k, (ax, comp, key, lab) in enumerate(zip(axes, (1, 0), ("grf_y", "grf_x"),
-                                                ("Vertical GRF [BW]\n(+ up)", "Horizontal GRF [BW]\n(+ forward)"))):
+    panels = ((1, "grf_y", "Vertical GRF [BW]\n(+ up)"), (0, "grf_x", "Horizontal GRF [BW]\n(+ forward)"))
+    for k, (ax, (comp, key, lab)) in enumerate(zip(axes, panels, strict=True)):
         ax.plot(ref["pct"], ref[key], color=_REF_COLOR, lw=1.5, ls="--", label=WINTER_LABEL, zorder=3)
         _draw_cycle_band(ax, cyc, cyc.stack(traj.t, traj.grf[:, leg, comp] / bw), "Simulation")
         _mark_events(ax, cyc, text=(k == 0))
@@ -531,7 +538,7 @@ def plot_activations(traj: Trajectory, path: str | os.PathLike, transient_s: flo
         stacks.append(st)
         if cyc.n:
             top = max(top, float(np.nanmax(st.mean(axis=0) + (st.std(axis=0) if cyc.n > 1 else 0.0))))
-    for k, (ax, name, st) in enumerate(zip(axes, MUSCLES, stacks)):
+    for k, (ax, name, st) in enumerate(zip(axes, MUSCLES, stacks, strict=True)):
         for a, b in _merge(emg.get(name, [])):
             ax.axvspan(a, b, color="0.6", alpha=0.45, lw=0)
         _draw_cycle_band(ax, cyc, st, "Simulation" if k == 0 else None)

@@ -8,9 +8,11 @@ import numpy as np
 
 from ..config import Config
 from ..core import layout as L
-from ..core.dynamics import foot_points
+from ..core.dynamics import com_state, foot_points
 from ..core.neural import movement
 from ..reference import winter_cycle
+
+INITIAL_PENETRATION_M = 1.0e-3
 
 
 def winter_heel_contact(cfg: Config, P: np.ndarray) -> np.ndarray:
@@ -21,8 +23,14 @@ def winter_heel_contact(cfg: Config, P: np.ndarray) -> np.ndarray:
     * Joint rates: the periodic central difference of the same curves, for a gait cycle of
       ``2 pi / omega`` (1.0 s with the paper's omega).
     * Trunk pitch: the posture reference ``theta_trunk_ref``; trunk rate 0.
-    * Hip velocity: ``scenario.initial_speed_m_s`` forward, 0 vertical; hip height such that the lowest sole
-      point just touches the ground.
+    * Hip height such that the right heel just touches the ground (zero penetration). The left (trailing) ankle
+      angle is then adjusted within its range so that the left toe also just touches (double support at
+      heel contact); if it cannot reach, the angle closest to touching is used and the whole body is raised so
+      that no point penetrates. Finally the body is lowered by ``INITIAL_PENETRATION_M`` (1 mm) so both feet
+      start in contact (GRF > 0): the first left-foot event is then its foot-off, not a spurious touchdown
+      that would phase-reset the trailing leg to phi_contact.
+    * Forward velocity: the hip velocity is chosen so that the whole-body COM moves forward at
+      ``scenario.initial_speed_m_s`` (1.4 m/s, Sect. 3.1); vertical 0.
     * Oscillators: phi_right = 0 (heel contact, App. A.1), phi_left = pi.
     * Activations: the movement command at these phases (clipped to [0, 1]), with zero rate.
     """
@@ -39,10 +47,33 @@ def winter_heel_contact(cfg: Config, P: np.ndarray) -> np.ndarray:
         x[L.X_Q + 3 + 3 * leg:L.X_Q + 6 + 3 * leg] = np.clip(angles[idx], lo, hi)
         x[L.X_QD + 3 + 3 * leg:L.X_QD + 6 + 3 * leg] = rates[idx]
     x[L.X_Q + 2] = cfg.nervous.posture.theta_trunk_ref_rad
-    x[L.X_QD + 0] = cfg.scenario.initial_speed_m_s
     pts = np.zeros((2 * L.NPT, 4))
+    heel, toe = 0, L.NPT - 1
+    left = L.NPT  # first sole point of the left foot
+    ankle_l = L.X_Q + 8
+
+    def toe_gap(a: float) -> float:
+        x[ankle_l] = a
+        foot_points(x, P, pts)
+        return pts[left + toe, 1] - pts[heel, 1]  # left toe height above the right heel
+
+    grid = np.linspace(lo[2], hi[2], 301)
+    gaps = np.array([toe_gap(a) for a in grid])
+    sign = np.nonzero(np.diff(np.sign(gaps)))[0]
+    if len(sign):
+        from scipy.optimize import brentq
+        a0 = float(grid[sign[0]])
+        x[ankle_l] = brentq(toe_gap, a0, float(grid[sign[0] + 1]), xtol=1e-12)
+    else:
+        x[ankle_l] = float(grid[np.argmin(np.abs(gaps))])
     foot_points(x, P, pts)
-    x[L.X_Q + 1] = -pts[:, 1].min()
+    x[L.X_Q + 1] = -pts[heel, 1]
+    foot_points(x, P, pts)
+    x[L.X_Q + 1] -= min(0.0, pts[:, 1].min())  # nothing below the ground
+    x[L.X_Q + 1] -= INITIAL_PENETRATION_M  # both feet start loaded, so neither logs a spurious touchdown
+    com = np.zeros(4)
+    com_state(x, P, 0.0, com)
+    x[L.X_QD + 0] = cfg.scenario.initial_speed_m_s - com[2]
     x[L.X_PHI] = 0.0
     x[L.X_PHI + 1] = math.pi
     mov = np.zeros(L.NMUS)

@@ -1,0 +1,733 @@
+"""``cpgwalk/CPGWalk-v0``: the Aoi et al. (2010) walker as a Gymnasium environment.
+
+A thin adapter over :class:`cpgwalk.sim.simulator.Simulator`. It has no physics of its own: it maps actions to
+the simulator's residual muscle input, CPG weights or posture parameters, steps it ``frame_skip`` integration
+steps per control step, and reads the observation, reward terms and termination from the simulator state.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+import os
+from pathlib import Path
+from typing import Any, Mapping
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from ..config import MUSCLES, Config, ConfigError, Scenario, build_dataclass, load_config, to_dict
+from ..core import layout as L
+from ..core.contact import ground_height
+from ..params import total_mass
+from ..sim.simulator import Simulator
+from ..sim.trajectory import Trajectory
+
+DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "configs" / "paper.yaml"
+"""The paper's configuration (``configs/paper.yaml`` of the source tree), used when ``config`` is None."""
+
+ACTION_COMPONENTS: tuple[str, ...] = ("weights", "posture_gains", "residual")
+"""Action components, in the order their segments appear in the action vector."""
+
+DEFAULT_REWARD_WEIGHTS: dict[str, float] = {"forward": 1.0, "alive": 1.0, "effort": 0.1, "action": 0.1,
+                                            "fall": 0.0}
+"""Weights of the reward terms (see the ``Rewards`` section of :class:`CPGWalkEnv`)."""
+
+# (name, unit, low, high) of every observation entry; the Box bounds and the clip come from this table.
+_VEL = 10.0  # m/s
+_RATE = 50.0  # rad/s
+_GRF = 5.0  # body weights
+_OBS_FIELDS: tuple[tuple[str, str, float, float], ...] = (
+    ("hip_height", "m", 0.0, 2.5),
+    ("trunk_pitch", "rad", -math.pi, math.pi),
+    ("hip_vx", "m/s", -_VEL, _VEL),
+    ("hip_vy", "m/s", -_VEL, _VEL),
+    ("trunk_pitch_rate", "rad/s", -_RATE, _RATE),
+    *((f"{j}_{s}", "rad", -math.pi, math.pi) for s in ("r", "l") for j in ("hip", "knee", "ankle")),
+    *((f"{j}_rate_{s}", "rad/s", -_RATE, _RATE) for s in ("r", "l") for j in ("hip", "knee", "ankle")),
+    ("sin_phi_r", "-", -1.0, 1.0), ("cos_phi_r", "-", -1.0, 1.0),
+    ("sin_phi_l", "-", -1.0, 1.0), ("cos_phi_l", "-", -1.0, 1.0),
+    ("contact_r", "-", 0.0, 1.0), ("contact_l", "-", 0.0, 1.0),
+    *((f"act_{m}_{s}", "-", 0.0, 1.0) for s in ("r", "l") for m in MUSCLES),
+    ("com_vx", "m/s", -_VEL, _VEL), ("com_vy", "m/s", -_VEL, _VEL),
+    ("grf_x_r", "BW", -_GRF, _GRF), ("grf_y_r", "BW", -_GRF, _GRF),
+    ("grf_x_l", "BW", -_GRF, _GRF), ("grf_y_l", "BW", -_GRF, _GRF),
+)
+OBS_NAMES: tuple[str, ...] = tuple(f[0] for f in _OBS_FIELDS)
+"""Names of the observation entries, in order (47)."""
+
+# observation slices
+_O_X = slice(0, 17)  # gathered from the continuous state x (entry 0 then corrected by the ground height)
+_O_PHASE = 17
+_O_CONTACT = slice(21, 23)
+_O_ACT = slice(23, 41)
+_O_COMV = slice(41, 43)
+_O_GRF = slice(43, 47)
+_X_INDEX = np.array(
+    [L.X_Q + 1, L.X_Q + 2, L.X_QD + 0, L.X_QD + 1, L.X_QD + 2]
+    + [L.X_Q + i for i in range(3, L.NQ)] + [L.X_QD + i for i in range(3, L.NQ)], dtype=np.intp)
+
+# the episode schedule accepted by reset(options=...): option name -> (config section, fields)
+_SCHEDULE: dict[str, tuple[str, tuple[str, ...]]] = {
+    "push": ("push", ("force_N", "start_s", "duration_s")),
+    "slope": ("ground", ("slope_deg", "slope_start_m")),
+    "mass": ("mass", ("delta_kg", "time_s")),
+}
+_OVERRIDE_SECTIONS = ("push", "ground", "mass", "fall")
+_POSTURE_FLOOR = 0.1  # minimum action half-range of a posture parameter, in its own unit (see docstring)
+
+
+def _interactive_backend() -> tuple[bool, str]:
+    """(is the matplotlib backend interactive, its name); resolves the backend like pyplot does."""
+    import matplotlib
+    import matplotlib.pyplot as plt  # noqa: F401  (resolves the automatic backend choice)
+
+    name = matplotlib.get_backend()
+    try:
+        from matplotlib.backends import BackendFilter, backend_registry
+
+        interactive = {b.lower() for b in backend_registry.list_builtin(BackendFilter.INTERACTIVE)}
+    except ImportError:  # matplotlib < 3.9
+        from matplotlib import rcsetup
+
+        interactive = {b.lower() for b in rcsetup.interactive_bk}
+    return name.lower() in interactive, name
+
+
+class CPGWalkEnv(gym.Env):
+    r"""
+    ## Description
+    The neuromusculoskeletal walker of Aoi et al. (2010), Biol. Cybern. 102:373-387: a sagittal 7-link body
+    (HAT, thighs, shanks, feet; 9 degrees of freedom), 18 Hill-type muscles, a spinal CPG of two phase
+    oscillators with phase resetting at foot contact and foot off (eq. 4, 7), pattern formation by five
+    rectangular pulses (eq. 5-6) and delayed posture control of trunk pitch and COM velocity (eq. 8-10). The
+    simulator (:class:`cpgwalk.Simulator`, RK4 with 0.1 ms steps) is the only physics; this class is the task.
+
+    The agent acts on top of the paper's controller: it can add a residual to each muscle input
+    ($u_m = \mathrm{clip}(Mov_m + Pos_m + r_m, 0, 1)$, eq. 3), change the CPG weights $w_{mi}$ (eq. 6) or the
+    posture parameters (eq. 8-9), once per control step of `frame_skip` integration steps. A zero action leaves
+    the paper's controller unchanged; in `"residual"` mode it reproduces `Simulator.step` exactly.
+
+    With the paper's parameters on the substitute body of `configs/paper.yaml` the model currently falls
+    within about 1 s (tuning is separate work); a fall ends the episode (`terminated=True`).
+
+    ## Action Space
+    A `Box(-1, 1, (n,), float32)`, the concatenation of the segments named in `action_mode`, always in the
+    order weights, posture_gains, residual. Actions are clipped into [-1, 1]; a non-finite action raises
+    `ValueError`. Each value is held over the control period. (The muscle command `u` is computed at the end of
+    every integration step and held over the next one, so a new action acts from the second 0.1 ms step of the
+    control period on; see `cpgwalk.core.integrator`.)
+
+    **`"residual"`** (n = 18): residual muscle inputs $r_m = $ `residual_scale` $\times a$, added to $u_m$.
+
+    | Num   | Action                                                      | Min | Max | Unit                    |
+    |-------|-------------------------------------------------------------|-----|-----|-------------------------|
+    | 0-8   | residual of the right IL, GM, VA, BFS, TA, SO, RF, BFL, GC  | -1  | 1   | `residual_scale` (u, -) |
+    | 9-17  | residual of the left IL, GM, VA, BFS, TA, SO, RF, BFL, GC   | -1  | 1   | `residual_scale` (u, -) |
+
+    **`"weights"`**: CPG weights $w_{mi} = \max(0, w^0_{mi} + $ `weight_scale` $\times a)$, shared by both legs
+    ($w^0$ from the config). `weight_set="nonzero"` (default) acts on the config's non-zero weights, the
+    paper's 12 (n = 12, rows in muscle order, then pulse order); `weight_set="all"` acts on all 45
+    (n = 45, index $5 m + (i - 1)$ for muscle $m$ = IL, GM, VA, BFS, TA, SO, RF, BFL, GC = 0..8, pulse i = 1..5).
+
+    | Num | Action (`weight_set="nonzero"`, paper config) | Min | Max | Unit (range at the defaults)         |
+    |-----|-----------------------------------------------|-----|-----|--------------------------------------|
+    | 0   | $w_{IL,3}$  (paper 1.04)                      | -1  | 1   | `weight_scale` (-): w in [0.54, 1.54] |
+    | 1   | $w_{GM,5}$  (0.61)                            | -1  | 1   | `weight_scale` (-): [0.11, 1.11]      |
+    | 2   | $w_{VA,1}$  (0.42)                            | -1  | 1   | `weight_scale` (-): [0, 0.92]         |
+    | 3   | $w_{VA,4}$  (0.17)                            | -1  | 1   | `weight_scale` (-): [0, 0.67]         |
+    | 4   | $w_{BFS,3}$ (1.09)                            | -1  | 1   | `weight_scale` (-): [0.59, 1.59]      |
+    | 5   | $w_{BFS,5}$ (0.20)                            | -1  | 1   | `weight_scale` (-): [0, 0.70]         |
+    | 6   | $w_{TA,1}$  (0.56)                            | -1  | 1   | `weight_scale` (-): [0.06, 1.06]      |
+    | 7   | $w_{TA,4}$  (0.21)                            | -1  | 1   | `weight_scale` (-): [0, 0.71]         |
+    | 8   | $w_{SO,2}$  (1.26)                            | -1  | 1   | `weight_scale` (-): [0.76, 1.76]      |
+    | 9   | $w_{RF,3}$  (0.20)                            | -1  | 1   | `weight_scale` (-): [0, 0.70]         |
+    | 10  | $w_{BFL,5}$ (0.20)                            | -1  | 1   | `weight_scale` (-): [0, 0.70]         |
+    | 11  | $w_{GC,2}$  (0.87)                            | -1  | 1   | `weight_scale` (-): [0.37, 1.37]      |
+
+    **`"posture_gains"`** (n = 8): posture parameter $g = g^0 + s\,a$ with half-range
+    $s = $ `posture_scale` $\times \max(|g^0|, 0.1)$ (in the parameter's unit; $g^0$ from the config).
+
+    | Num | Action                                     | Min | Max | Unit  | range at the defaults (paper values) |
+    |-----|--------------------------------------------|-----|-----|-------|--------------------------------------|
+    | 0   | trunk pitch reference $\hat\theta^{Trunk}$ | -1  | 1   | rad   | -0.012 +- 0.05                       |
+    | 1   | COM velocity reference $\hat v^{COM}$      | -1  | 1   | m/s   | 1.4 +- 0.7                           |
+    | 2   | $K^{Trunk}_{IL}$                           | -1  | 1   | 1/rad | -1.0 +- 0.5                          |
+    | 3   | $K^{Trunk}_{GM}$                           | -1  | 1   | 1/rad | 2.0 +- 1.0                           |
+    | 4   | $D^{Trunk}_{IL}$                           | -1  | 1   | s/rad | -0.2 +- 0.1                          |
+    | 5   | $D^{Trunk}_{GM}$                           | -1  | 1   | s/rad | 0.4 +- 0.2                           |
+    | 6   | $K^{COM}_{TA}$                             | -1  | 1   | s/m   | -0.4 +- 0.2                          |
+    | 7   | $K^{COM}_{SO}$                             | -1  | 1   | s/m   | 0.12 +- 0.06                         |
+
+    Combinations join components with `+` in any order, e.g. `"residual+posture_gains"` (n = 8 + 18: posture
+    parameters first, then the residuals) or `"weights+posture_gains"` (n = 12 + 8). The layout is also in
+    `env.unwrapped.action_slices` (component -> slice).
+
+    ## Observation Space
+    A `Box(low, high, (47,), float32)`. Every entry is **clipped** into the `[Min, Max]` given below, so the
+    observation is always inside the space (the bounds are far outside normal walking; only a fall or a
+    numerical blow-up reaches them). The hip x position is not observed (it is `info["x_position_hip"]`).
+
+    | Num   | Observation                                                       | Min  | Max  | Unit            |
+    |-------|-------------------------------------------------------------------|------|------|-----------------|
+    | 0     | `hip_height`: hip joint (HAT base) height above the ground below it | 0  | 2.5  | m               |
+    | 1     | `trunk_pitch`: HAT pitch from vertical, + = leaning backward      | -pi  | pi   | rad             |
+    | 2     | `hip_vx`: hip forward velocity                                    | -10  | 10   | m/s             |
+    | 3     | `hip_vy`: hip vertical velocity                                   | -10  | 10   | m/s             |
+    | 4     | `trunk_pitch_rate`                                                | -50  | 50   | rad/s           |
+    | 5-7   | `hip_r`, `knee_r`, `ankle_r`: right joint angles (q[3:6])         | -pi  | pi   | rad             |
+    | 8-10  | `hip_l`, `knee_l`, `ankle_l`: left joint angles (q[6:9])          | -pi  | pi   | rad             |
+    | 11-13 | `hip_rate_r`, `knee_rate_r`, `ankle_rate_r`                       | -50  | 50   | rad/s           |
+    | 14-16 | `hip_rate_l`, `knee_rate_l`, `ankle_rate_l`                       | -50  | 50   | rad/s           |
+    | 17-18 | `sin_phi_r`, `cos_phi_r`: right oscillator phase (eq. 4)          | -1   | 1    | -               |
+    | 19-20 | `sin_phi_l`, `cos_phi_l`: left oscillator phase                   | -1   | 1    | -               |
+    | 21-22 | `contact_r`, `contact_l`: foot in contact (vertical GRF > 0)      | 0    | 1    | - (0 or 1)      |
+    | 23-31 | `act_IL_r` ... `act_GC_r`: right activations $a_m$ (eq. 2)        | 0    | 1    | -               |
+    | 32-40 | `act_IL_l` ... `act_GC_l`: left activations                       | 0    | 1    | -               |
+    | 41-42 | `com_vx`, `com_vy`: whole-body COM velocity (eq. 9 uses `com_vx`) | -10  | 10   | m/s             |
+    | 43-44 | `grf_x_r`, `grf_y_r`: right foot GRF (horizontal, vertical)       | -5   | 5    | body weights    |
+    | 45-46 | `grf_x_l`, `grf_y_l`: left foot GRF                               | -5   | 5    | body weights    |
+
+    Joint angles follow `cpgwalk.core.layout` (relative to the proximal link, anticlockwise +: hip flexion,
+    knee extension and ankle dorsiflexion positive). Muscle order per leg: IL, GM, VA, BFS, TA, SO, RF, BFL, GC.
+    Body weight = total body mass (without a scheduled mass change) x g. The names are in
+    `cpgwalk.envs.OBS_NAMES`. After a divergence the last finite observation is returned.
+
+    ## Rewards
+    The reward is the sum of five named, weighted terms, each returned in `info["reward_<name>"]` (already
+    weighted and signed, so `reward == sum(info["reward_*"])`):
+
+    - *forward*: with `target_speed_m_s=None`, progress $w_{forward}\,\bar v$, where
+      $\bar v = \Delta x_{COM} / dt$ is the whole-body COM forward velocity averaged over the control period
+      $dt$ = `frame_skip` x `integrator.dt_s`; with a target speed $v^*$, tracking
+      $w_{forward} \exp(-((\bar v - v^*) / \sigma)^2)$ with $\sigma$ = `speed_tolerance_m_s`. 0 after a divergence.
+    - *alive*: $w_{alive}$ on every step that ends with the model still walking, else 0.
+    - *effort*: $-w_{effort}\,\mathrm{mean}_m(a_m^2)$, the mean squared muscle activation at the end of the step.
+    - *action*: $-w_{action}\,\mathrm{mean}(a^2)$ of the (clipped) action.
+    - *fall*: $-w_{fall}$ on the step that ends in a fall or divergence, else 0.
+
+    Default weights: `forward=1, alive=1, effort=0.1, action=0.1, fall=0` (`cpgwalk.envs.DEFAULT_REWARD_WEIGHTS`).
+    The reward is always finite.
+
+    ## Starting State
+    The config's `scenario.initial_state` (by default Winter's joint angles at right heel contact, the hip at
+    `scenario.initial_speed_m_s`, $\phi_R = 0$, $\phi_L = \pi$; see `cpgwalk.sim.initial`), plus uniform noise
+    $\mathcal{U}(-\epsilon, \epsilon)$, $\epsilon$ = `reset_noise_scale`, on every coordinate except the hip x
+    position (8, m or rad) and on every velocity (9, m/s or rad/s), drawn from `env.np_random`; the delay lines
+    are then re-primed with a constant history (`Simulator.make_state`). With `reset_noise_scale=0` the start is
+    exactly the simulator's (`Simulator.reset()`).
+
+    An episode schedule is set with `reset(options=...)`, for that episode only (the next reset without
+    options returns to the config's schedule, or to a new random push with `push_randomization`). Missing
+    fields keep the config's values; times are from the episode start.
+
+    | option      | keys (config section)                                   | example                                   |
+    |-------------|---------------------------------------------------------|-------------------------------------------|
+    | `push`      | `force_N`, `start_s`, `duration_s` (`scenario.push`)    | `{"force_N": 60, "start_s": 2, "duration_s": 0.1}` |
+    | `slope`     | `slope_deg`, `slope_start_m` (`scenario.ground`)        | `{"slope_deg": 2.0, "slope_start_m": 3.0}` |
+    | `mass`      | `delta_kg`, `time_s` (`scenario.mass`)                  | `{"delta_kg": 10, "time_s": 3}`           |
+    | `overrides` | dotted keys under `scenario.push`, `.ground`, `.mass`, `.fall` | `{"scenario.fall.pitch_rad": 1.0}` |
+
+    Values are checked by the config loader (`cpgwalk.config`); unknown keys raise `ValueError`.
+
+    ## Episode End
+    ### Termination
+    When the simulator reports a fall (`info["fell"]`): the hip joint's height above the ground drops below
+    `fall_criterion["hip_height_m"]` (default 0.6 m) or $|$trunk pitch$|$ exceeds
+    `fall_criterion["pitch_rad"]` (default 0.8 rad) (`scenario.fall` of the config). The simulator stops at a
+    fall, so termination cannot be switched off. A numerical divergence (non-finite state, or a joint rate above
+    1e4) also terminates, with `info["diverged"] = True`.
+    ### Truncation
+    By the `TimeLimit` wrapper of `gym.make`: 1000 control steps by default (10 s at the default 10 ms control
+    period); change it with `gym.make(..., max_episode_steps=N)`.
+
+    ## Info
+    Every step: `reward_forward`, `reward_alive`, `reward_effort`, `reward_action`, `reward_fall`;
+    `time_s`, `x_position` (COM, m), `x_position_hip` (m), `x_velocity` ($\bar v$, m/s), `distance_m` and
+    `mean_speed_m_s` (COM since the reset), `hip_height_m`, `trunk_pitch_rad`, `status`
+    (`"walking"`, `"fell"`, `"diverged"`), `fell`, `diverged`. On the terminating step, and every
+    `gait_info_every` steps if that is > 0, also the gait measures of `cpgwalk.measures` over the episode's event
+    log: `gait_cycle_s`, `gait_cycle_std_s`, `stance_fraction`, `n_cycles`, `steps_right`, `steps_left` (NaN
+    where undefined, as in `cpgwalk.measures`). They are always available from `env.unwrapped.gait_measures()`
+    (e.g. after a truncation). `reset` returns `time_s`, `x_position`, `x_position_hip` and `schedule` (the
+    episode's push, ground and mass settings).
+
+    ## Rendering
+    `render_mode="rgb_array"`: a `(height, width, 3)` uint8 stick figure (`cpgwalk.render.render_rgb`), the
+    view following the hip. `render_mode="human"`: the same figure in a matplotlib (pyplot) window, redrawn at
+    every reset and step and paced to real time (`plt.pause(dt)`). **Without a display** (matplotlib falls back
+    to its non-interactive Agg backend, as on a server or CI) no window can open: `"human"` then draws the same
+    figure off-screen every step, without pacing and without a warning, and `render()` returns None; the figure
+    is `env.unwrapped.human_figure`. To see an episode there, use `"rgb_array"` and
+    `cpgwalk.envs.video.save_episode_video` (GIF/MP4). `metadata["render_fps"]` = round(1 / dt).
+
+    ## Arguments
+    ```python
+    import gymnasium as gym
+    import cpgwalk  # registers the environment
+    env = gym.make("cpgwalk/CPGWalk-v0", action_mode="residual", frame_skip=100, ...)
+    ```
+
+    | Parameter            | Type                | Default        | Description                                                          |
+    |----------------------|---------------------|----------------|----------------------------------------------------------------------|
+    | `config`             | str, path, dict or `Config` | `None` | Model config; `None` = `configs/paper.yaml` of the source tree        |
+    | `config_overrides`   | dict                | `None`         | Dotted config overrides, e.g. `{"nervous.K_phi": 2.0}`               |
+    | `action_mode`        | str                 | `"residual"`   | `"residual"`, `"weights"`, `"posture_gains"` or a `+` combination     |
+    | `weight_set`         | str                 | `"nonzero"`    | `"nonzero"` (the config's non-zero $w_{mi}$, 12 in the paper) or `"all"` (45) |
+    | `phase_reset`        | str or None         | `None`         | `"none"`, `"off"`, `"contact"`, `"both"`; None keeps the config's. Only the mode changes: the paper pairs "off" with K_phi 4.0 and "contact" with 2.0 (set via `config_overrides`) |
+    | `frame_skip`         | int                 | `100`          | Integration steps (0.1 ms each in the paper config) per control step |
+    | `reward_weights`     | dict                | see Rewards    | Weights of `forward`, `alive`, `effort`, `action`, `fall` (missing keys keep the defaults) |
+    | `target_speed_m_s`   | float or None       | `None`         | None: forward progress reward; a number: speed tracking              |
+    | `speed_tolerance_m_s`| float               | `0.3`          | $\sigma$ of the speed-tracking reward [m/s]                          |
+    | `fall_criterion`     | dict                | `None`         | `hip_height_m`, `pitch_rad` of the fall rule (`scenario.fall`)       |
+    | `reset_noise_scale`  | float               | `5e-3`         | $\epsilon$ of the initial-state noise (m, rad, m/s, rad/s)           |
+    | `push_randomization` | dict or None        | `None`         | Random push every reset without a `push` option: `{field: (low, high)}` uniform ranges for `force_N` [N], `start_s` [s], `duration_s` [s]; missing fields keep the config's |
+    | `residual_scale`     | float               | `0.2`          | Residual input per unit action (u is in [0, 1])                      |
+    | `weight_scale`       | float               | `0.5`          | Change of $w_{mi}$ per unit action                                   |
+    | `posture_scale`      | float               | `0.5`          | Relative half-range of the posture parameters (see Action Space)     |
+    | `gait_info_every`    | int                 | `0`            | Also put the gait measures in `info` every N steps (0: only at termination) |
+    | `render_mode`        | str or None         | `None`         | `"rgb_array"` or `"human"`                                           |
+    | `width`, `height`    | int                 | `480`, `360`   | Frame size [pixels]                                                  |
+
+    ## Version History
+    * v0: Initial version.
+    """
+
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}
+
+    def __init__(
+        self,
+        config: str | os.PathLike | dict | Config | None = None,
+        *,
+        config_overrides: Mapping[str, Any] | None = None,
+        action_mode: str = "residual",
+        weight_set: str = "nonzero",
+        phase_reset: str | None = None,
+        frame_skip: int = 100,
+        reward_weights: Mapping[str, float] | None = None,
+        target_speed_m_s: float | None = None,
+        speed_tolerance_m_s: float = 0.3,
+        fall_criterion: Mapping[str, float] | None = None,
+        reset_noise_scale: float = 5e-3,
+        push_randomization: Mapping[str, tuple[float, float]] | None = None,
+        residual_scale: float = 0.2,
+        weight_scale: float = 0.5,
+        posture_scale: float = 0.5,
+        gait_info_every: int = 0,
+        render_mode: str | None = None,
+        width: int = 480,
+        height: int = 360,
+    ):
+        # ---------------------------------------------------------------- config and simulator
+        overrides = dict(config_overrides or {})
+        extra: dict[str, Any] = {}
+        if phase_reset is not None:
+            extra["nervous.phase_reset.mode"] = phase_reset
+        for k, v in (fall_criterion or {}).items():
+            if k not in ("hip_height_m", "pitch_rad"):
+                raise ValueError(f"fall_criterion: unknown key {k!r}; valid keys are hip_height_m, pitch_rad")
+            extra[f"scenario.fall.{k}"] = float(v)
+        clash = sorted(set(extra) & set(overrides))
+        if clash:
+            raise ValueError(f"{', '.join(clash)} given both in config_overrides and as an argument")
+        overrides.update(extra)
+        self.config: Config = self._load(config, overrides)
+        self.sim = Simulator(self.config)
+
+        if not isinstance(frame_skip, (int, np.integer)) or isinstance(frame_skip, bool) or frame_skip < 1:
+            raise ValueError(f"frame_skip must be an integer >= 1, got {frame_skip!r}")
+        self.frame_skip = int(frame_skip)
+        self.dt = self.frame_skip * self.config.integrator.dt_s
+        """Control period [s]."""
+
+        # ---------------------------------------------------------------- actions
+        parts = [p.strip() for p in str(action_mode).split("+")]
+        bad = [p for p in parts if p not in ACTION_COMPONENTS]
+        if bad or len(set(parts)) != len(parts):
+            raise ValueError(f"action_mode {action_mode!r}: use one or more of {', '.join(ACTION_COMPONENTS)} "
+                             "joined by '+', each at most once")
+        if weight_set not in ("nonzero", "all"):
+            raise ValueError(f"weight_set must be 'nonzero' or 'all', got {weight_set!r}")
+        for name, val in (("residual_scale", residual_scale), ("weight_scale", weight_scale),
+                          ("posture_scale", posture_scale), ("reset_noise_scale", reset_noise_scale)):
+            if not (math.isfinite(val) and val >= 0):
+                raise ValueError(f"{name} must be finite and >= 0, got {val!r}")
+        self.action_mode = "+".join(c for c in ACTION_COMPONENTS if c in parts)
+        self.weight_set = weight_set
+        self.residual_scale = float(residual_scale)
+        self.weight_scale = float(weight_scale)
+        self.posture_scale = float(posture_scale)
+
+        self._w0 = self.sim.weights.ravel()  # (45,) config weights
+        self._w_index = (np.flatnonzero(self._w0 > 0) if weight_set == "nonzero"
+                         else np.arange(self._w0.size))
+        self._w = self._w0.copy()
+        g0 = self.sim.posture_gains()
+        self._posture_names = tuple(g0)
+        self._g0 = np.array([g0[k] for k in self._posture_names])
+        self._g_span = self.posture_scale * np.maximum(np.abs(self._g0), _POSTURE_FLOOR)
+        sizes = {"weights": self._w_index.size, "posture_gains": len(self._posture_names), "residual": L.NMUS}
+        self.action_slices: dict[str, slice] = {}
+        n = 0
+        for c in ACTION_COMPONENTS:
+            if c in parts:
+                self.action_slices[c] = slice(n, n + sizes[c])
+                n += sizes[c]
+        self._n_act = n
+        self._use_res = "residual" in self.action_slices
+        self._use_w = "weights" in self.action_slices
+        self._use_g = "posture_gains" in self.action_slices
+        self._a = np.zeros(n)
+        self._act_shape = (n,)
+        self._res = np.zeros(L.NMUS)
+        self.action_space = spaces.Box(-np.ones(n, np.float32), np.ones(n, np.float32), dtype=np.float32)
+
+        # ---------------------------------------------------------------- observations
+        self._obs_lo = np.array([f[2] for f in _OBS_FIELDS])
+        self._obs_hi = np.array([f[3] for f in _OBS_FIELDS])
+        self.observation_space = spaces.Box(self._obs_lo.astype(np.float32), self._obs_hi.astype(np.float32),
+                                            dtype=np.float32)
+        self._obs = np.zeros(len(_OBS_FIELDS))
+        self._last_obs = np.zeros(len(_OBS_FIELDS), np.float32)
+        self._inv_bw = 1.0 / (total_mass(self.config) * self.config.body.gravity_m_s2)
+
+        # ---------------------------------------------------------------- reward, termination, resets
+        unknown = sorted(set(reward_weights or {}) - set(DEFAULT_REWARD_WEIGHTS))
+        if unknown:
+            raise ValueError(f"reward_weights: unknown term(s) {', '.join(unknown)}; "
+                             f"valid: {', '.join(DEFAULT_REWARD_WEIGHTS)}")
+        self.reward_weights = {**DEFAULT_REWARD_WEIGHTS, **{k: float(v) for k, v in (reward_weights or {}).items()}}
+        if not all(math.isfinite(v) for v in self.reward_weights.values()):
+            raise ValueError(f"reward_weights must be finite, got {self.reward_weights}")
+        self._wf, self._wa, self._we, self._wc, self._wfall = (self.reward_weights[k] for k in DEFAULT_REWARD_WEIGHTS)
+        if target_speed_m_s is not None and not math.isfinite(target_speed_m_s):
+            raise ValueError(f"target_speed_m_s must be finite or None, got {target_speed_m_s!r}")
+        if not (math.isfinite(speed_tolerance_m_s) and speed_tolerance_m_s > 0):
+            raise ValueError(f"speed_tolerance_m_s must be > 0, got {speed_tolerance_m_s!r}")
+        self.target_speed_m_s = None if target_speed_m_s is None else float(target_speed_m_s)
+        self.speed_tolerance_m_s = float(speed_tolerance_m_s)
+        self.reset_noise_scale = float(reset_noise_scale)
+        self.push_randomization = self._check_push_randomization(push_randomization)
+        if not isinstance(gait_info_every, (int, np.integer)) or gait_info_every < 0:
+            raise ValueError(f"gait_info_every must be an integer >= 0, got {gait_info_every!r}")
+        self.gait_info_every = int(gait_info_every)
+        self._scenario_dict = to_dict(self.config.scenario)
+        self._episode_config = self.config
+        self._steps = 0
+        self._com_x0 = 0.0
+        self._hip_x = 0.0
+        self._x = self.sim.state.x
+        self._D = self.sim.state.D
+
+        # ---------------------------------------------------------------- rendering
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
+                             f"got {render_mode!r}")
+        self.render_mode = render_mode
+        self.width, self.height = int(width), int(height)
+        self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.dt))}
+        self._fig = None
+        self._ax = None
+        self._window = False  # human mode: True = a pyplot window, False = off-screen (no display)
+        if render_mode == "human":
+            self._window = _interactive_backend()[0]
+
+    # ==================================================================== construction helpers
+    @staticmethod
+    def _load(config: Any, overrides: dict[str, Any]) -> Config:
+        if config is None:
+            if not DEFAULT_CONFIG.exists():
+                raise ConfigError(f"default config {DEFAULT_CONFIG} not found; pass config=<path to paper.yaml>")
+            config = DEFAULT_CONFIG
+        if isinstance(config, Config):
+            return load_config(to_dict(config), overrides) if overrides else config
+        return load_config(config, overrides)
+
+    @staticmethod
+    def _check_push_randomization(spec: Mapping[str, Any] | None) -> dict[str, tuple[float, float]] | None:
+        if not spec:
+            return None
+        fields = _SCHEDULE["push"][1]
+        out = {}
+        for k, rng in spec.items():
+            if k not in fields:
+                raise ValueError(f"push_randomization: unknown field {k!r}; valid fields are {', '.join(fields)}")
+            lo, hi = (float(v) for v in rng)
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+                raise ValueError(f"push_randomization[{k!r}] must be a finite (low, high) with low <= high")
+            out[k] = (lo, hi)
+        return {k: out[k] for k in fields if k in out}  # fixed sampling order
+
+    # ==================================================================== Gymnasium API
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        sim = self.sim
+        cfg = self._schedule_config(options)
+        if cfg is not sim.config:
+            sim.set_config(cfg)  # rebuilds the parameters, so the config's weights and gains are restored
+        else:
+            if self._use_w:
+                sim.set_weights(self._w0.reshape(9, 5))
+            if self._use_g:
+                sim.set_posture_gains(**dict(zip(self._posture_names, self._g0.tolist())))
+        self._episode_config = cfg
+        st = sim.initial_state()
+        eps = self.reset_noise_scale
+        if eps > 0:
+            x = st.x.copy()
+            x[L.X_Q + 1:L.X_Q + L.NQ] += self.np_random.uniform(-eps, eps, L.NQ - 1)
+            x[L.X_QD:L.X_QD + L.NQ] += self.np_random.uniform(-eps, eps, L.NQ)
+            st = sim.make_state(x)
+        sim.reset(st)
+        self._x = sim.state.x
+        self._D = sim.state.D
+        self._steps = 0
+        self._com_x0 = float(self._D[L.D_COM])
+        self._hip_x = float(self._x[L.X_Q])
+        obs = self._observe()
+        sc = cfg.scenario
+        info = {"time_s": sim.time, "x_position": self._com_x0, "x_position_hip": self._hip_x,
+                "schedule": {"push": dataclasses.asdict(sc.push), "slope": dataclasses.asdict(sc.ground),
+                             "mass": dataclasses.asdict(sc.mass)}}
+        if self.render_mode == "human":
+            self.render()
+        return obs, info
+
+    def step(self, action):
+        if getattr(action, "shape", None) != self._act_shape:
+            action = np.asarray(action, dtype=np.float64)
+            if action.shape != self._act_shape:
+                raise ValueError(f"action must have shape {self._act_shape}, got {action.shape}")
+        # clip into [-1, 1]; a NaN passes through and is rejected by the simulator's setters
+        np.minimum(np.maximum(action, -1.0, out=self._a), 1.0, out=self._a)
+        sim = self.sim
+        D = self._D
+        if self._use_w:
+            s = self.action_slices["weights"]
+            w = self._w
+            w[self._w_index] = self._w0[self._w_index] + self.weight_scale * self._a[s]
+            np.maximum(w, 0.0, out=w)
+            sim.set_weights(w.reshape(9, 5))
+        if self._use_g:
+            g = self._g0 + self._g_span * self._a[self.action_slices["posture_gains"]]
+            sim.set_posture_gains(**dict(zip(self._posture_names, g.tolist())))
+        residual = None
+        if self._use_res:
+            np.multiply(self._a[self.action_slices["residual"]], self.residual_scale, out=self._res)
+            residual = self._res
+        com_x_before = float(D[L.D_COM])
+        status = sim.step(self.frame_skip, residual)
+        self._steps += 1
+        walking = status == "walking"
+        diverged = status == "diverged"
+
+        # observation (the last finite one after a divergence)
+        obs = self._last_obs.copy() if diverged else self._observe()
+        # reward terms, each computed once
+        if diverged:
+            v = 0.0
+            forward = 0.0
+            effort = 0.0
+            com_x = float(com_x_before)
+        else:
+            com_x = float(D[L.D_COM])
+            v = (com_x - com_x_before) / self.dt
+            if self.target_speed_m_s is None:
+                forward = self._wf * v
+            else:
+                forward = self._wf * math.exp(-((v - self.target_speed_m_s) / self.speed_tolerance_m_s) ** 2)
+            act = self._x[L.X_ACT:L.X_ACT + L.NMUS]
+            effort = -self._we * float(np.dot(act, act)) / L.NMUS
+        alive = self._wa if walking else 0.0
+        action_cost = -self._wc * float(np.dot(self._a, self._a)) / self._n_act
+        fall = 0.0 if walking else -self._wfall
+        reward = forward + alive + effort + action_cost + fall
+        terminated = not walking
+        if not diverged:
+            self._hip_x = float(self._x[L.X_Q])
+        hip_x = self._hip_x
+        t = sim.time
+        dist = com_x - self._com_x0
+        info = {
+            "reward_forward": forward, "reward_alive": alive, "reward_effort": effort,
+            "reward_action": action_cost, "reward_fall": fall,
+            "time_s": t, "x_position": com_x, "x_position_hip": hip_x,
+            "x_velocity": v, "distance_m": dist, "mean_speed_m_s": dist / t if t > 0 else 0.0,
+            "hip_height_m": float(obs[0]), "trunk_pitch_rad": float(obs[1]), "status": status,
+            "fell": status == "fell", "diverged": diverged,
+        }
+        if terminated or (self.gait_info_every and self._steps % self.gait_info_every == 0):
+            info.update(self.gait_measures())
+        if self.render_mode == "human":
+            self.render()
+        # truncation is left to the TimeLimit wrapper added by gym.make
+        return obs, reward, terminated, False, info
+
+    def _observe(self) -> np.ndarray:
+        """The clipped float32 observation of the current simulator state (see the class docstring)."""
+        x, D, o = self._x, self._D, self._obs
+        o[_O_X] = x[_X_INDEX]
+        o[0] -= ground_height(x[L.X_Q], self.sim.P)
+        pr = x[L.X_PHI]
+        pl = x[L.X_PHI + 1]
+        o[_O_PHASE] = math.sin(pr)
+        o[_O_PHASE + 1] = math.cos(pr)
+        o[_O_PHASE + 2] = math.sin(pl)
+        o[_O_PHASE + 3] = math.cos(pl)
+        o[_O_CONTACT] = D[L.D_CONTACT:L.D_CONTACT + 2]
+        o[_O_ACT] = x[L.X_ACT:L.X_ACT + L.NMUS]
+        o[_O_COMV] = D[L.D_COM + 2:L.D_COM + 4]
+        np.multiply(D[L.D_GRF:L.D_GRF + 4], self._inv_bw, out=o[_O_GRF])
+        # clip into the bounds; fmax/fmin also map a NaN to the lower bound, so the result is always in the space
+        np.fmin(np.fmax(o, self._obs_lo, out=o), self._obs_hi, out=o)
+        obs = o.astype(np.float32)
+        self._last_obs = obs
+        return obs
+
+    def _schedule_config(self, options: Mapping[str, Any] | None) -> Config:
+        """The config of the next episode: the base config with the requested (or random) schedule."""
+        opts = dict(options or {})
+        valid = (*_SCHEDULE, "overrides")
+        unknown = sorted(set(opts) - set(valid))
+        if unknown:
+            raise ValueError(f"reset options: unknown key(s) {', '.join(unknown)}; valid keys are {', '.join(valid)}")
+        if "push" not in opts and self.push_randomization:
+            opts["push"] = {k: float(self.np_random.uniform(lo, hi)) for k, (lo, hi) in self.push_randomization.items()}
+        changes: dict[tuple[str, str], Any] = {}
+        for name, (section, fields) in _SCHEDULE.items():
+            spec = opts.get(name)
+            if spec is None:
+                continue
+            if not isinstance(spec, Mapping):
+                raise ValueError(f"reset options[{name!r}] must be a mapping with keys {', '.join(fields)}")
+            bad = sorted(set(spec) - set(fields))
+            if bad:
+                raise ValueError(f"reset options[{name!r}]: unknown key(s) {', '.join(bad)}; "
+                                 f"valid keys are {', '.join(fields)}")
+            for k, v in spec.items():
+                changes[(section, k)] = v
+        for dotted, v in (opts.get("overrides") or {}).items():
+            keys = str(dotted).split(".")
+            if len(keys) != 3 or keys[0] != "scenario" or keys[1] not in _OVERRIDE_SECTIONS:
+                raise ValueError(f"reset options['overrides']: {dotted!r} is not allowed; use keys under "
+                                 + ", ".join(f"scenario.{s}" for s in _OVERRIDE_SECTIONS))
+            changes[(keys[1], keys[2])] = v
+        if not changes:
+            return self.config
+        data = copy.deepcopy(self._scenario_dict)
+        for (section, k), v in changes.items():
+            if k not in data[section]:
+                raise ValueError(f"reset options: unknown key scenario.{section}.{k}; "
+                                 f"valid keys are {', '.join(data[section])}")
+            data[section][k] = v
+        try:
+            scenario = build_dataclass(Scenario, data, "scenario")  # the config loader's strict checks
+        except ConfigError as exc:
+            raise ValueError(f"reset options: {exc}") from None
+        return dataclasses.replace(self.config, scenario=scenario)
+
+    # ==================================================================== measures
+    def gait_measures(self) -> dict[str, float | int]:
+        """Gait measures of the current episode from its event log (:mod:`cpgwalk.measures` definitions).
+
+        Keys: ``time_walked_s``, ``distance_m``, ``mean_speed_m_s`` (COM), ``gait_cycle_s``,
+        ``gait_cycle_std_s``, ``stance_fraction``, ``n_cycles``, ``steps_right``, ``steps_left``; NaN where
+        undefined (e.g. fewer than two heel contacts of a foot).
+        """
+        from ..measures import gait_cycles, steps
+
+        sim = self.sim
+        traj = Trajectory.from_buffer(np.zeros((0, L.NREC)), sim.events(), sim.status, sim.time, 0.0)
+        gc = gait_cycles(traj)
+        cyc, stance = gc["cycle_s"], gc["stance_fraction"]
+        t = sim.time
+        com_x = float(self._D[L.D_COM])
+        dist = com_x - self._com_x0 if math.isfinite(com_x) else math.nan
+        return {
+            "time_walked_s": t,
+            "distance_m": dist,
+            "mean_speed_m_s": dist / t if t > 0 else math.nan,
+            "gait_cycle_s": float(np.mean(cyc)) if len(cyc) else math.nan,
+            "gait_cycle_std_s": float(np.std(cyc)) if len(cyc) > 1 else math.nan,
+            "stance_fraction": float(np.mean(stance)) if len(stance) else math.nan,
+            "n_cycles": int(len(cyc)),
+            "steps_right": int(len(steps(traj, 0)[0])),
+            "steps_left": int(len(steps(traj, 1)[0])),
+        }
+
+    # ==================================================================== rendering
+    def render(self):
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human' "
+                            "to gym.make")
+            return None
+        title = f"t = {self.sim.time:.2f} s"
+        if self.render_mode == "rgb_array":
+            from ..render import render_rgb
+
+            return render_rgb(self.sim.q, self.sim.P, self.width, self.height, title=title)
+        self._render_human(title)
+        return None
+
+    def _render_human(self, title: str) -> None:
+        from ..render import draw_ground, draw_stick
+
+        if self._window:
+            import matplotlib.pyplot as plt
+
+            if self._fig is None or not plt.fignum_exists(self._fig.number):
+                plt.ion()
+                self._fig, self._ax = plt.subplots(figsize=(self.width / 100, self.height / 100))
+        elif self._fig is None:  # no display: the same figure, drawn off-screen
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            from matplotlib.figure import Figure
+
+            self._fig = Figure(figsize=(self.width / 100, self.height / 100))
+            FigureCanvasAgg(self._fig)
+            self._ax = self._fig.add_subplot()
+        ax = self._ax
+        ax.clear()
+        q = self.sim.q
+        span = 2.4
+        cx = float(q[L.X_Q])
+        draw_ground(ax, self.sim.P, cx - span / 2, cx + span / 2)
+        draw_stick(ax, q, self.sim.P, lw=2.5)
+        ax.set_xlim(cx - span / 2, cx + span / 2)
+        ax.set_ylim(-0.1, -0.1 + span * self.height / self.width)
+        ax.set_aspect("equal")
+        ax.set_title(title, fontsize=9)
+        if self._window:
+            import matplotlib.pyplot as plt
+
+            self._fig.canvas.draw_idle()
+            plt.pause(self.dt)  # processes window events and paces playback to real time
+        else:
+            self._fig.canvas.draw()
+
+    @property
+    def human_figure(self):
+        """The matplotlib figure of ``render_mode="human"`` (None before the first frame)."""
+        return self._fig
+
+    def close(self) -> None:
+        if self._fig is not None:
+            if self._window:
+                import matplotlib.pyplot as plt
+
+                plt.close(self._fig)
+            self._fig = None
+            self._ax = None
+
+    # ==================================================================== pickling (full state)
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        state["_fig"] = None
+        state["_ax"] = None
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._x = self.sim.state.x
+        self._D = self.sim.state.D

@@ -1,0 +1,216 @@
+"""Where evaluations run: in-process, a local process pool, or a dask.distributed cluster; with retries.
+
+:class:`EvalPool` maps a picklable top-level function over jobs on a :class:`concurrent.futures.Executor`
+and survives failing workers:
+
+* An exception raised *by the executor* for one job (a dask ``KilledWorker``, a lost connection, an exception
+  escaping the function) counts as an attempt; the job is resubmitted up to ``retries`` times, then reported
+  as failed (the tuner gives it the penalty cost and logs it).
+* A worker process that dies in a local pool breaks the whole ``ProcessPoolExecutor`` (every pending job
+  fails with ``BrokenProcessPool`` and the culprit is unknown). The pool is then rebuilt and the affected jobs
+  are resubmitted one at a time, so a second break is attributed to the job that caused it; the ambiguous
+  first break is not counted against any job.
+
+Dask itself reschedules a task whose worker died (up to ``distributed.scheduler.allowed-failures``) before
+it reports ``KilledWorker``; that retry is invisible here.
+
+The local pool uses the ``spawn`` start method: the tuner may hold threads (a dask client, progress bars)
+and forking a threaded process can deadlock.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import traceback
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+from cpgwalk.sim.batch import default_workers
+
+
+class SerialExecutor(Executor):
+    """Runs each submitted call immediately in this process (``--workers 1``)."""
+
+    def submit(self, fn: Callable, /, *args: Any, **kwargs: Any) -> Future:
+        f: Future = Future()
+        try:
+            f.set_result(fn(*args, **kwargs))
+        except BaseException as exc:  # noqa: BLE001 - delivered through the future like any executor
+            f.set_exception(exc)
+        return f
+
+
+@dataclass
+class Outcome:
+    """The result of one job: ``value`` (None if failed), the number of ``attempts`` and the last ``error``."""
+
+    value: Any
+    attempts: int
+    error: str = ""
+
+    @property
+    def failed(self) -> bool:
+        return self.value is None
+
+    @property
+    def retried(self) -> bool:
+        return self.attempts > 1
+
+
+def _describe(exc: BaseException) -> str:
+    return "".join(traceback.format_exception_only(type(exc), exc)).strip()
+
+
+class EvalPool:
+    """An executor plus the retry policy (see the module docstring).
+
+    Parameters
+    ----------
+    factory : callable
+        Builds a fresh executor (called again after a local pool broke).
+    retries : int
+        Resubmissions allowed per job after its first failed attempt.
+    close : callable, optional
+        Called once by :meth:`close` after the executor is shut down (e.g. closes a dask client).
+    description : str
+        For the log, e.g. ``process pool (2 workers)``.
+    """
+
+    def __init__(self, factory: Callable[[], Executor], retries: int = 2, close: Callable[[], None] | None = None,
+                 description: str = ""):
+        self._factory = factory
+        self.retries = retries
+        self._close = close
+        self.description = description
+        self.executor = factory()
+        self.rebuilds = 0
+
+    def _rebuild(self) -> None:
+        try:
+            self.executor.shutdown(wait=False)
+        except Exception:  # noqa: BLE001 - a broken pool may fail to shut down cleanly
+            pass
+        self.executor = self._factory()
+        self.rebuilds += 1
+
+    def map(self, fn: Callable[[Any], Any], jobs: Sequence[Any]) -> list[Outcome]:
+        """``fn(job)`` for every job, in job order, with retries; never raises for a failed job."""
+        n = len(jobs)
+        values: list[Any] = [None] * n
+        attempts = [0] * n
+        errors = [""] * n
+        todo = list(range(n))
+        isolate = False
+        while todo:
+            batches = [[i] for i in todo] if isolate else [todo]
+            again: list[int] = []
+            for batch in batches:
+                futs = {self.executor.submit(fn, jobs[i]): i for i in batch}
+                broke = False
+                for f in as_completed(futs):
+                    i = futs[f]
+                    try:
+                        values[i] = f.result()
+                        attempts[i] += 1
+                        errors[i] = ""
+                    except BrokenProcessPool as exc:
+                        broke = True
+                        errors[i] = _describe(exc)
+                        if isolate:  # alone in the pool: this job killed its worker
+                            attempts[i] += 1
+                        again.append(i)
+                    except Exception as exc:  # noqa: BLE001 - any executor-side failure is retried
+                        attempts[i] += 1
+                        errors[i] = _describe(exc)
+                        again.append(i)
+                if broke:
+                    self._rebuild()
+                    isolate = True
+            todo = [i for i in again if attempts[i] <= self.retries]
+        return [Outcome(values[i], max(attempts[i], 1), errors[i] if values[i] is None else "") for i in range(n)]
+
+    def close(self) -> None:
+        try:
+            self.executor.shutdown(wait=True)
+        finally:
+            if self._close is not None:
+                self._close()
+
+    def __enter__(self) -> "EvalPool":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+
+def open_pool(workers: int | None = None, scheduler: str | None = None, retries: int = 2) -> EvalPool:
+    """The evaluation pool for the command line.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local worker processes (default: all cores); 1 runs in this process. Ignored with ``scheduler``.
+    scheduler : str, optional
+        Address of a dask.distributed scheduler (``tcp://host:8786``): evaluate on that cluster.
+    retries : int
+        See :class:`EvalPool`.
+    """
+    if scheduler:
+        try:
+            from distributed import Client
+        except ImportError as exc:  # pragma: no cover - a core dependency
+            raise RuntimeError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
+        client = Client(scheduler, set_as_default=False)
+        n = len(client.scheduler_info().get("workers", {}))
+        # pure=False: a resubmitted job gets a new key (dask would otherwise return the cached failure)
+        return EvalPool(lambda: client.get_executor(pure=False), retries, close=client.close,
+                        description=f"dask scheduler {scheduler} ({n} workers)")
+    workers = workers or default_workers()
+    if workers <= 1:
+        return EvalPool(SerialExecutor, retries, description="serial (this process)")
+    ctx = multiprocessing.get_context("spawn")
+    return EvalPool(lambda: ProcessPoolExecutor(max_workers=workers, mp_context=ctx), retries,
+                    description=f"process pool ({workers} workers)")
+
+
+# ------------------------------------------------------------------------------------ fault injection
+@dataclass(frozen=True)
+class FaultInjector:
+    """Wraps an evaluation function to fail for chosen jobs; for testing the retry path.
+
+    Parameters
+    ----------
+    fn : callable
+        The wrapped (top-level, picklable) evaluation function.
+    marker_dir : str
+        A folder shared with the workers; one marker file per injected failure counts the failures.
+    tags : tuple of (generation, index)
+        The jobs (``job.tag``) that fail.
+    mode : str
+        ``raise`` (raise RuntimeError) or ``exit`` (``os._exit(1)``: the worker process dies).
+    times : int
+        How many times each chosen job fails before it succeeds (a large number: always).
+    """
+
+    fn: Callable[[Any], Any]
+    marker_dir: str
+    tags: tuple[tuple[int, int], ...]
+    mode: str = "raise"
+    times: int = 1
+
+    def __call__(self, job: Any) -> Any:
+        import os
+        from pathlib import Path
+
+        tag = tuple(job.tag)
+        if tag in {tuple(t) for t in self.tags}:
+            d = Path(self.marker_dir)
+            done = len(list(d.glob(f"fault_{tag[0]}_{tag[1]}_*")))
+            if done < self.times:
+                (d / f"fault_{tag[0]}_{tag[1]}_{done}").touch()
+                if self.mode == "exit":
+                    os._exit(1)
+                raise RuntimeError(f"injected fault for job {tag}")
+        return self.fn(job)

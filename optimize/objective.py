@@ -1,0 +1,193 @@
+"""The tuning objective: named, weighted cost terms of one rollout (plus optional push rollouts).
+
+``cost = sum_k weight_k * value_k`` over the terms below; every value lies in ``[0, cap_k]``, so the cost is
+always finite. An undefined measure (NaN: no gait cycle, nothing after the transient) costs ``cap``.
+
+============ ======================================================================= ===========
+term         value                                                                   range
+============ ======================================================================= ===========
+survive      ``1 - t_walked / T``: the part of the rollout not walked                [0, 1]
+fall         1 if the run fell or diverged, else 0                                  {0, 1}
+speed        ``((v - target) / tol)^2``, v = mean forward COM velocity after the     [0, cap]
+             transient [m/s]
+cycle        ``((T_cycle - target) / tol)^2``, mean gait cycle after the transient   [0, cap]
+             [s] (:func:`cpgwalk.measures.summarize`)
+pitch        ``(rms(theta_trunk - target) / tol)^2`` after the transient [rad]      [0, cap]
+effort       ``(E - target) / tol`` (0 below target), E = mean over time of          [0, cap]
+             ``sum_m a_m^2`` (18 muscles)
+robustness   mean over the push set of ``1 - t_walked / T_push``; each push run      [0, 1]
+             is the same rollout with ``scenario.push`` set (paper Sect. 3.3.1)
+============ ======================================================================= ===========
+
+A run that fell gets ``survive + fall`` (weighted) and, with ``fallen_terms: cap``, every gait term at its
+cap (and ``robustness`` 1): any fallen run costs more than any run that walked the whole ``T``, and fallen
+runs are ranked by the time they survived, which gives CMA-ES a gradient. Push runs are only made for runs
+that survived the unperturbed rollout.
+
+:func:`evaluate` is a pure function of its :class:`EvalJob` (config + objective settings), so results are
+identical serially, in a process pool or on dask. This module must not import cma (workers never need it).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from cpgwalk.config import Config, ConfigError
+
+from .settings import ObjectiveSettings
+
+TERM_NAMES: tuple[str, ...] = ("survive", "fall", "speed", "cycle", "pitch", "effort", "robustness")
+GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort")
+MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
+                                  "stance_fraction", "pitch_rms_rad", "effort", "push_survived")
+
+
+@dataclass(frozen=True)
+class EvalJob:
+    """One evaluation: a complete config, the objective, and a tag ``(generation, index)`` for bookkeeping."""
+
+    config: Config
+    objective: ObjectiveSettings
+    tag: tuple[int, int] = (0, 0)
+
+
+def check_objective(obj: ObjectiveSettings) -> None:
+    """Cross-field checks of the objective settings (each push must end inside its rollout)."""
+    t_push = obj.push_seconds or obj.seconds
+    if obj.terms.robustness.weight > 0 and not obj.pushes:
+        raise ConfigError("objective.terms.robustness.weight > 0 needs at least one push in objective.pushes")
+    for name, p in obj.pushes.items():
+        if p.start_s + p.duration_s >= t_push:
+            raise ConfigError(f"objective.pushes.{name}: ends at {p.start_s + p.duration_s} s, not inside the "
+                              f"push rollout of {t_push} s (objective.push_seconds or objective.seconds)")
+    if obj.transient_s >= obj.seconds:
+        raise ConfigError(f"objective.transient_s = {obj.transient_s}: must be < objective.seconds = {obj.seconds}")
+
+
+# ------------------------------------------------------------------------------------------- terms
+def _sq(value: float, target: float, tol: float, cap: float) -> float:
+    if not math.isfinite(value):
+        return cap
+    return min(cap, ((value - target) / tol) ** 2)
+
+
+def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
+    """Measures of one rollout used by the terms (NaN where undefined)."""
+    from cpgwalk.measures import summarize
+
+    s = summarize(traj, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
+    late = traj.t >= traj.start_time + obj.transient_s
+    speed = float(np.mean(traj.com_vx[late])) if late.any() else math.nan
+    pitch = traj.trunk_pitch[late] - obj.terms.pitch.target
+    return {
+        "time_walked_s": s["time_walked_s"],
+        "distance_m": s["distance_m"],
+        "speed_mps": speed,
+        "gait_cycle_s": s["gait_cycle_s"],
+        "n_cycles": float(s["n_cycles"]),
+        "stance_fraction": s["stance_fraction"],
+        "pitch_rms_rad": float(np.sqrt(np.mean(pitch ** 2))) if late.any() else math.nan,
+        "effort": s["mean_activation_sq"],
+    }
+
+
+def term_values(status: str, m: dict[str, float], push_times: list[float], obj: ObjectiveSettings) -> dict:
+    """The value of every term (before weighting) from the measures of a run."""
+    t = obj.terms
+    fell = status != "walking"
+    out = {
+        "survive": min(1.0, max(0.0, 1.0 - m["time_walked_s"] / obj.seconds)) if math.isfinite(
+            m["time_walked_s"]) else 1.0,
+        "fall": 1.0 if fell else 0.0,
+        "speed": _sq(m["speed_mps"], t.speed.target, t.speed.tol, t.speed.cap),
+        "cycle": _sq(m["gait_cycle_s"], t.cycle.target, t.cycle.tol, t.cycle.cap),
+        "pitch": _sq(m["pitch_rms_rad"], 0.0, t.pitch.tol, t.pitch.cap),
+        "effort": (min(t.effort.cap, max(0.0, (m["effort"] - t.effort.target) / t.effort.tol))
+                   if math.isfinite(m["effort"]) else t.effort.cap),
+        "robustness": 0.0,
+    }
+    if fell and obj.fallen_terms == "cap":
+        for k in GAIT_TERMS:
+            out[k] = getattr(t, k).cap
+    if uses_pushes(obj):
+        if fell:
+            out["robustness"] = 1.0
+        else:
+            t_push = obj.push_seconds or obj.seconds
+            out["robustness"] = float(np.mean([min(1.0, max(0.0, 1.0 - tp / t_push)) for tp in push_times]))
+    return out
+
+
+def uses_pushes(obj: ObjectiveSettings) -> bool:
+    """Whether the robustness term is active (weight > 0 and a non-empty push set)."""
+    return obj.terms.robustness.weight > 0 and bool(obj.pushes)
+
+
+def total_cost(terms: dict[str, float], obj: ObjectiveSettings) -> float:
+    """``sum_k weight_k * terms[k]`` (terms with weight 0 do not count)."""
+    return float(sum(getattr(obj.terms, k).weight * terms[k] for k in TERM_NAMES
+                     if getattr(obj.terms, k).weight > 0))
+
+
+def worst_terms(obj: ObjectiveSettings) -> dict[str, float]:
+    """The largest value of every term (used for failed evaluations)."""
+    t = obj.terms
+    return {"survive": 1.0, "fall": 1.0, **{k: getattr(t, k).cap for k in GAIT_TERMS}, "robustness": 1.0}
+
+
+def penalty_result(obj: ObjectiveSettings, tag: tuple[int, int], status: str, error: str) -> dict:
+    """The result of an evaluation that could not be made: every term at its worst (finite) value."""
+    terms = worst_terms(obj)
+    return {"tag": tuple(tag), "cost": total_cost(terms, obj), "status": status, "error": error,
+            "terms": terms, "measures": {k: math.nan for k in MEASURE_NAMES}}
+
+
+# -------------------------------------------------------------------------------------- evaluation
+def _rollout(cfg: Config, seconds: float) -> Any:
+    from cpgwalk.sim.simulator import Simulator
+
+    return Simulator(cfg).rollout(seconds)
+
+
+def _push_config(cfg: Config, push: Any) -> Config:
+    return dataclasses.replace(cfg, scenario=dataclasses.replace(cfg.scenario, push=push))
+
+
+def evaluate(job: EvalJob) -> dict:
+    """Evaluate one parameter set: the unperturbed rollout, then (if it survived) the push rollouts.
+
+    Returns
+    -------
+    dict
+        ``tag``, ``cost`` (finite), ``status`` (walking | fell | diverged | error), ``error`` (str),
+        ``terms`` {term: value}, ``measures`` {name: value} (see ``MEASURE_NAMES``).
+
+    Notes
+    -----
+    An exception raised by the simulator is a property of the parameters (deterministic), so it is turned
+    into the penalty result with status ``error``; only failures outside this function (a dead worker) are
+    retried by :mod:`optimize.executors`.
+    """
+    obj = job.objective
+    try:
+        traj = _rollout(job.config, obj.seconds)
+        m = gait_measures(traj, obj)
+        status = traj.status
+        push_times: list[float] = []
+        if status == "walking" and uses_pushes(obj):
+            t_push = obj.push_seconds or obj.seconds
+            for p in obj.pushes.values():
+                pt = _rollout(_push_config(job.config, p), t_push)
+                push_times.append(pt.end_time - pt.start_time)
+        m["push_survived"] = float(sum(tp >= (obj.push_seconds or obj.seconds) - 1e-9 for tp in push_times)) \
+            if push_times else math.nan
+    except Exception as exc:  # noqa: BLE001 - see Notes
+        return penalty_result(obj, job.tag, "error", f"{type(exc).__name__}: {exc}")
+    terms = term_values(status, m, push_times, obj)
+    return {"tag": tuple(job.tag), "cost": total_cost(terms, obj), "status": status, "error": "",
+            "terms": terms, "measures": m}
