@@ -41,6 +41,7 @@ from cpgwalk.core import layout as L  # noqa: E402
 from cpgwalk.measures import summarize  # noqa: E402
 from cpgwalk.sim.batch import default_workers  # noqa: E402
 
+
 def _sim(path: str, overrides: dict) -> Simulator:
     """A simulator whose fall check never fires, so every repeat runs the full number of steps."""
     sim = Simulator.from_config(path, overrides)

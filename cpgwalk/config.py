@@ -354,7 +354,7 @@ def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
         if not isinstance(value, (list, tuple)) or len(value) != len(args):
             _fail(path, value, f"expected a list of {len(args)} numbers")
         return tuple(_coerce(a, v, f"{path}[{i}]", {**meta, "lo": meta.get("item_lo"), "hi": None})
-                     for i, (a, v) in enumerate(zip(args, value)))
+                     for i, (a, v) in enumerate(zip(args, value, strict=True)))
     if origin is dict:
         _, vt = typing.get_args(tp)
         if not isinstance(value, dict):
@@ -386,7 +386,7 @@ def build_dataclass(cls: type, data: dict, path: str = "") -> Any:
 # --------------------------------------------------------------------------------- cross-field checks
 def _validate(cfg: Config) -> None:
     nv = cfg.nervous
-    for i, (s, w) in enumerate(zip(nv.pulses.start_rad, nv.pulses.width_rad)):
+    for i, (s, w) in enumerate(zip(nv.pulses.start_rad, nv.pulses.width_rad, strict=True)):
         if not 0.0 <= s < 2 * math.pi:
             _fail(f"nervous.pulses.start_rad[{i}]", s, "allowed range is [0, 2 pi) rad")
         if not 0.0 < w < 2 * math.pi:

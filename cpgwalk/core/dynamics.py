@@ -27,7 +27,6 @@ import numba as nb
 import numpy as np
 
 from .contact import point_force
-from .vmath import vsin
 from .layout import (
     D_ANCH_X,
     D_ANCHED,
@@ -62,6 +61,7 @@ from .layout import (
     X_Q,
     X_QD,
 )
+from .vmath import vsin
 
 JIT = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"}, error_model="numpy")
 

@@ -11,12 +11,11 @@ One integration step of length ``dt`` (0.1 ms in the paper, Sect. 2.1):
    ``Mov`` (eq. 5-6); ``u = clip(Mov + Pos + residual, 0, 1)`` (eq. 3; the clip keeps ``0 <= a <= 1``, since the
    critically damped filter of eq. 2 has a non-negative impulse response); the fall check.
 
-A non-finite state, or a mass matrix that is not positive definite, ends the run with status ``diverged``.
+A non-finite state (or joint rates beyond ``QD_LIMIT``), or a mass matrix that is not positive definite, ends
+the run with status ``diverged``; the state is rolled back to the last finite one, so no NaN leaves the core.
 """
 
 from __future__ import annotations
-
-import math
 
 import numba as nb
 import numpy as np
@@ -326,6 +325,7 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
     pos_now = np.empty(NMUS)
     mov = np.empty(NMUS)
     u = np.empty(NMUS)
+    xprev = np.empty(NX)
     row = rec_start
     status = int(D[D_STATUS])
     done = 0
@@ -334,6 +334,8 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
     for _ in range(n_steps):
         for m in range(NMUS):
             u[m] = D[D_U + m]
+        for i in range(NX):
+            xprev[i] = x[i]
         t = D[D_T]
         ok = rk4_step(x, u, P, t, dt, D, k1, k2, k3, k4, xt, M, h, tau, force, Lf, grf, qdd, W)
         step = D[D_STEP] + 1.0
@@ -341,6 +343,11 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
         D[D_T] = step * dt
         done += 1
         if not ok or not _finite(x):
+            for i in range(NX):  # keep the last finite state: no NaN ever leaves the core
+                x[i] = xprev[i]
+            D[D_STEP] = step - 1.0
+            D[D_T] = (step - 1.0) * dt
+            done -= 1
             status = STATUS_DIVERGED
             break
         status = post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov)

@@ -47,7 +47,6 @@ from .layout import (
     X_Q,
     X_QD,
 )
-
 from .vmath import vexp, vsin
 
 JIT = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"}, error_model="numpy")
