@@ -113,7 +113,8 @@ class Contact:
     c_vertical_Ns_per_m: float = _f("N s/m", 0)
     k_horizontal_N_per_m: float = _f("N/m", 0, lo_open=True)
     c_horizontal_Ns_per_m: float = _f("N s/m", 0)
-    friction_mu: float = _f("-", 0, lo_open=True, doc="Coulomb limit |Fh| <= mu Fv; .inf disables slip")
+    friction_mu: float = field(metadata={"unit": "-", "lo": 0, "lo_open": True, "allow_inf": True,
+                                         "doc": "Coulomb limit |Fh| <= mu Fv; .inf disables slip"})
 
 
 @dataclass(frozen=True)
@@ -231,7 +232,9 @@ class Nervous:
     omega_rad_s: float = _f("rad/s", 0, lo_open=True, doc="basic frequency of eq. 4")
     K_phi: float = _f("rad/s", 0, 100, doc="interlimb coupling gain of eq. 4")
     pulses: Pulses = None  # type: ignore[assignment]
-    weights: dict[str, tuple[float, float, float, float, float]] = None  # type: ignore[assignment]
+    weights: dict[str, tuple[float, float, float, float, float]] = field(
+        default=None, metadata={"item_lo": 0.0, "unit": "", "why": "w_mi >= 0, eq. 6",
+                                "doc": "w_mi >= 0 (eq. 6), columns = pulses 1..5"})
     phase_reset: PhaseReset = None  # type: ignore[assignment]
     posture: Posture = None  # type: ignore[assignment]
 
@@ -319,10 +322,14 @@ def _check_range(path: str, value: float, meta: dict) -> None:
     unit = meta.get("unit", "")
     bad = (lo is not None and (value < lo or (meta.get("lo_open") and value == lo))) or (
         hi is not None and (value > hi or (meta.get("hi_open") and value == hi)))
-    if bad or (isinstance(value, float) and math.isnan(value)):
-        lb = "(" if meta.get("lo_open") else "["
-        rb = ")" if meta.get("hi_open") else "]"
-        rng = f"{lb}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}{rb}"
+    if isinstance(value, float) and math.isnan(value):
+        bad = True
+    if bad:
+        lb = "(" if (meta.get("lo_open") or lo is None) else "["
+        rb = ")" if (meta.get("hi_open") or hi is None) else "]"
+        rng = f"{lb}{'-inf' if lo is None else format(lo, 'g')}, {'inf' if hi is None else format(hi, 'g')}{rb}"
+        if meta.get("why"):
+            unit = f"{unit} ({meta['why']})".strip()
         _fail(path, value, f"allowed range is {rng} {unit}".rstrip())
 
 
@@ -337,6 +344,8 @@ def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
             _fail(path, value, "expected a number" + (f" in {meta['unit']}" if meta.get("unit") else ""))
         value = float(value)
         _check_range(path, value, meta)
+        if math.isinf(value) and not meta.get("allow_inf"):
+            _fail(path, value, "must be finite")
         return value
     if tp is bool:
         if not isinstance(value, bool):
@@ -449,16 +458,49 @@ def read_yaml(path: Path) -> dict:
     return data
 
 
+_INDEXED = re.compile(r"^(?P<key>[A-Za-z_][A-Za-z0-9_]*)\[(?P<idx>\d+)\]$")
+
+
 def _set_dotted(data: dict, dotted: str, value: Any) -> None:
+    """Set ``a.b.c`` (or ``a.b.c[i]`` for one list element) in ``data``, checking each key against the schema.
+
+    Sections missing from ``data`` are created (so defaults can be overridden field by field)."""
     keys = dotted.split(".")
     node = data
-    for k in keys[:-1]:
+    cls: Any = Config
+    for depth, raw in enumerate(keys):
+        last = depth == len(keys) - 1
+        m = _INDEXED.match(raw)
+        k = m.group("key") if m else raw
+        where = ".".join(keys[:depth]) or "top level"
+        if dataclasses.is_dataclass(cls):
+            fields = {f.name: f for f in dataclasses.fields(cls)}
+            if k not in fields:
+                raise ConfigError(f"override {dotted}: unknown key {k!r} in {where}; valid keys are "
+                                  f"{', '.join(fields)}")
+            sub = typing.get_type_hints(cls)[k]
+        elif typing.get_origin(cls) is dict:
+            sub = typing.get_args(cls)[1]
+        else:
+            raise ConfigError(f"override {dotted}: {where} is not a section")
+        if last:
+            if m:
+                seq = node.get(k)
+                i = int(m.group("idx"))
+                if not isinstance(seq, list) or i >= len(seq):
+                    raise ConfigError(f"override {dotted}: {k} has no element {i}")
+                seq[i] = value
+            else:
+                node[k] = value
+            return
+        if m:
+            raise ConfigError(f"override {dotted}: an index is only allowed on the last key")
         if not isinstance(node.get(k), dict):
-            raise ConfigError(f"override {dotted}: {k} is not a section")
+            if node.get(k) is not None and not isinstance(node.get(k), dict):
+                raise ConfigError(f"override {dotted}: {k} is not a section")
+            node[k] = {}
         node = node[k]
-    if keys[-1] not in node:
-        raise ConfigError(f"override {dotted}: unknown key {keys[-1]}")
-    node[keys[-1]] = value
+        cls = sub
 
 
 def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None) -> dict:

@@ -127,7 +127,7 @@ def own_link_velocities(q, qd, cfg, h=1e-6):
     bp = own_bodies(q + h * qd, cfg)
     bm = own_bodies(q - h * qd, cfg)
     return [(m, inertia, (p1 - p0) / (2 * h), _wrap(a1 - a0) / (2 * h))
-            for (m, inertia, p1, a1), (_, _, p0, a0) in zip(bp, bm)]
+            for (m, inertia, p1, a1), (_, _, p0, a0) in zip(bp, bm, strict=True)]
 
 
 def own_mass_matrix(q, cfg, h=1e-6) -> np.ndarray:
@@ -140,7 +140,7 @@ def own_mass_matrix(q, cfg, h=1e-6) -> np.ndarray:
         e[k] = h
         bp = own_bodies(q + e, cfg)
         bm = own_bodies(q - e, cfg)
-        for i, ((_, _, p1, a1), (_, _, p0, a0)) in enumerate(zip(bp, bm)):
+        for i, ((_, _, p1, a1), (_, _, p0, a0)) in enumerate(zip(bp, bm, strict=True)):
             J[i, :, k] = (p1 - p0) / (2 * h)
             j[i, k] = _wrap(a1 - a0) / (2 * h)
     bodies = own_bodies(q, cfg)

@@ -76,11 +76,11 @@ ANG_L, RATE_L = (-0.3, -0.3, -0.2), (-0.7, 1.5, -1.2)
 
 
 def _hand_length(m, angles):
-    return m.l_opt_m - sum(r * (a - n) for r, a, n in zip(m.moment_arm_m, angles, NEUTRAL))
+    return m.l_opt_m - sum(r * (a - n) for r, a, n in zip(m.moment_arm_m, angles, NEUTRAL, strict=True))
 
 
 def _hand_rate(m, rates):
-    return -sum(r * w for r, w in zip(m.moment_arm_m, rates))
+    return -sum(r * w for r, w in zip(m.moment_arm_m, rates, strict=True))
 
 
 def test_passive_forces_by_hand():
@@ -137,7 +137,7 @@ def test_mtu_and_normalized_options_by_hand():
     for i, name in enumerate(MUSCLES):
         m = mus.get(name)
         lbar = m.l_mtu_neutral_m
-        length = lbar - sum(r * (a - n) for r, a, n in zip(m.moment_arm_m, ANG_R, NEUTRAL))
+        length = lbar - sum(r * (a - n) for r, a, n in zip(m.moment_arm_m, ANG_R, NEUTRAL, strict=True))
         expected = m.c_pd_Ns_per_m * _hand_rate(m, RATE_R) + m.k_pe_N * (math.exp(15.0 * (length - lbar) / lbar)
                                                                         - 1.0)
         assert force[i] == pytest.approx(expected, rel=1e-12, abs=1e-12), name

@@ -186,6 +186,37 @@ def _command(x, D, pos_buf, P, residual, pos_now, mov, advance):
 
 
 @nb.njit(**JIT)
+def refresh_command(x, D, pos_buf, P, residual):
+    """Recompute the command at the current state after a change of residual or parameters.
+
+    The posture sample of the current instant (the delay-line slot written last) is recomputed with the current
+    gains, and ``Mov`` and ``u`` with the current weights and ``residual``. With nothing changed this is a
+    no-op, so calling it before every :func:`run` keeps chunked and one-piece runs bit-identical. Thus a
+    residual or weight change acts from the very next step, and a posture change reaches ``Pos`` exactly
+    ``delay / dt`` steps later.
+    """
+    pos_now = np.empty(NMUS)
+    mov = np.empty(NMUS)
+    com = D[D_COM:D_COM + 4]
+    com_state(x, P, D[D_T], com)
+    posture(x[X_Q + 2], x[X_QD + 2], com[2], D[D_GRF + 1], D[D_GRF + 3], P, pos_now)
+    n_pos = int(P[P_N_POS])
+    if n_pos > 0:
+        slot = (int(D[D_POS_HEAD]) - 1) % n_pos
+        for m in range(NMUS):
+            pos_buf[slot, m] = pos_now[m]
+    else:
+        for m in range(NMUS):
+            D[D_POS + m] = pos_now[m]
+    movement(x[X_PHI], P, 0, mov)
+    movement(x[X_PHI + 1], P, 1, mov)
+    for m in range(NMUS):
+        D[D_MOV + m] = mov[m]
+        u = mov[m] + D[D_POS + m] + residual[m]
+        D[D_U + m] = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+
+
+@nb.njit(**JIT)
 def prime(x, D, pos_buf, tac_buf, P, residual):
     """Initialise contact anchors, delay lines (constant history) and the first command at a new state."""
     pts = np.zeros((NLEG * NPT, 4))

@@ -12,7 +12,6 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Sequence
 
 from ..config import Config
-from .trajectory import Trajectory
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..config import Config, ConfigError, load_config, to_dict
 from ..core import layout as L
-from ..core.integrator import prime, run
+from ..core.integrator import prime, refresh_command, run
 from ..params import build_params, delay_steps
 from .initial import winter_heel_contact
 from .state import SimState
@@ -84,8 +84,11 @@ class Simulator:
 
     def make_state(self, x: np.ndarray) -> SimState:
         """A primed state (delay lines with constant history, contact anchors) from a continuous state."""
+        x = np.asarray(x, dtype=float)
         if x.shape != (L.NX,):
             raise ValueError(f"x must have shape ({L.NX},), got {x.shape}")
+        if not np.all(np.isfinite(x)):
+            raise ValueError("initial state contains non-finite values")
         st = SimState(np.array(x, float), np.zeros(L.ND), np.zeros((max(self.n_pos, 1), L.NMUS)),
                       np.zeros((max(self.n_tac, 1), 2)), self.dt)
         prime(st.x, st.D, st.pos_buf, st.tac_buf, self.P, self._zero)
@@ -103,6 +106,8 @@ class Simulator:
             self.state = self.initial_state()
         else:
             self._check_state(state)
+            if not (np.all(np.isfinite(state.x)) and np.all(np.isfinite(state.D))):
+                raise ValueError("state contains non-finite values")
             self.state = state.copy()
         self._ev_count0 = int(self.state.D[L.D_NEV])
         return self.state
@@ -221,6 +226,7 @@ class Simulator:
         r = self._residual(residual)
         empty = np.zeros((0, L.NREC))
         self._ensure_event_room(n_steps)
+        refresh_command(st.x, st.D, st.pos_buf, self.P, r)
         run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, int(n_steps), r, 0, empty, 0, self._ev)
         return self.status
 
@@ -257,11 +263,17 @@ class Simulator:
         st = self.state
         t0 = self.time
         ev0 = int(st.D[L.D_NEV])
+        if self.status == "walking" and not np.all(np.isfinite(st.x)):
+            st.D[L.D_STATUS] = L.STATUS_DIVERGED
+        if self.status == "walking":
+            refresh_command(st.x, st.D, st.pos_buf, self.P, r)
         n_rows = n_total // self.record_every + 2
         rec = np.zeros((n_rows, L.NREC))
         from ..core.integrator import record
-        record(st.x, st.D, self.P, rec, 0, np.zeros(L.NMUS), np.zeros(L.NQ), np.empty((4, 54)))
-        rows = 1
+        rows = 0
+        if np.all(np.isfinite(st.x)):  # a state that is already non-finite gives no rows, never NaN rows
+            record(st.x, st.D, self.P, rec, 0, np.zeros(L.NMUS), np.zeros(L.NQ), np.empty((4, 54)))
+            rows = 1
         chunk = max(1, self._n_steps(chunk_s)) if progress else n_total
         bar = _progress(seconds, progress, self.config.name)
         done = 0
