@@ -521,3 +521,73 @@ def energy(x, P, t):
     com_state(x, P, t, com)
     mt = hat_mass(t, P) + 2.0 * (P[P_M_TH] + P[P_M_SH] + P[P_M_FT])
     return ke, mt * P[P_G] * com[1]
+
+
+@nb.njit(**JIT)
+def kinematics(x, P, t, pts, com):
+    """:func:`foot_points` and :func:`com_state` in one pass (one set of link-angle sines and cosines).
+
+    ``pts`` (8, 4) sole points [x, y, vx, vy]; ``com`` (4) whole-body COM [x, y, vx, vy]."""
+    q = x[X_Q:X_Q + NQ]
+    qd = x[X_QD:X_QD + NQ]
+    th0 = q[2]
+    w0 = qd[2]
+    c0 = math.cos(th0)
+    s0 = math.sin(th0)
+    mh = hat_mass(t, P)
+    hx = P[P_CHAT_X] * c0 - P[P_CHAT_Y] * s0
+    hy = P[P_CHAT_X] * s0 + P[P_CHAT_Y] * c0
+    mt = mh
+    sx = mh * (q[0] + hx)
+    sy = mh * (q[1] + hy)
+    svx = mh * (qd[0] - w0 * hy)
+    svy = mh * (qd[1] + w0 * hx)
+    for leg in range(2):
+        j1 = 3 + 3 * leg
+        a1 = th0 + q[j1]
+        a2 = a1 + q[j1 + 1]
+        a3 = a2 + q[j1 + 2]
+        w1 = w0 + qd[j1]
+        w2 = w1 + qd[j1 + 1]
+        w3 = w2 + qd[j1 + 2]
+        s1, c1 = math.sin(a1), math.cos(a1)
+        s2, c2 = math.sin(a2), math.cos(a2)
+        s3, c3 = math.sin(a3), math.cos(a3)
+        kx, ky = P[P_L_TH] * s1, -P[P_L_TH] * c1
+        ax_, ay_ = P[P_L_SH] * s2, -P[P_L_SH] * c2
+        vx, vy = P[P_C_TH] * s1, -P[P_C_TH] * c1
+        m = P[P_M_TH]
+        mt += m
+        sx += m * (q[0] + vx)
+        sy += m * (q[1] + vy)
+        svx += m * (qd[0] - w1 * vy)
+        svy += m * (qd[1] + w1 * vx)
+        vx, vy = P[P_C_SH] * s2, -P[P_C_SH] * c2
+        m = P[P_M_SH]
+        mt += m
+        sx += m * (q[0] + kx + vx)
+        sy += m * (q[1] + ky + vy)
+        svx += m * (qd[0] - w1 * ky - w2 * vy)
+        svy += m * (qd[1] + w1 * kx + w2 * vx)
+        fxv = P[P_CFT_X] * c3 - P[P_CFT_Y] * s3
+        fyv = P[P_CFT_X] * s3 + P[P_CFT_Y] * c3
+        m = P[P_M_FT]
+        mt += m
+        sx += m * (q[0] + kx + ax_ + fxv)
+        sy += m * (q[1] + ky + ay_ + fyv)
+        svx += m * (qd[0] - w1 * ky - w2 * ay_ - w3 * fyv)
+        svy += m * (qd[1] + w1 * kx + w2 * ax_ + w3 * fxv)
+        for k in range(NPT):
+            lx = P[P_PT_X + k]
+            ly = P[P_PT_Y + k]
+            pvx = lx * c3 - ly * s3
+            pvy = lx * s3 + ly * c3
+            i = NPT * leg + k
+            pts[i, 0] = q[0] + kx + ax_ + pvx
+            pts[i, 1] = q[1] + ky + ay_ + pvy
+            pts[i, 2] = qd[0] - w1 * ky - w2 * ay_ - w3 * pvy
+            pts[i, 3] = qd[1] + w1 * kx + w2 * ax_ + w3 * pvx
+    com[0] = sx / mt
+    com[1] = sy / mt
+    com[2] = svx / mt
+    com[3] = svy / mt

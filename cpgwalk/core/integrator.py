@@ -21,7 +21,7 @@ import numba as nb
 import numpy as np
 
 from .contact import ground_height, point_force, update_anchor
-from .dynamics import assemble, com_state, foot_points, solve_spd
+from .dynamics import assemble, kinematics, solve_spd
 from .layout import (
     D_ANCH_X,
     D_ANCHED,
@@ -142,8 +142,8 @@ def _log(ev, D, t, leg, kind, phase):
 
 @nb.njit(**JIT)
 def _contact_forces(x, P, D, pts, update):
-    """Foot GRFs at the current state into D[D_GRF]; optionally update the anchors afterwards."""
-    foot_points(x, P, pts)
+    """Foot GRFs from the sole points ``pts`` (see :func:`kinematics`) into D[D_GRF]; optionally update the
+    anchors afterwards."""
     for i in range(4):
         D[D_GRF + i] = 0.0
     if P[P_CONTACT_ON] < 0.5:
@@ -162,9 +162,9 @@ def _contact_forces(x, P, D, pts, update):
 
 @nb.njit(**JIT)
 def _command(x, D, pos_buf, P, residual, pos_now, mov, advance):
-    """Posture (eq. 8-10), movement (eq. 5-6) and u (eq. 3) from the current state into D."""
+    """Posture (eq. 8-10), movement (eq. 5-6) and u (eq. 3) from the current state into D (``D[D_COM]`` must
+    hold the current COM)."""
     com = D[D_COM:D_COM + 4]
-    com_state(x, P, D[D_T], com)
     posture(x[X_Q + 2], x[X_QD + 2], com[2], D[D_GRF + 1], D[D_GRF + 3], P, pos_now)
     n_pos = int(P[P_N_POS])
     if n_pos > 0:
@@ -198,7 +198,7 @@ def refresh_command(x, D, pos_buf, P, residual):
     pos_now = np.empty(NMUS)
     mov = np.empty(NMUS)
     com = D[D_COM:D_COM + 4]
-    com_state(x, P, D[D_T], com)
+    kinematics(x, P, D[D_T], np.empty((NLEG * NPT, 4)), com)  # the same code path as post_step
     posture(x[X_Q + 2], x[X_QD + 2], com[2], D[D_GRF + 1], D[D_GRF + 3], P, pos_now)
     n_pos = int(P[P_N_POS])
     if n_pos > 0:
@@ -220,6 +220,7 @@ def refresh_command(x, D, pos_buf, P, residual):
 def prime(x, D, pos_buf, tac_buf, P, residual):
     """Initialise contact anchors, delay lines (constant history) and the first command at a new state."""
     pts = np.zeros((NLEG * NPT, 4))
+    kinematics(x, P, D[D_T], pts, D[D_COM:D_COM + 4])
     _contact_forces(x, P, D, pts, True)  # anchors every penetrating point where it is
     _contact_forces(x, P, D, pts, False)
     for leg in range(NLEG):
@@ -246,6 +247,7 @@ def prime(x, D, pos_buf, tac_buf, P, residual):
 def post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov):
     """End-of-step update (see the module docstring). Returns the status."""
     t = D[D_T]
+    kinematics(x, P, t, pts, D[D_COM:D_COM + 4])
     _contact_forces(x, P, D, pts, True)
     # gait events (undelayed)
     for leg in range(NLEG):
