@@ -44,6 +44,7 @@ scenario:
   duration_s: 10.0
   initial_state: winter_heel_contact
   initial_speed_m_s: 1.4              # Sect. 3.1: COM velocity 1.4 m/s
+  initial_trunk_pitch_rad: -0.012     # App. A.3 reference pitch (kept fixed when the reference is tuned)
   ground: {slope_start_m: 1.0e9, slope_deg: 0.0}
   push: {force_N: 0.0, start_s: 0.0, duration_s: 0.0}
   mass: {delta_kg: 0.0, time_s: 1.0e9}

@@ -287,6 +287,8 @@ class Scenario:
     initial_state: str = field(default="winter_heel_contact", metadata={"doc": (
         "'winter_heel_contact' (built from Winter's angles at right heel contact) or a path to a saved state .npz")})
     initial_speed_m_s: float = _f("m/s", 0, 5, default=1.4)
+    initial_trunk_pitch_rad: float = _f("rad", -0.5, 0.5, default=-0.012, doc=(
+        "trunk pitch of the Winter initial state; default = the paper's reference -0.012 rad (App. A.3)"))
     ground: Ground = field(default_factory=Ground)
     push: Push = field(default_factory=Push)
     mass: MassChange = field(default_factory=MassChange)

@@ -22,7 +22,8 @@ def winter_heel_contact(cfg: Config, P: np.ndarray) -> np.ndarray:
       at 50 % for the left leg, clipped into the knee and ankle ranges of motion.
     * Joint rates: the periodic central difference of the same curves, for a gait cycle of
       ``2 pi / omega`` (1.0 s with the paper's omega).
-    * Trunk pitch: the posture reference ``theta_trunk_ref``; trunk rate 0.
+    * Trunk pitch: ``scenario.initial_trunk_pitch_rad`` (default -0.012 rad, the paper's reference pitch, so
+      that tuning the posture reference does not move the initial state); trunk rate 0.
     * Hip height such that the right heel just touches the ground (zero penetration). The left (trailing) ankle
       angle is then adjusted within its range so that the left toe also just touches (double support at
       heel contact); if it cannot reach, the angle closest to touching is used and the whole body is raised so
@@ -46,7 +47,7 @@ def winter_heel_contact(cfg: Config, P: np.ndarray) -> np.ndarray:
     for leg, idx in ((0, 0), (1, n // 2)):
         x[L.X_Q + 3 + 3 * leg:L.X_Q + 6 + 3 * leg] = np.clip(angles[idx], lo, hi)
         x[L.X_QD + 3 + 3 * leg:L.X_QD + 6 + 3 * leg] = rates[idx]
-    x[L.X_Q + 2] = cfg.nervous.posture.theta_trunk_ref_rad
+    x[L.X_Q + 2] = cfg.scenario.initial_trunk_pitch_rad
     pts = np.zeros((2 * L.NPT, 4))
     heel, toe = 0, L.NPT - 1
     left = L.NPT  # first sole point of the left foot
