@@ -31,7 +31,10 @@ from cpgwalk.sim.batch import default_workers
 
 
 class SerialExecutor(Executor):
-    """Runs each submitted call immediately in this process (``--workers 1``)."""
+    """Runs each submitted call immediately in this process (``--workers 1``).
+
+    An exception is delivered through the future (and retried like any); a call that ends the process
+    (``os._exit``) ends the tuner too -- use a pool to be protected from that."""
 
     def submit(self, fn: Callable, /, *args: Any, **kwargs: Any) -> Future:
         f: Future = Future()
@@ -95,11 +98,24 @@ class EvalPool:
         self.executor = self._factory()
         self.rebuilds += 1
 
+    def _submit(self, fn: Callable[[Any], Any], job: Any) -> Future:
+        try:
+            return self.executor.submit(fn, job)
+        except BrokenProcessPool:  # a worker died while the pool was idle (e.g. killed between generations)
+            self._rebuild()
+            return self.executor.submit(fn, job)
+
     def map(self, fn: Callable[[Any], Any], jobs: Sequence[Any]) -> list[Outcome]:
-        """``fn(job)`` for every job, in job order, with retries; never raises for a failed job."""
+        """``fn(job)`` for every job, in job order, with retries; never raises for a failed job.
+
+        ``fn`` must not return None (None marks a failed job). ``Outcome.attempts`` counts every submission of
+        the job (so a job re-run after a pool break shows 2); the retry limit counts only the failures that can
+        be blamed on the job.
+        """
         n = len(jobs)
         values: list[Any] = [None] * n
         attempts = [0] * n
+        strikes = [0] * n
         errors = [""] * n
         todo = list(range(n))
         isolate = False
@@ -107,29 +123,28 @@ class EvalPool:
             batches = [[i] for i in todo] if isolate else [todo]
             again: list[int] = []
             for batch in batches:
-                futs = {self.executor.submit(fn, jobs[i]): i for i in batch}
+                futs = {self._submit(fn, jobs[i]): i for i in batch}
                 broke = False
                 for f in as_completed(futs):
                     i = futs[f]
+                    attempts[i] += 1
                     try:
                         values[i] = f.result()
-                        attempts[i] += 1
                         errors[i] = ""
+                        continue
                     except BrokenProcessPool as exc:
                         broke = True
+                        strikes[i] += 1 if isolate else 0  # alone in the pool: this job killed its worker
                         errors[i] = _describe(exc)
-                        if isolate:  # alone in the pool: this job killed its worker
-                            attempts[i] += 1
-                        again.append(i)
                     except Exception as exc:  # noqa: BLE001 - any executor-side failure is retried
-                        attempts[i] += 1
+                        strikes[i] += 1
                         errors[i] = _describe(exc)
-                        again.append(i)
+                    again.append(i)
                 if broke:
                     self._rebuild()
                     isolate = True
-            todo = [i for i in again if attempts[i] <= self.retries]
-        return [Outcome(values[i], max(attempts[i], 1), errors[i] if values[i] is None else "") for i in range(n)]
+            todo = [i for i in again if strikes[i] <= self.retries]
+        return [Outcome(values[i], attempts[i], errors[i] if values[i] is None else "") for i in range(n)]
 
     def close(self) -> None:
         try:

@@ -20,9 +20,9 @@ robustness   mean over the push set of ``1 - t_walked / T_push``; each push run 
 ============ ======================================================================= ===========
 
 A run that fell gets ``survive + fall`` (weighted) and, with ``fallen_terms: cap``, every gait term at its
-cap (and ``robustness`` 1): any fallen run costs more than any run that walked the whole ``T``, and fallen
-runs are ranked by the time they survived, which gives CMA-ES a gradient. Push runs are only made for runs
-that survived the unperturbed rollout.
+cap (and ``robustness`` 1 if it is used): any fallen run costs more than any run that walked the whole
+``T``, and fallen runs are ranked by the time they survived, which gives CMA-ES a gradient. Push runs are
+only made for runs that survived the unperturbed rollout.
 
 :func:`evaluate` is a pure function of its :class:`EvalJob` (config + objective settings), so results are
 identical serially, in a process pool or on dask. This module must not import cma (workers never need it).
@@ -61,7 +61,7 @@ def check_objective(obj: ObjectiveSettings) -> None:
     t_push = obj.push_seconds or obj.seconds
     if obj.terms.robustness.weight > 0 and not obj.pushes:
         raise ConfigError("objective.terms.robustness.weight > 0 needs at least one push in objective.pushes")
-    for name, p in obj.pushes.items():
+    for name, p in (obj.pushes.items() if uses_pushes(obj) else ()):
         if p.start_s + p.duration_s >= t_push:
             raise ConfigError(f"objective.pushes.{name}: ends at {p.start_s + p.duration_s} s, not inside the "
                               f"push rollout of {t_push} s (objective.push_seconds or objective.seconds)")

@@ -144,7 +144,9 @@ class ObjectiveSettings:
         "or measured (computed on the part walked)"))
     terms: Terms = field(default_factory=Terms)
     push_seconds: float = _num("s", 0.0, default=0.0, doc="rollout length of push runs; 0: same as seconds")
-    pushes: dict[str, Push] = field(default_factory=dict)
+    pushes: dict[str, Push] = field(default_factory=lambda: {
+        "forward_small": Push(force_N=100.0, start_s=4.0, duration_s=0.1),
+        "backward_small": Push(force_N=-100.0, start_s=4.0, duration_s=0.1)})
 
 
 # -------------------------------------------------------------------------------------- cma / run
@@ -152,7 +154,7 @@ class ObjectiveSettings:
 class CMASettings:
     sigma0: float = _num("normalised", 0.0, 1.0, lo_open=True, default=0.2, doc=(
         "initial step size in the normalised space u in [0, 1]^n"))
-    options: dict = field(default_factory=dict, metadata={"kind": "raw", "doc": (
+    options: dict = field(default_factory=lambda: {"tolflatfitness": 10}, metadata={"kind": "raw", "doc": (
         "extra pycma options, checked against cma.CMAOptions()")})
 
 
@@ -227,19 +229,6 @@ def _needs_special(cls: type) -> bool:
                for f in dataclasses.fields(cls))
 
 
-def parse_set(items: list[str] | None) -> dict[str, Any]:
-    """``["objective.seconds=3", ...]`` -> ``{"objective.seconds": 3}`` (values parsed as YAML)."""
-    import yaml
-
-    out = {}
-    for item in items or []:
-        key, sep, val = item.partition("=")
-        if not sep or not key:
-            raise ConfigError(f"--tune-set {item!r}: expected KEY=VALUE, e.g. objective.seconds=3")
-        out[key.strip()] = yaml.safe_load(val)
-    return out
-
-
 def _set_dotted(data: dict, dotted: str, value: Any) -> None:
     node = data
     keys = dotted.split(".")
@@ -301,7 +290,19 @@ def settings_hash(settings: TuneSettings) -> str:
     return hashlib.sha256(json.dumps(d, sort_keys=True, default=repr).encode()).hexdigest()
 
 
+def settings_to_dict(settings: TuneSettings) -> dict:
+    """Plain nested dict of the resolved settings, unset (NaN) fields left out: what ``tune.yaml`` holds."""
+
+    def drop_unset(x: Any) -> Any:
+        if isinstance(x, dict):
+            return {k: drop_unset(v) for k, v in x.items() if not (isinstance(v, float) and math.isnan(v))}
+        return x
+
+    return drop_unset(to_dict(settings))
+
+
 def settings_to_yaml(settings: TuneSettings) -> str:
+    """The resolved settings as YAML that :func:`load_settings` reads back."""
     import yaml
 
-    return yaml.safe_dump(to_dict(settings), sort_keys=False, width=110)
+    return yaml.safe_dump(settings_to_dict(settings), sort_keys=False, width=110)

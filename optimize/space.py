@@ -94,9 +94,12 @@ def _catalogue() -> tuple[ParamDef, ...]:
     defs += [ParamDef(f"pulses.start_rad[{i}]", ("pulses", "start_rad", i), "pulse_start") for i in range(N_PULSES)]
     defs += [ParamDef(f"pulses.width_rad[{i}]", ("pulses", "width_rad", i), "pulse_width") for i in range(N_PULSES)]
     defs += [ParamDef(f"weights.{m}[{i}]", ("weights", m, i), "weight") for m in MUSCLES for i in range(N_PULSES)]
-    defs += [ParamDef(f"phase_reset.{k}", ("phase_reset", k), "reset_phase") for k in ("phi_off_rad", "phi_contact_rad")]
-    kinds = {"theta_trunk_ref_rad": "theta_ref", "v_com_ref_m_s": "v_ref"}
-    defs += [ParamDef(f"posture.{k}", ("posture", k), kinds.get(k, k[:k.rindex("_")])) for k in POSTURE_REFS + POSTURE_GAINS]
+    defs += [ParamDef(f"phase_reset.{k}", ("phase_reset", k), "reset_phase")
+             for k in ("phi_off_rad", "phi_contact_rad")]
+    kinds = {"theta_trunk_ref_rad": "theta_ref", "v_com_ref_m_s": "v_ref", "K_trunk_IL": "K_trunk",
+             "K_trunk_GM": "K_trunk", "D_trunk_IL": "D_trunk", "D_trunk_GM": "D_trunk", "K_com_TA": "K_com",
+             "K_com_SO": "K_com"}
+    defs += [ParamDef(f"posture.{k}", ("posture", k), kinds[k]) for k in POSTURE_REFS + POSTURE_GAINS]
     return tuple(defs)
 
 
@@ -161,7 +164,8 @@ def resolve_names(items: tuple[str, ...] | list[str], where: str = "space.includ
 
 
 def unknown_name_message(raw: str, where: str) -> str:
-    close = difflib.get_close_matches(canonical_name(raw), list(GROUPS) + list(BY_NAME), n=3)
+    known = {k.lower(): k for k in list(GROUPS) + list(BY_NAME)}
+    close = [known[k] for k in difflib.get_close_matches(canonical_name(raw).lower(), list(known), n=3)]
     hint = f" (did you mean {', '.join(close)}?)" if close else ""
     return (f"{where}: unknown parameter or group {raw!r}{hint}; groups are {', '.join(GROUPS)}; "
             f"{_NAME_HELP}")
@@ -365,12 +369,12 @@ class ParamSpace:
 
     def as_dict(self, u: np.ndarray) -> dict[str, float]:
         """``{name: physical value}`` of the point u."""
-        return dict(zip(self.names, (float(v) for v in self.to_physical(u))))
+        return dict(zip(self.names, (float(v) for v in self.to_physical(u)), strict=True))
 
     def decode(self, u: np.ndarray) -> Config:
         """The base config with the space's parameters set from u (validated by the core loader)."""
         d = _copy_tree(self._base_dict)
-        for de, v in zip(self._defs, self.to_physical(u)):
+        for de, v in zip(self._defs, self.to_physical(u), strict=True):
             node = d["nervous"]
             for k in de.path[:-1]:
                 node = node[k]

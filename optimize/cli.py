@@ -1,0 +1,171 @@
+"""Command line of the tuner: ``cpgwalk tune`` and ``cpgwalk calibrate-reset``.
+
+``cpgwalk/cli.py`` calls :func:`register` with its subparsers; each subcommand stores its handler as
+``args.func`` (``func(args) -> int`` exit code). Both commands also run stand-alone::
+
+    python -m optimize.tune configs/paper.yaml --out runs/t1 --generations 50 --workers 2
+    python -m optimize.tune configs/paper.yaml --resume runs/t1 --generations 80
+    python -m optimize.calibrate configs/paper.yaml --out configs/paper_calibrated.yaml --seconds 10
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from cpgwalk.config import ConfigError
+
+TUNE_HELP = "tune the nervous-system parameters with CMA-ES (resumable, parallel)"
+CALIBRATE_HELP = "set phi_off and phi_contact from a walk without phase reset (paper App. A.2)"
+
+
+def _positive_int(s: str) -> int:
+    v = int(s)
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"{s}: must be >= 1")
+    return v
+
+
+def _nonneg_int(s: str) -> int:
+    v = int(s)
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"{s}: must be >= 0")
+    return v
+
+
+def add_tune_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("config", nargs="?", help="base config (e.g. configs/paper.yaml); with --resume default: "
+                                             "the run's")
+    p.add_argument("--out", metavar="RUN_DIR", help="new run folder")
+    p.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR (checks that the config and "
+                                                       "tuning config match)")
+    p.add_argument("--tune-config", metavar="FILE", help="tuning config: space, objective, cma, run defaults "
+                                                         "(default configs/tune.yaml; on resume the run's)")
+    p.add_argument("--tune-set", metavar="KEY=VALUE", action="append",
+                   help="override a tuning-config key, e.g. objective.seconds=4 (repeatable)")
+    p.add_argument("--generations", type=_positive_int, help="total generations of the run (resume may extend)")
+    p.add_argument("--popsize", type=_nonneg_int, help="CMA population size (0: pycma's default)")
+    p.add_argument("--seed", type=_nonneg_int, help="seed of all sampling (same seed, same run)")
+    p.add_argument("--workers", type=_positive_int, help="local worker processes (default: all cores; 1: serial)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="dask.distributed scheduler (tcp://host:8786) instead "
+                                                          "of the local pool")
+    p.add_argument("--dt", type=float, help="integration step for tuning [s] (coarse tuning; delays must stay "
+                                            "whole numbers of steps)")
+    p.add_argument("--stop-after", type=_positive_int, metavar="K",
+                   help="stop after K generations in this session (resume later)")
+    p.add_argument("--quiet", action="store_true", help="no per-generation progress lines")
+
+
+def add_calibrate_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("config", help="config to calibrate")
+    p.add_argument("--out", required=True, metavar="FILE", help="calibrated config to write (YAML)")
+    p.add_argument("--seconds", type=float, default=10.0, help="length of the walk without reset [s] (10)")
+    p.add_argument("--transient", type=float, default=3.0, help="skip events before this time [s] (3)")
+    p.add_argument("--fall-margin", type=float, default=1.0,
+                   help="if the walk falls, also skip events in the last S seconds before the fall [s] (1)")
+    p.add_argument("--min-events", type=_positive_int, default=2,
+                   help="steady events of each kind needed (both legs pooled) (2)")
+    p.add_argument("--dt", type=float, help="integration step override [s]")
+    p.add_argument("--mode", choices=("none", "off", "contact", "both"),
+                   help="phase_reset.mode of the written config (default: the config's, or both if none)")
+    p.add_argument("--report", metavar="JSON", help="also write the calibration statistics as JSON")
+
+
+def register(subparsers: Any) -> None:
+    """Add ``tune`` and ``calibrate-reset`` to an ``argparse`` subparsers object (``args.func`` = handler)."""
+    p = subparsers.add_parser("tune", help=TUNE_HELP, description=TUNE_HELP)
+    add_tune_arguments(p)
+    p.set_defaults(func=run_tune)
+    p = subparsers.add_parser("calibrate-reset", help=CALIBRATE_HELP, description=CALIBRATE_HELP)
+    add_calibrate_arguments(p)
+    p.set_defaults(func=run_calibrate)
+
+
+def _command(prog: str, args: argparse.Namespace) -> list[str]:
+    """The command, rebuilt from the parsed arguments (the handler does not see argv when called in-process)."""
+    out = prog.split()
+    for key, val in vars(args).items():
+        if key in ("func", "prog_name", "command") or val is None or val is False:
+            continue
+        if key == "config":
+            out.insert(len(prog.split()), str(val))
+            continue
+        flag = "--" + key.replace("_", "-")
+        for v in (val if isinstance(val, list) else [val]):
+            out += [flag] if v is True else [flag, str(v)]
+    return out
+
+
+def run_tune(args: argparse.Namespace) -> int:
+    """Handler of ``tune``: set up (or resume) the run, open the pool, run; 0 on success, 2 on a config error."""
+    from cpgwalk.cli import UsageError, parse_set
+
+    from .executors import open_pool
+    from .runner import TuneError, TuneRequest, setup
+
+    try:
+        if not args.out and not args.resume:
+            raise ConfigError("give --out RUN_DIR for a new run or --resume RUN_DIR")
+        if args.out and args.resume and Path(args.out).resolve() != Path(args.resume).resolve():
+            raise ConfigError(f"--out {args.out} and --resume {args.resume} name different folders")
+        req = TuneRequest(out=Path(args.resume or args.out), config=args.config, tune_config=args.tune_config,
+                          tune_overrides=parse_set(args.tune_set), generations=args.generations,
+                          popsize=args.popsize, seed=args.seed, dt=args.dt, resume=bool(args.resume),
+                          stop_after=args.stop_after, quiet=args.quiet,
+                          command=_command(getattr(args, "prog_name", "cpgwalk tune"), args))
+        tuner = setup(req)
+        with open_pool(args.workers, args.scheduler, tuner.settings.run.retries) as pool:
+            tuner.run(pool)
+    except (ConfigError, TuneError, UsageError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+def run_calibrate(args: argparse.Namespace) -> int:
+    """Handler of ``calibrate-reset``."""
+    from cpgwalk.config import atomic_write_text, dump_config, load_config
+
+    from .calibrate import LEGS, calibrate_reset, calibrated_config
+
+    try:
+        cfg = load_config(args.config, overrides={"integrator.dt_s": args.dt} if args.dt else None)
+        cal = calibrate_reset(cfg, args.seconds, transient_s=args.transient, fall_margin_s=args.fall_margin,
+                              min_events=args.min_events)
+        out_cfg = calibrated_config(cfg, cal, args.mode)
+    except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    report = cal.report()
+    cmd = " ".join(_command(getattr(args, "prog_name", "cpgwalk calibrate-reset"), args))
+    dump_config(out_cfg, args.out, f"cpgwalk calibrate-reset (paper App. A.2) of {args.config}\ncommand: {cmd}\n"
+                                   + report + f"\nphase_reset.mode: {out_cfg.nervous.phase_reset.mode}")
+    if args.report:
+        atomic_write_text(args.report, json.dumps({
+            "config": args.config, "phi_off_rad": cal.phi_off_rad, "phi_contact_rad": cal.phi_contact_rad,
+            "stats": cal.stats, "status": cal.status, "end_time_s": cal.end_time_s,
+            "window_s": list(cal.window_s),
+            "events": [{"kind": k, "leg": LEGS[leg], "t_s": t, "phase_rad": ph} for k, leg, t, ph in cal.events]},
+            indent=2) + "\n")
+    print(report)
+    print(f"wrote {args.out} (phase_reset.mode {out_cfg.nervous.phase_reset.mode})")
+    return 0
+
+
+def tune_main(argv: list[str] | None = None) -> int:
+    """``python -m optimize.tune``."""
+    p = argparse.ArgumentParser(prog="python -m optimize.tune", description=TUNE_HELP)
+    add_tune_arguments(p)
+    p.set_defaults(prog_name="python -m optimize.tune")
+    return run_tune(p.parse_args(argv))
+
+
+def calibrate_main(argv: list[str] | None = None) -> int:
+    """``python -m optimize.calibrate``."""
+    p = argparse.ArgumentParser(prog="python -m optimize.calibrate", description=CALIBRATE_HELP)
+    add_calibrate_arguments(p)
+    p.set_defaults(prog_name="python -m optimize.calibrate")
+    return run_calibrate(p.parse_args(argv))

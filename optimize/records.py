@@ -1,0 +1,206 @@
+"""The run folder of a tuning run: every file, written atomically, and read back on ``--resume``.
+
+=================== ==========================================================================================
+file                content
+=================== ==========================================================================================
+``run.json``        the command of every session, git revision, seed, popsize, hashes of the config and of
+                    the tuning config, versions, status
+``config.yaml``     the resolved base config (after ``--dt``), loadable by ``cpgwalk simulate``
+``tune.yaml``       the resolved tuning config
+``space.csv``       the tuned parameters: name, kind, lo, hi, scale, step, x0, periodic
+``checkpoint.pkl``  after every generation: the pickled CMA-ES (its sampling Generator included), the log
+                    rows, the best evaluation and the counters; the one source of truth on resume
+``log.csv``         one row per generation (rewritten from the checkpoint's rows)
+``evals.csv``       one row per evaluation: cost, failed/attempts, status, every term and measure, and the
+                    parameter values (appended per generation; truncated to the checkpoint on resume)
+``best.yaml``       the best parameters as a complete config (header: command, generation, cost, wall time)
+``best.json``       cost terms and measures of the best evaluation
+``convergence.png`` best-so-far, generation best and median cost, and sigma, per generation
+=================== ==========================================================================================
+
+Order of writes per generation: ``evals.csv`` -> ``checkpoint.pkl`` -> ``log.csv`` -> ``best.*``; a kill -9
+anywhere loses at most the generation in flight.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import math
+import os
+import pickle
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Any, Iterable
+
+from cpgwalk.config import Config, ConfigError, atomic_write_text, dump_config, to_dict
+
+CHECKPOINT_FORMAT = 1
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically (temporary file in the same folder, fsync, rename)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600 (as cpgwalk.config.atomic_write_text does)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def config_hash(cfg: Config) -> str:
+    """SHA-256 of the resolved config (every value, body inline; comments and key order do not matter)."""
+    return hashlib.sha256(json.dumps(to_dict(cfg), sort_keys=True, default=repr).encode()).hexdigest()
+
+
+def config_diff(a: Any, b: Any, prefix: str = "", limit: int = 8) -> list[str]:
+    """Dotted keys where two ``to_dict`` trees differ, as ``key: a -> b`` (at most ``limit``)."""
+    out: list[str] = []
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in sorted(set(a) | set(b)):
+            out += config_diff(a.get(k), b.get(k), f"{prefix}.{k}" if prefix else str(k), limit - len(out))
+            if len(out) >= limit:
+                break
+    elif a != b and not (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b)):
+        out.append(f"{prefix}: {a!r} -> {b!r}")
+    return out[:limit]
+
+
+def git_revision(where: Path | None = None) -> dict[str, Any]:
+    """``{"commit": sha or None, "dirty": bool or None}`` of the repository holding ``where``."""
+    where = where or Path(__file__).resolve().parent
+    try:
+        sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True,
+                             timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=where,
+                               capture_output=True, text=True, timeout=10, check=True).stdout.strip() != ""
+        return {"commit": sha, "dirty": dirty}
+    except (OSError, subprocess.SubprocessError):
+        return {"commit": None, "dirty": None}
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, float):
+        return repr(v)  # shortest round-trip representation: logs compare exactly
+    if isinstance(v, bool):
+        return str(int(v))
+    return str(v)
+
+
+def _csv_text(columns: list[str], rows: Iterable[dict], header: bool) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    if header:
+        w.writerow(columns)
+    for r in rows:
+        w.writerow([_fmt(r.get(c, "")) for c in columns])
+    return buf.getvalue()
+
+
+def read_csv(path: Path) -> list[dict[str, str]]:
+    """Rows of a CSV file as dicts of strings (incomplete trailing rows are dropped)."""
+    if not path.exists():
+        return []
+    with open(path, newline="") as fh:
+        r = csv.reader(fh)
+        try:
+            cols = next(r)
+        except StopIteration:
+            return []
+        return [dict(zip(cols, row, strict=True)) for row in r if len(row) == len(cols)]
+
+
+class RunFolder:
+    """Paths and atomic I/O of one run folder (see the module docstring)."""
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = Path(path)
+        self.run_json = self.path / "run.json"
+        self.config = self.path / "config.yaml"
+        self.tune = self.path / "tune.yaml"
+        self.space = self.path / "space.csv"
+        self.checkpoint = self.path / "checkpoint.pkl"
+        self.log = self.path / "log.csv"
+        self.evals = self.path / "evals.csv"
+        self.best_yaml = self.path / "best.yaml"
+        self.best_json = self.path / "best.json"
+        self.plot = self.path / "convergence.png"
+
+    def holds_run(self) -> bool:
+        return self.run_json.exists()
+
+    # ------------------------------------------------------------------ metadata
+    def write_meta(self, meta: dict) -> None:
+        atomic_write_text(self.run_json, json.dumps(meta, indent=2, default=str) + "\n")
+
+    def read_meta(self) -> dict:
+        if not self.run_json.exists():
+            raise ConfigError(f"--resume {self.path}: no run there (run.json missing)")
+        return json.loads(self.run_json.read_text())
+
+    # ------------------------------------------------------------------ checkpoint
+    def save_checkpoint(self, state: dict) -> None:
+        atomic_write_bytes(self.checkpoint, pickle.dumps({"format": CHECKPOINT_FORMAT, **state}))
+
+    def load_checkpoint(self) -> dict:
+        if not self.checkpoint.exists():
+            raise ConfigError(f"--resume {self.path}: checkpoint.pkl missing")
+        with open(self.checkpoint, "rb") as fh:
+            state = pickle.load(fh)
+        if state.get("format") != CHECKPOINT_FORMAT:
+            raise ConfigError(f"{self.checkpoint}: checkpoint format {state.get('format')} "
+                              f"(this version reads {CHECKPOINT_FORMAT})")
+        return state
+
+    # ------------------------------------------------------------------ tables
+    def write_table(self, path: Path, columns: list[str], rows: list[dict]) -> None:
+        atomic_write_text(path, _csv_text(columns, rows, header=True))
+
+    def append_evals(self, columns: list[str], rows: list[dict]) -> None:
+        """Append one generation's evaluations (header first if the file is new), fsynced."""
+        new = not self.evals.exists() or self.evals.stat().st_size == 0
+        with open(self.evals, "a", newline="") as fh:
+            fh.write(_csv_text(columns, rows, header=new))
+            fh.flush()
+            os.fsync(fh.fileno())
+
+    def truncate_evals(self, columns: list[str], generation: int) -> None:
+        """Keep only complete rows of generations <= ``generation`` (after a kill)."""
+        rows = [r for r in read_csv(self.evals) if _as_int(r.get("generation")) <= generation]
+        self.write_table(self.evals, columns, rows)
+
+    # ------------------------------------------------------------------ best
+    def write_best(self, cfg: Config, header: str, info: dict) -> None:
+        dump_config(cfg, self.best_yaml, header)
+        atomic_write_text(self.best_json, json.dumps(_jsonable(info), indent=2) + "\n")
+
+
+def _as_int(s: Any) -> float:
+    try:
+        return int(s)
+    except (TypeError, ValueError):
+        return math.inf
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if hasattr(x, "item"):
+        return _jsonable(x.item())
+    return x
