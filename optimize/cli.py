@@ -46,6 +46,8 @@ def add_tune_arguments(p: argparse.ArgumentParser) -> None:
                                                          "(default configs/tune.yaml; on resume the run's)")
     p.add_argument("--tune-set", metavar="KEY=VALUE", action="append",
                    help="override a tuning-config key, e.g. objective.seconds=4 (repeatable)")
+    p.add_argument("--set", metavar="KEY=VALUE", action="append", dest="config_set",
+                   help="override a base-config key, e.g. nervous.phase_reset.mode=none (repeatable)")
     p.add_argument("--generations", type=_positive_int, help="total generations of the run (resume may extend)")
     p.add_argument("--popsize", type=_nonneg_int, help="CMA population size (0: pycma's default)")
     p.add_argument("--seed", type=_nonneg_int, help="seed of all sampling (same seed, same run)")
@@ -113,7 +115,8 @@ def run_tune(args: argparse.Namespace) -> int:
             raise ConfigError(f"--out {args.out} and --resume {args.resume} name different folders")
         req = TuneRequest(out=Path(args.resume or args.out), config=args.config, tune_config=args.tune_config,
                           tune_overrides=parse_set(args.tune_set), generations=args.generations,
-                          popsize=args.popsize, seed=args.seed, dt=args.dt, resume=bool(args.resume),
+                          popsize=args.popsize, seed=args.seed, dt=args.dt,
+                          config_overrides=parse_set(getattr(args, "config_set", None)), resume=bool(args.resume),
                           stop_after=args.stop_after, quiet=args.quiet,
                           command=_command(getattr(args, "prog_name", "cpgwalk tune"), args))
         tuner = setup(req)

@@ -120,6 +120,7 @@ class TuneRequest:
     popsize: int | None = None
     seed: int | None = None
     dt: float | None = None
+    config_overrides: dict[str, Any] = field(default_factory=dict)
     resume: bool = False
     stop_after: int | None = None
     quiet: bool = False
@@ -366,7 +367,10 @@ def setup(req: TuneRequest) -> Tuner:
     dt = req.dt if req.dt is not None else (meta.get("dt_s") if req.resume else None)
     if dt is None and settings.run.dt_s > 0:
         dt = settings.run.dt_s
-    base = load_config(config_path, overrides={"integrator.dt_s": float(dt)} if dt else None)
+    cfg_over = dict(req.config_overrides or (meta.get("config_overrides", {}) if req.resume else {}))
+    if dt:
+        cfg_over["integrator.dt_s"] = float(dt)
+    base = load_config(config_path, overrides=cfg_over or None)
     space = ParamSpace.from_settings(settings.space, base)
     c_hash, t_hash = config_hash(base), _tune_hash(settings, space)
     generations = req.generations if req.generations is not None else settings.run.generations
@@ -391,7 +395,7 @@ def setup(req: TuneRequest) -> Tuner:
         folder.path.mkdir(parents=True, exist_ok=True)
         meta = {"tool": "cpgwalk tune", "created": _now(), "config_path": str(Path(config_path).resolve()),
                 "tune_config_path": None if tune_path is None else str(Path(tune_path).resolve()),
-                "tune_overrides": overrides,
+                "tune_overrides": overrides, "config_overrides": dict(req.config_overrides or {}),
                 "dt_s": base.integrator.dt_s, "seed": int(seed), "popsize": int(popsize), "n_params": space.n,
                 "parameters": space.names, "config_hash": c_hash, "tune_hash": t_hash, "versions": _versions(),
                 "status": "created", "sessions": [session]}
