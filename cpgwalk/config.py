@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import functools
 import math
 import os
 import re
@@ -374,9 +375,14 @@ def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
     raise TypeError(f"unsupported schema type {tp!r} at {path}")  # pragma: no cover
 
 
+@functools.lru_cache(maxsize=None)
+def _hints(cls: type) -> dict:
+    return typing.get_type_hints(cls)
+
+
 def build_dataclass(cls: type, data: dict, path: str = "") -> Any:
     """Strictly build the (nested) dataclass ``cls`` from ``data``; ``path`` prefixes error keys."""
-    hints = typing.get_type_hints(cls)
+    hints = _hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(data) - set(fields))
     if unknown:

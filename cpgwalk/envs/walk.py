@@ -58,16 +58,16 @@ _OBS_FIELDS: tuple[tuple[str, str, float, float], ...] = (
 OBS_NAMES: tuple[str, ...] = tuple(f[0] for f in _OBS_FIELDS)
 """Names of the observation entries, in order (47)."""
 
-# observation slices
-_O_X = slice(0, 17)  # gathered from the continuous state x (entry 0 then corrected by the ground height)
-_O_PHASE = 17
-_O_CONTACT = slice(21, 23)
-_O_ACT = slice(23, 41)
-_O_COMV = slice(41, 43)
-_O_GRF = slice(43, 47)
-_X_INDEX = np.array(
-    [L.X_Q + 1, L.X_Q + 2, L.X_QD + 0, L.X_QD + 1, L.X_QD + 2]
-    + [L.X_Q + i for i in range(3, L.NQ)] + [L.X_QD + i for i in range(3, L.NQ)], dtype=np.intp)
+# observation gather: obs[_OX_DST] = x[_OX_SRC] (continuous state), obs[_OD_DST] = D[_OD_SRC] (discrete state)
+_O_PHASE = 17  # sin/cos of the phases at 17..20, computed
+_OX_DST = np.r_[np.arange(0, 17), np.arange(23, 41)]
+_OX_SRC = np.r_[[L.X_Q + 1, L.X_Q + 2, L.X_QD + 0, L.X_QD + 1, L.X_QD + 2],
+                np.arange(L.X_Q + 3, L.X_Q + L.NQ), np.arange(L.X_QD + 3, L.X_QD + L.NQ),
+                np.arange(L.X_ACT, L.X_ACT + L.NMUS)].astype(np.intp)
+_OD_DST = np.r_[21, 22, 41, 42, np.arange(43, 47)]
+_OD_SRC = np.r_[[L.D_CONTACT, L.D_CONTACT + 1, L.D_COM + 2, L.D_COM + 3],
+                np.arange(L.D_GRF, L.D_GRF + 4)].astype(np.intp)
+_O_GRF = slice(43, 47)  # scaled by 1 / body weight
 
 # the episode schedule accepted by reset(options=...): option name -> (config section, fields)
 _SCHEDULE: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -116,9 +116,9 @@ class CPGWalkEnv(gym.Env):
     ## Action Space
     A `Box(-1, 1, (n,), float32)`, the concatenation of the segments named in `action_mode`, always in the
     order weights, posture_gains, residual. Actions are clipped into [-1, 1]; a non-finite action raises
-    `ValueError`. Each value is held over the control period. (The muscle command `u` is computed at the end of
-    every integration step and held over the next one, so a new action acts from the second 0.1 ms step of the
-    control period on; see `cpgwalk.core.integrator`.)
+    `ValueError`. Each value is held over the control period. The simulator recomputes the muscle command at the
+    start of every call, so a residual or weight change acts from the first integration step of the control
+    period, and a posture-parameter change reaches $Pos_m$ after the posture delay (eq. 10).
 
     **`"residual"`** (n = 18): residual muscle inputs $r_m = $ `residual_scale` $\times a$, added to $u_m$.
 
@@ -172,7 +172,7 @@ class CPGWalkEnv(gym.Env):
 
     | Num   | Observation                                                       | Min  | Max  | Unit            |
     |-------|-------------------------------------------------------------------|------|------|-----------------|
-    | 0     | `hip_height`: hip joint (HAT base) height above the ground below it | 0  | 2.5  | m               |
+    | 0     | `hip_height`: hip joint (HAT base) height above the ground        | 0    | 2.5  | m               |
     | 1     | `trunk_pitch`: HAT pitch from vertical, + = leaning backward      | -pi  | pi   | rad             |
     | 2     | `hip_vx`: hip forward velocity                                    | -10  | 10   | m/s             |
     | 3     | `hip_vy`: hip vertical velocity                                   | -10  | 10   | m/s             |
@@ -212,24 +212,26 @@ class CPGWalkEnv(gym.Env):
     The reward is always finite.
 
     ## Starting State
-    The config's `scenario.initial_state` (by default Winter's joint angles at right heel contact, the hip at
-    `scenario.initial_speed_m_s`, $\phi_R = 0$, $\phi_L = \pi$; see `cpgwalk.sim.initial`), plus uniform noise
-    $\mathcal{U}(-\epsilon, \epsilon)$, $\epsilon$ = `reset_noise_scale`, on every coordinate except the hip x
-    position (8, m or rad) and on every velocity (9, m/s or rad/s), drawn from `env.np_random`; the delay lines
-    are then re-primed with a constant history (`Simulator.make_state`). With `reset_noise_scale=0` the start is
-    exactly the simulator's (`Simulator.reset()`).
+    The config's `scenario.initial_state`: by default Winter's joint angles at right heel contact in double
+    support, the COM moving forward at `scenario.initial_speed_m_s` (1.4 m/s), $\phi_R = 0$, $\phi_L = \pi$
+    (`cpgwalk.sim.initial.winter_heel_contact`). To it is added uniform noise $\mathcal{U}(-\epsilon, \epsilon)$,
+    $\epsilon$ = `reset_noise_scale`, on every coordinate except the hip x position (8 values, m or rad) and on
+    every velocity (9, m/s or rad/s), drawn from `env.np_random`; the contact anchors and delay lines are then
+    re-primed with a constant history (`Simulator.make_state`). With `reset_noise_scale=0` the start is exactly
+    the simulator's (`Simulator.reset()`).
 
     An episode schedule is set with `reset(options=...)`, for that episode only (the next reset without
     options returns to the config's schedule, or to a new random push with `push_randomization`). Missing
     fields keep the config's values; times are from the episode start.
 
-    | option      | keys (config section)                                   | example                                   |
-    |-------------|---------------------------------------------------------|-------------------------------------------|
-    | `push`      | `force_N`, `start_s`, `duration_s` (`scenario.push`)    | `{"force_N": 60, "start_s": 2, "duration_s": 0.1}` |
-    | `slope`     | `slope_deg`, `slope_start_m` (`scenario.ground`)        | `{"slope_deg": 2.0, "slope_start_m": 3.0}` |
-    | `mass`      | `delta_kg`, `time_s` (`scenario.mass`)                  | `{"delta_kg": 10, "time_s": 3}`           |
-    | `overrides` | dotted keys under `scenario.push`, `.ground`, `.mass`, `.fall` | `{"scenario.fall.pitch_rad": 1.0}` |
+    | option      | keys (config section)                            | example                                    |
+    |-------------|--------------------------------------------------|--------------------------------------------|
+    | `push`      | `force_N`, `start_s`, `duration_s` (`push`)      | `{"force_N": 60, "start_s": 2}`            |
+    | `slope`     | `slope_deg`, `slope_start_m` (`ground`)          | `{"slope_deg": 2.0, "slope_start_m": 3.0}` |
+    | `mass`      | `delta_kg`, `time_s` (`mass`)                    | `{"delta_kg": 10, "time_s": 3}`            |
+    | `overrides` | dotted keys under `scenario.` push/ground/mass/fall | `{"scenario.fall.pitch_rad": 1.0}`      |
 
+    Sections are those of `scenario` in the config (`cpgwalk.config.Scenario`), in N, s, deg, m and kg.
     Values are checked by the config loader (`cpgwalk.config`); unknown keys raise `ValueError`.
 
     ## Episode End
@@ -249,10 +251,10 @@ class CPGWalkEnv(gym.Env):
     `mean_speed_m_s` (COM since the reset), `hip_height_m`, `trunk_pitch_rad`, `status`
     (`"walking"`, `"fell"`, `"diverged"`), `fell`, `diverged`. On the terminating step, and every
     `gait_info_every` steps if that is > 0, also the gait measures of `cpgwalk.measures` over the episode's event
-    log: `gait_cycle_s`, `gait_cycle_std_s`, `stance_fraction`, `n_cycles`, `steps_right`, `steps_left` (NaN
-    where undefined, as in `cpgwalk.measures`). They are always available from `env.unwrapped.gait_measures()`
-    (e.g. after a truncation). `reset` returns `time_s`, `x_position`, `x_position_hip` and `schedule` (the
-    episode's push, ground and mass settings).
+    log: `time_walked_s`, `gait_cycle_s`, `gait_cycle_std_s`, `stance_fraction`, `n_cycles`, `steps_right`,
+    `steps_left` (NaN where undefined, as in `cpgwalk.measures`). They are always available from
+    `env.unwrapped.gait_measures()` (e.g. after a truncation). `reset` returns `time_s`, `x_position`,
+    `x_position_hip` and `schedule` (the episode's push, ground and mass settings).
 
     ## Rendering
     `render_mode="rgb_array"`: a `(height, width, 3)` uint8 stick figure (`cpgwalk.render.render_rgb`), the
@@ -270,26 +272,32 @@ class CPGWalkEnv(gym.Env):
     env = gym.make("cpgwalk/CPGWalk-v0", action_mode="residual", frame_skip=100, ...)
     ```
 
-    | Parameter            | Type                | Default        | Description                                                          |
-    |----------------------|---------------------|----------------|----------------------------------------------------------------------|
-    | `config`             | str, path, dict or `Config` | `None` | Model config; `None` = `configs/paper.yaml` of the source tree        |
-    | `config_overrides`   | dict                | `None`         | Dotted config overrides, e.g. `{"nervous.K_phi": 2.0}`               |
-    | `action_mode`        | str                 | `"residual"`   | `"residual"`, `"weights"`, `"posture_gains"` or a `+` combination     |
-    | `weight_set`         | str                 | `"nonzero"`    | `"nonzero"` (the config's non-zero $w_{mi}$, 12 in the paper) or `"all"` (45) |
-    | `phase_reset`        | str or None         | `None`         | `"none"`, `"off"`, `"contact"`, `"both"`; None keeps the config's. Only the mode changes: the paper pairs "off" with K_phi 4.0 and "contact" with 2.0 (set via `config_overrides`) |
-    | `frame_skip`         | int                 | `100`          | Integration steps (0.1 ms each in the paper config) per control step |
-    | `reward_weights`     | dict                | see Rewards    | Weights of `forward`, `alive`, `effort`, `action`, `fall` (missing keys keep the defaults) |
-    | `target_speed_m_s`   | float or None       | `None`         | None: forward progress reward; a number: speed tracking              |
-    | `speed_tolerance_m_s`| float               | `0.3`          | $\sigma$ of the speed-tracking reward [m/s]                          |
-    | `fall_criterion`     | dict                | `None`         | `hip_height_m`, `pitch_rad` of the fall rule (`scenario.fall`)       |
-    | `reset_noise_scale`  | float               | `5e-3`         | $\epsilon$ of the initial-state noise (m, rad, m/s, rad/s)           |
-    | `push_randomization` | dict or None        | `None`         | Random push every reset without a `push` option: `{field: (low, high)}` uniform ranges for `force_N` [N], `start_s` [s], `duration_s` [s]; missing fields keep the config's |
-    | `residual_scale`     | float               | `0.2`          | Residual input per unit action (u is in [0, 1])                      |
-    | `weight_scale`       | float               | `0.5`          | Change of $w_{mi}$ per unit action                                   |
-    | `posture_scale`      | float               | `0.5`          | Relative half-range of the posture parameters (see Action Space)     |
-    | `gait_info_every`    | int                 | `0`            | Also put the gait measures in `info` every N steps (0: only at termination) |
-    | `render_mode`        | str or None         | `None`         | `"rgb_array"` or `"human"`                                           |
-    | `width`, `height`    | int                 | `480`, `360`   | Frame size [pixels]                                                  |
+    | Parameter             | Type             | Default      | Description                                            |
+    |-----------------------|------------------|--------------|--------------------------------------------------------|
+    | `config`              | path/dict/Config | `None`       | Model config; `None`: `configs/paper.yaml`             |
+    | `config_overrides`    | dict             | `None`       | Dotted overrides, e.g. `{"nervous.K_phi": 2.0}`        |
+    | `action_mode`         | str              | `"residual"` | `residual`, `weights`, `posture_gains` or a `+` join   |
+    | `weight_set`          | str              | `"nonzero"`  | `"nonzero"` (config's non-zero $w_{mi}$) or `"all"`    |
+    | `phase_reset`         | str or None      | `None`       | `"none"`, `"off"`, `"contact"`, `"both"` (1)           |
+    | `frame_skip`          | int              | `100`        | Integration steps (0.1 ms) per control step            |
+    | `reward_weights`      | dict             | Rewards      | `forward`, `alive`, `effort`, `action`, `fall` (2)     |
+    | `target_speed_m_s`    | float or None    | `None`       | None: progress; a number: speed tracking [m/s]         |
+    | `speed_tolerance_m_s` | float            | `0.3`        | $\sigma$ of the speed-tracking reward [m/s]            |
+    | `fall_criterion`      | dict             | `None`       | `hip_height_m` [m], `pitch_rad` [rad] (fall rule)      |
+    | `reset_noise_scale`   | float            | `5e-3`       | $\epsilon$ of the start noise (m, rad, m/s, rad/s)     |
+    | `push_randomization`  | dict or None     | `None`       | Random push at resets without `push` option (3)        |
+    | `residual_scale`      | float            | `0.2`        | Residual muscle input per unit action                  |
+    | `weight_scale`        | float            | `0.5`        | Change of $w_{mi}$ per unit action                     |
+    | `posture_scale`       | float            | `0.5`        | Relative half-range of the posture parameters          |
+    | `gait_info_every`     | int              | `0`          | Gait measures in `info` every N steps (0: at end)      |
+    | `render_mode`         | str or None      | `None`       | `"rgb_array"` or `"human"`                             |
+    | `width`, `height`     | int              | `480`, `360` | Frame size [pixels]                                    |
+
+    (1) None keeps the config's mode. Only the mode changes; the paper pairs "off" with K_phi = 4.0, "contact"
+    with 2.0 and "both" with 1.7 (App. A.1): pass `config_overrides={"nervous.K_phi": ...}` for those.
+    (2) Missing keys keep the defaults.
+    (3) `{field: (low, high)}`, uniform ranges for `force_N` [N], `start_s` [s], `duration_s` [s], drawn from
+    `env.np_random`; fields not given keep the config's values.
 
     ## Version History
     * v0: Initial version.
@@ -369,6 +377,9 @@ class CPGWalkEnv(gym.Env):
         self._g0 = np.array([g0[k] for k in self._posture_names])
         self._g_span = self.posture_scale * np.maximum(np.abs(self._g0), _POSTURE_FLOOR)
         sizes = {"weights": self._w_index.size, "posture_gains": len(self._posture_names), "residual": L.NMUS}
+        if "weights" in parts and sizes["weights"] == 0:
+            raise ValueError("action_mode 'weights' with weight_set='nonzero': the config has no non-zero w_mi; "
+                             "use weight_set='all'")
         self.action_slices: dict[str, slice] = {}
         n = 0
         for c in ACTION_COMPONENTS:
@@ -382,6 +393,7 @@ class CPGWalkEnv(gym.Env):
         self._a = np.zeros(n)
         self._act_shape = (n,)
         self._res = np.zeros(L.NMUS)
+        self._make_views()
         self.action_space = spaces.Box(-np.ones(n, np.float32), np.ones(n, np.float32), dtype=np.float32)
 
         # ---------------------------------------------------------------- observations
@@ -391,7 +403,8 @@ class CPGWalkEnv(gym.Env):
                                             dtype=np.float32)
         self._obs = np.zeros(len(_OBS_FIELDS))
         self._last_obs = np.zeros(len(_OBS_FIELDS), np.float32)
-        self._inv_bw = 1.0 / (total_mass(self.config) * self.config.body.gravity_m_s2)
+        self._obs_scale = np.ones(len(_OBS_FIELDS))
+        self._obs_scale[_O_GRF] = 1.0 / (total_mass(self.config) * self.config.body.gravity_m_s2)
 
         # ---------------------------------------------------------------- reward, termination, resets
         unknown = sorted(set(reward_weights or {}) - set(DEFAULT_REWARD_WEIGHTS))
@@ -414,12 +427,9 @@ class CPGWalkEnv(gym.Env):
             raise ValueError(f"gait_info_every must be an integer >= 0, got {gait_info_every!r}")
         self.gait_info_every = int(gait_info_every)
         self._scenario_dict = to_dict(self.config.scenario)
-        self._episode_config = self.config
         self._steps = 0
         self._com_x0 = 0.0
         self._hip_x = 0.0
-        self._x = self.sim.state.x
-        self._D = self.sim.state.D
 
         # ---------------------------------------------------------------- rendering
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -435,6 +445,13 @@ class CPGWalkEnv(gym.Env):
             self._window = _interactive_backend()[0]
 
     # ==================================================================== construction helpers
+    def _make_views(self) -> None:
+        """Views into the action buffer (one per component) and the simulator state (activations)."""
+        self._a_views = {c: self._a[s] for c, s in self.action_slices.items()}
+        self._x = self.sim.state.x
+        self._D = self.sim.state.D
+        self._act = self._x[L.X_ACT:L.X_ACT + L.NMUS]
+
     @staticmethod
     def _load(config: Any, overrides: dict[str, Any]) -> Config:
         if config is None:
@@ -471,8 +488,7 @@ class CPGWalkEnv(gym.Env):
             if self._use_w:
                 sim.set_weights(self._w0.reshape(9, 5))
             if self._use_g:
-                sim.set_posture_gains(**dict(zip(self._posture_names, self._g0.tolist())))
-        self._episode_config = cfg
+                sim.set_posture_gains(**dict(zip(self._posture_names, self._g0.tolist(), strict=True)))
         st = sim.initial_state()
         eps = self.reset_noise_scale
         if eps > 0:
@@ -481,8 +497,7 @@ class CPGWalkEnv(gym.Env):
             x[L.X_QD:L.X_QD + L.NQ] += self.np_random.uniform(-eps, eps, L.NQ)
             st = sim.make_state(x)
         sim.reset(st)
-        self._x = sim.state.x
-        self._D = sim.state.D
+        self._make_views()  # the simulator's state arrays are new after a reset
         self._steps = 0
         self._com_x0 = float(self._D[L.D_COM])
         self._hip_x = float(self._x[L.X_Q])
@@ -501,22 +516,22 @@ class CPGWalkEnv(gym.Env):
             if action.shape != self._act_shape:
                 raise ValueError(f"action must have shape {self._act_shape}, got {action.shape}")
         # clip into [-1, 1]; a NaN passes through and is rejected by the simulator's setters
-        np.minimum(np.maximum(action, -1.0, out=self._a), 1.0, out=self._a)
+        a = self._a
+        a[:] = action  # float64 copy; clipping in one dtype is faster than a mixed-dtype ufunc
+        np.minimum(np.maximum(a, -1.0, out=a), 1.0, out=a)
         sim = self.sim
         D = self._D
         if self._use_w:
-            s = self.action_slices["weights"]
             w = self._w
-            w[self._w_index] = self._w0[self._w_index] + self.weight_scale * self._a[s]
+            w[self._w_index] = self._w0[self._w_index] + self.weight_scale * self._a_views["weights"]
             np.maximum(w, 0.0, out=w)
             sim.set_weights(w.reshape(9, 5))
         if self._use_g:
-            g = self._g0 + self._g_span * self._a[self.action_slices["posture_gains"]]
-            sim.set_posture_gains(**dict(zip(self._posture_names, g.tolist())))
+            g = self._g0 + self._g_span * self._a_views["posture_gains"]
+            sim.set_posture_gains(**dict(zip(self._posture_names, g.tolist(), strict=True)))
         residual = None
         if self._use_res:
-            np.multiply(self._a[self.action_slices["residual"]], self.residual_scale, out=self._res)
-            residual = self._res
+            residual = np.multiply(self._a_views["residual"], self.residual_scale, out=self._res)
         com_x_before = float(D[L.D_COM])
         status = sim.step(self.frame_skip, residual)
         self._steps += 1
@@ -530,7 +545,7 @@ class CPGWalkEnv(gym.Env):
             v = 0.0
             forward = 0.0
             effort = 0.0
-            com_x = float(com_x_before)
+            com_x = com_x_before
         else:
             com_x = float(D[L.D_COM])
             v = (com_x - com_x_before) / self.dt
@@ -538,10 +553,10 @@ class CPGWalkEnv(gym.Env):
                 forward = self._wf * v
             else:
                 forward = self._wf * math.exp(-((v - self.target_speed_m_s) / self.speed_tolerance_m_s) ** 2)
-            act = self._x[L.X_ACT:L.X_ACT + L.NMUS]
+            act = self._act
             effort = -self._we * float(np.dot(act, act)) / L.NMUS
         alive = self._wa if walking else 0.0
-        action_cost = -self._wc * float(np.dot(self._a, self._a)) / self._n_act
+        action_cost = -self._wc * float(np.dot(a, a)) / self._n_act
         fall = 0.0 if walking else -self._wfall
         reward = forward + alive + effort + action_cost + fall
         terminated = not walking
@@ -567,8 +582,9 @@ class CPGWalkEnv(gym.Env):
 
     def _observe(self) -> np.ndarray:
         """The clipped float32 observation of the current simulator state (see the class docstring)."""
-        x, D, o = self._x, self._D, self._obs
-        o[_O_X] = x[_X_INDEX]
+        x, o = self._x, self._obs
+        o[_OX_DST] = x[_OX_SRC]
+        o[_OD_DST] = self._D[_OD_SRC]
         o[0] -= ground_height(x[L.X_Q], self.sim.P)
         pr = x[L.X_PHI]
         pl = x[L.X_PHI + 1]
@@ -576,10 +592,7 @@ class CPGWalkEnv(gym.Env):
         o[_O_PHASE + 1] = math.cos(pr)
         o[_O_PHASE + 2] = math.sin(pl)
         o[_O_PHASE + 3] = math.cos(pl)
-        o[_O_CONTACT] = D[L.D_CONTACT:L.D_CONTACT + 2]
-        o[_O_ACT] = x[L.X_ACT:L.X_ACT + L.NMUS]
-        o[_O_COMV] = D[L.D_COM + 2:L.D_COM + 4]
-        np.multiply(D[L.D_GRF:L.D_GRF + 4], self._inv_bw, out=o[_O_GRF])
+        np.multiply(o, self._obs_scale, out=o)  # GRF in body weights, the rest unscaled
         # clip into the bounds; fmax/fmin also map a NaN to the lower bound, so the result is always in the space
         np.fmin(np.fmax(o, self._obs_lo, out=o), self._obs_hi, out=o)
         obs = o.astype(np.float32)
@@ -729,5 +742,4 @@ class CPGWalkEnv(gym.Env):
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
-        self._x = self.sim.state.x
-        self._D = self.sim.state.D
+        self._make_views()  # views do not survive pickling as views

@@ -25,6 +25,9 @@ from .state import SimState
 from .trajectory import Trajectory
 
 
+_NO_REC = np.zeros((0, L.NREC))  # shared empty trajectory buffer of step() (nothing is ever written to it)
+
+
 def _progress(total: float, enabled: bool, desc: str):
     if not enabled:
         return None
@@ -213,7 +216,7 @@ class Simulator:
         r = np.asarray(residual, dtype=float)
         if r.shape != (L.NMUS,):
             raise ValueError(f"residual must have shape ({L.NMUS},), got {r.shape}")
-        if not np.all(np.isfinite(r)):
+        if not np.isfinite(r).all():
             raise ValueError("residual contains non-finite values")
         return r
 
@@ -224,10 +227,9 @@ class Simulator:
         """
         st = self.state
         r = self._residual(residual)
-        empty = np.zeros((0, L.NREC))
         self._ensure_event_room(n_steps)
         refresh_command(st.x, st.D, st.pos_buf, self.P, r)
-        run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, int(n_steps), r, 0, empty, 0, self._ev)
+        run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, int(n_steps), r, 0, _NO_REC, 0, self._ev)
         return self.status
 
     def step_seconds(self, seconds: float, residual: np.ndarray | None = None) -> str:
