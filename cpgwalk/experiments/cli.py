@@ -1,0 +1,139 @@
+"""``cpgwalk robustness``: the paper's Sect. 3 experiments on one or more parameter sets.
+
+Usage::
+
+    cpgwalk robustness CONFIG [CONFIG ...] --experiment NAME --out DIR
+        [--modes none,off,contact,both] [--workers N | --scheduler ADDRESS] [--grid SPEC] [--seconds S]
+        [--early S] [--warmup S] [--kphi LIST] [--kphi-grid SPEC] [--pushes LIST] [--bisect SPEC]
+        [--mode-kphi paper|MODE=K,...] [--set KEY=VALUE ...] [--max-cells N] [--no-figures] [--quiet]
+
+NAME is one of posture (Fig. 6), grid (Fig. 7), recovery (Fig. 8), kphi (Fig. 9), thresholds (mass and slope,
+Figs. 10-12), report (rebuild ``DIR/report.md`` from what is there) or all (everything, then the report).
+Re-running the same command reuses every finished cell in ``DIR/cells.jsonl``; ``--max-cells N`` stops after N
+new cells (run again to continue). Exit codes: 0 done, 1 done but cells are still pending (budget), 2 bad
+usage (nothing written).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+EXIT_OK, EXIT_PENDING, EXIT_USAGE = 0, 1, 2
+
+
+def register(subparsers) -> None:
+    """Add the ``robustness`` subcommand to the ``cpgwalk`` parser (called by :mod:`cpgwalk.cli`)."""
+    from ..config import RESET_MODES
+    from .grid import GRID_PRESETS
+    from .run import ALIASES, EXPERIMENTS
+    from .sweep import DEFAULT_KPHI
+    from .thresholds import DEFAULT_BISECT
+
+    p = subparsers.add_parser(
+        "robustness", help="the paper's robustness experiments (Figs. 6-12) and a report",
+        description="Posture shares and ablations (Fig. 6), perturbation grid (Fig. 7), recovery traces (Fig. 8), "
+                    "K_phi sweep (Fig. 9), trunk-mass and slope thresholds (Figs. 10-12) and a Markdown report "
+                    "comparing several parameter sets with the paper. Finished cells are cached in DIR, so an "
+                    "interrupted or repeated run continues where it stopped.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="grid spec: a preset (" + ", ".join(f"{k}: {v}" for k, v in GRID_PRESETS.items())
+               + ") or 'impulse=LIST; timing=LIST' where LIST is numbers and inclusive ranges start:stop:step.")
+    p.add_argument("configs", nargs="*", metavar="CONFIG",
+                   help="YAML configs (parameter sets) to compare (none needed for --experiment report)")
+    p.add_argument("--experiment", required=True, metavar="NAME",
+                   help=f"one of {', '.join(EXPERIMENTS)} (aliases: {', '.join(ALIASES)})")
+    p.add_argument("--out", required=True, type=Path, metavar="DIR", help="output folder (also the cell cache)")
+    p.add_argument("--modes", default=",".join(RESET_MODES), metavar="LIST",
+                   help="phase-reset modes of the Fig. 7 grid (default: all four)")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="local worker processes (default: all cores; 1 = in this process)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="dask.distributed scheduler (tcp://host:8786) instead of local processes")
+    p.add_argument("--grid", default="paper", metavar="SPEC", help="perturbation grid (default: paper)")
+    p.add_argument("--kphi-grid", default=None, metavar="SPEC", help="grid of the K_phi sweep (default: --grid)")
+    p.add_argument("--kphi", default=DEFAULT_KPHI, metavar="LIST", help=f"K_phi values (default {DEFAULT_KPHI})")
+    p.add_argument("--pushes", default="2@0,-2@15,7@15,-7@10", metavar="LIST",
+                   help="Fig. 8 pushes IMPULSE@TIMING (N s @ %%), run in modes none and both")
+    p.add_argument("--bisect", default=DEFAULT_BISECT, metavar="SPEC",
+                   help=f"threshold ranges lo:hi:resolution (default '{DEFAULT_BISECT}')")
+    p.add_argument("--seconds", type=float, default=10.0, metavar="S",
+                   help="observation window after a perturbation [s] (paper and default: 10)")
+    p.add_argument("--early", type=float, default=None, metavar="S",
+                   help="'fell early' limit [s] (default: half the window; paper 5)")
+    p.add_argument("--warmup", type=float, default=5.0, metavar="S",
+                   help="warm-up before the branching heel contact [s] (default 5)")
+    p.add_argument("--leg", choices=("right", "left"), default="right",
+                   help="foot whose heel contact is 0 %% of the gait cycle and the branching point (default right)")
+    p.add_argument("--allow-unsteady", action="store_true",
+                   help="accept a baseline whose unperturbed walk falls within the window (for testing the "
+                        "machinery on a model that does not walk; its cells are then not meaningful)")
+    p.add_argument("--mode-kphi", default=None, metavar="MAP",
+                   help="K_phi per mode: 'paper' (off 4.0, contact 2.0, both 1.7; App. A.1) or e.g. off=4,contact=2 "
+                        "(default: the config's K_phi in every mode)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="config override for every CONFIG (e.g. --set integrator.dt_s=5e-4); repeatable")
+    p.add_argument("--max-cells", type=int, default=None, metavar="N",
+                   help="compute at most N new cells, then stop (re-run to continue)")
+    p.add_argument("--no-figures", action="store_true", help="write the tables only")
+    p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.set_defaults(func=cmd_robustness)
+
+
+def _error(msg: str) -> int:
+    print(f"cpgwalk robustness: error: {msg}", file=sys.stderr)
+    return EXIT_USAGE
+
+
+def cmd_robustness(args: argparse.Namespace) -> int:
+    """Handler of ``cpgwalk robustness`` (returns the exit code)."""
+    from ..cli import UsageError, parse_set
+    from ..config import ConfigError
+    from .run import Settings, load_entries, resolve_experiment, run_experiments
+    from .spec import SpecError
+
+    try:
+        overrides = parse_set(args.overrides)
+        name = resolve_experiment(args.experiment)
+        settings = Settings(modes=args.modes, grid=args.grid, kphi_grid=args.kphi_grid, kphi=args.kphi,
+                            pushes=args.pushes, bisect=args.bisect, window_s=args.seconds, early_s=args.early,
+                            warmup_s=args.warmup, leg=args.leg, require_steady=not args.allow_unsteady,
+                            mode_kphi=args.mode_kphi, overrides=overrides,
+                            workers=args.workers, scheduler=args.scheduler, max_cells=args.max_cells,
+                            figures=not args.no_figures, progress=not args.quiet, quiet=args.quiet)
+        settings.resolve()
+        if name != "report":
+            if not args.configs:
+                raise SpecError(f"--experiment {name} needs at least one CONFIG")
+            load_entries(args.configs, overrides)  # every config checked before anything is written
+    except (UsageError, SpecError, ConfigError) as exc:
+        return _error(str(exc))
+    except (FileNotFoundError, ValueError) as exc:
+        return _error(str(exc))
+    command = "cpgwalk robustness " + " ".join(shlex.quote(a) for a in _argv(args))
+    try:
+        res = run_experiments(args.configs, name, args.out, settings, command=command)
+    except KeyboardInterrupt:
+        print("cpgwalk robustness: interrupted; finished cells are kept in "
+              f"{args.out / 'cells.jsonl'} (run the same command to continue)", file=sys.stderr)
+        return 130
+    st = res.get("stats") or {}
+    if not args.quiet:
+        print(f"robustness {name}: {st.get('computed', 0)} cells computed, {st.get('cached', 0)} reused, "
+              f"{st.get('pending', 0)} pending -> {args.out}"
+              + (f" (report: {res['report']})" if res.get("report") else ""))
+    return EXIT_PENDING if st.get("pending") else EXIT_OK
+
+
+def _argv(args: argparse.Namespace) -> list[str]:
+    out = list(map(str, args.configs)) + ["--experiment", args.experiment, "--out", str(args.out)]
+    for flag, val in (("--modes", args.modes), ("--grid", args.grid), ("--seconds", args.seconds),
+                      ("--warmup", args.warmup), ("--leg", args.leg), ("--workers", args.workers),
+                      ("--max-cells", args.max_cells)):
+        if val is not None:
+            out += [flag, str(val)]
+    for o in args.overrides:
+        out += ["--set", o]
+    return out

@@ -1,0 +1,101 @@
+"""Fig. 9: tolerance of perturbing forces against the interlimb coupling gain K_phi (eq. 4 / 7).
+
+For each K_phi the Fig. 7 grid is run with phase resetting at both foot off and foot contact, and the
+successful cells (walked > ``window_s`` after the push; the paper's white boxes) are counted. The reference is
+the same grid without phase resetting at the config's own K_phi (the paper's Fig. 7A count). Cells are shared
+with the Fig. 7 grid through the cell cache (same config, mode and cell give the same key).
+
+Derived numbers (:func:`analyse_sweep`): the K_phi with the largest count (all ties listed) and the K_phi values
+where the count curve crosses the no-reset reference (linear interpolation between neighbouring K_phi; the
+paper: optimum 1.7, crossings 0.8 and 3.4).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Sequence
+
+from .context import ConfigEntry, Context, write_csv, write_summary
+from .grid import OUTCOMES, GridSpec, count_outcomes, run_grid_cells
+
+__all__ = ["DEFAULT_KPHI", "analyse_sweep", "crossings", "run_kphi_sweep"]
+
+DEFAULT_KPHI = "0.2,0.5,0.8,1.1,1.4,1.7,2.0,2.5,3.0,3.4,4.0,5.0"
+"""Default K_phi values [rad/s] (around the paper's optimum 1.7 and its crossings 0.8 / 3.4)."""
+
+
+def crossings(xs: Sequence[float], ys: Sequence[float], level: float) -> list[float]:
+    """x where the piecewise-linear curve ``ys(xs)`` crosses ``level`` (a touch counts once)."""
+    out: list[float] = []
+    for (x0, y0), (x1, y1) in zip(zip(xs, ys, strict=True), zip(xs[1:], ys[1:], strict=True), strict=False):
+        d0, d1 = y0 - level, y1 - level
+        if d0 == 0 and (not out or out[-1] != x0):
+            out.append(float(x0))
+        elif d0 * d1 < 0:
+            out.append(float(x0 + (x1 - x0) * d0 / (d0 - d1)))
+    if len(xs) and ys[-1] == level and (not out or out[-1] != xs[-1]):
+        out.append(float(xs[-1]))
+    return out
+
+
+def analyse_sweep(kphi: Sequence[float], counts: Sequence[int], reference: int | None) -> dict[str, Any]:
+    """Optimum K_phi (argmax of ``counts``, ties kept) and crossings with the reference count.
+
+    Returns
+    -------
+    dict with ``best_count``, ``optimum_K_phi`` (list), ``crossings`` (list), ``lower_crossing`` and
+    ``upper_crossing`` (the crossings below / above the optimum nearest to it, NaN if none).
+    """
+    if not len(kphi):
+        return {"best_count": None, "optimum_K_phi": [], "crossings": [], "lower_crossing": math.nan,
+                "upper_crossing": math.nan}
+    best = max(counts)
+    opt = [float(k) for k, c in zip(kphi, counts, strict=True) if c == best]
+    cr = crossings(list(kphi), list(counts), reference) if reference is not None else []
+    lo = [c for c in cr if c <= min(opt)]
+    hi = [c for c in cr if c >= max(opt)]
+    return {"best_count": int(best), "optimum_K_phi": opt, "crossings": cr,
+            "lower_crossing": max(lo) if lo else math.nan, "upper_crossing": min(hi) if hi else math.nan}
+
+
+def run_kphi_sweep(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, kphi: Sequence[float]) -> dict:
+    """Fig. 9 for every config: ``kphi/results.csv`` (one row per K_phi and mode) and ``fig9_<config>.png``."""
+    folder = ctx.folder("kphi")
+    kphi = sorted(float(k) for k in kphi)
+    groups = []
+    for e in entries:
+        groups.append(({"config": e.label, "mode": "none", "role": "reference"}, ctx.base(e.config, "none")))
+        for k in kphi:
+            groups.append(({"config": e.label, "mode": "both", "role": "sweep"}, ctx.base(e.config, "both", k)))
+    rows = run_grid_cells(ctx, groups, grid.cells(), desc="Fig. 9 K_phi sweep")
+
+    table, summary = [], {"experiment": "kphi", "grid": grid.describe(), "K_phi": kphi, "configs": {}}
+    for e in entries:
+        ref_rows = [r for r in rows if r["config"] == e.label and r["role"] == "reference"]
+        ref = count_outcomes(ref_rows)
+        table.append({"config": e.label, "mode": "none", "role": "reference", "K_phi": ref_rows[0]["K_phi"], **ref})
+        counts, complete = [], ref["pending"] == 0
+        for k in kphi:
+            sel = [r for r in rows if r["config"] == e.label and r["role"] == "sweep" and r["K_phi"] == k]
+            c = count_outcomes(sel)
+            complete &= c["pending"] == 0
+            counts.append(c["walked"])
+            table.append({"config": e.label, "mode": "both", "role": "sweep", "K_phi": k, **c})
+        ana = analyse_sweep(kphi, counts, ref["walked"])
+        bases = [ctx.base(e.config, "none")] + [ctx.base(e.config, "both", k) for k in kphi]
+        bls = ctx.baselines(bases)
+        summary["configs"][e.label] = {
+            "walked": counts, "reference_walked": ref["walked"], "reference_K_phi": ref_rows[0]["K_phi"],
+            "n_cells": len(grid), "complete": complete, **ana,
+            "baseline_ok": [bl.ok for bl in bls[1:]], "reference_baseline_ok": bls[0].ok,
+            "fell_before_push": [r["fell_before_push"] for r in table if r["config"] == e.label
+                                 and r["role"] == "sweep"],
+        }
+    write_csv(folder / "results.csv", table, ("config", "role", "mode", "K_phi", *OUTCOMES, "pending", "total"))
+    if ctx.figures:
+        from .figures import fig9_kphi
+
+        summary["figures"] = [fig9_kphi(summary["configs"][e.label], kphi, folder / f"fig9_{e.label}.png",
+                                        title=e.label).name for e in entries]
+    write_summary(folder, summary)
+    return summary
