@@ -41,6 +41,7 @@ objective:
   terms:
     survive:    {weight: 100.0, cap: 1.0}                     # part of T not walked
     fall:       {weight: 20.0, cap: 1.0}                      # 1 if fell or diverged
+    progress:   {weight: 0.0, target: 1.4, cap: 1.0}          # part of the distance at 1.4 m/s not covered
     speed:      {weight: 10.0, target: 1.4, tol: 0.1, cap: 25.0}    # ((v_com - 1.4 m/s) / tol)^2 (Sect. 3.1)
     cycle:      {weight: 10.0, target: 1.0, tol: 0.05, cap: 25.0}   # ((T_cycle - 1.0 s) / tol)^2 (Sect. 2.3.1)
     pitch:      {weight: 5.0, target: 0.0, tol: 0.05, cap: 25.0}    # (rms(theta_trunk - 0) / tol)^2: near vertical

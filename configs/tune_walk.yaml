@@ -1,6 +1,7 @@
 # Walking setup used to make configs/tuned.yaml (stage 1 of the README pipeline: tune without reset).
 # Differs from configs/tune.yaml in: the space (all 45 weights, pulses, K_phi, posture), the rollout length
-# (10 s) and the integration step (0.5 ms, verified at 0.1 ms afterwards).
+# (10 s), the integration step (0.5 ms, verified at 0.1 ms afterwards) and the objective: fallen runs are scored
+# on the part they walked and the tolerances are wide, so that walking forward and falling late beats standing.
 # Based on the default tuning setup of `cpgwalk tune` (CMA-ES over the nervous-system parameters, paper Sect. 2.4).
 # Schema: optimize/settings.py (strict: unknown keys are rejected and the valid ones listed).
 # Every value here is also the built-in default; change a copy, or override single keys on the command line
@@ -38,16 +39,17 @@ objective:
   seconds: 10.0           # rollout length T [s]: "survive" = 1 - t_walked / T
   transient_s: 2.0        # gait measures (speed, cycle, pitch) use t >= transient_s
   min_swing_s: 0.1        # debounce of foot contact / off (cpgwalk.measures)
-  fallen_terms: cap       # a fallen run gets every gait term at its cap: ranked only by the time it survived
+  fallen_terms: measured  # a fallen run is scored on the part it walked (tune.yaml: cap)
   # cost = sum of weight * value; values lie in [0, cap] (survive, fall, robustness in [0, 1]), so the cost
   # is always finite; an undefined measure (no gait cycle yet) costs its cap. See optimize/objective.py.
   terms:
     survive:    {weight: 100.0, cap: 1.0}                     # part of T not walked
     fall:       {weight: 20.0, cap: 1.0}                      # 1 if fell or diverged
-    speed:      {weight: 10.0, target: 1.4, tol: 0.1, cap: 25.0}    # ((v_com - 1.4 m/s) / tol)^2 (Sect. 3.1)
-    cycle:      {weight: 10.0, target: 1.0, tol: 0.05, cap: 25.0}   # ((T_cycle - 1.0 s) / tol)^2 (Sect. 2.3.1)
-    pitch:      {weight: 5.0, target: 0.0, tol: 0.05, cap: 25.0}    # (rms(theta_trunk - 0) / tol)^2: near vertical
-    effort:     {weight: 0.0, target: 0.0, tol: 1.0, cap: 25.0}     # mean sum_m a_m^2 above target, / tol
+    progress:   {weight: 100.0, target: 1.4, cap: 1.0}         # part of the distance at 1.4 m/s not covered
+    speed:      {weight: 2.0, target: 1.4, tol: 0.2, cap: 25.0}    # ((v_com - 1.4 m/s) / tol)^2 (Sect. 3.1)
+    cycle:      {weight: 2.0, target: 1.0, tol: 0.1, cap: 25.0}   # ((T_cycle - 1.0 s) / tol)^2 (Sect. 2.3.1)
+    pitch:      {weight: 2.0, target: 0.0, tol: 0.1, cap: 25.0}    # (rms(theta_trunk - 0) / tol)^2: near vertical
+    effort:     {weight: 0.0, target: 0.0, tol: 5.0, cap: 25.0}     # mean sum_m a_m^2 above target, / tol
     robustness: {weight: 0.0, cap: 1.0}                       # mean over pushes of 1 - t_walked / T_push
   # Push set of the robustness term (only used with robustness.weight > 0): the same rollout with
   # scenario.push set (force on the HAT COM, paper Sect. 3.3.1); only runs that walked the whole T are pushed.

@@ -8,6 +8,8 @@ term         value                                                              
 ============ ======================================================================= ===========
 survive      ``1 - t_walked / T``: the part of the rollout not walked                [0, 1]
 fall         1 if the run fell or diverged, else 0                                  {0, 1}
+progress     ``1 - min(1, max(0, d / (target T)))``, d = forward COM distance [m]:   [0, 1]
+             the part of the distance a ``target`` m/s walk would cover not covered
 speed        ``((v - target) / tol)^2``, v = mean forward COM velocity after the     [0, cap]
              transient [m/s]
 cycle        ``((T_cycle - target) / tol)^2``, mean gait cycle after the transient   [0, cap]
@@ -41,7 +43,7 @@ from cpgwalk.config import Config, ConfigError
 
 from .settings import ObjectiveSettings
 
-TERM_NAMES: tuple[str, ...] = ("survive", "fall", "speed", "cycle", "pitch", "effort", "robustness")
+TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness")
 GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort")
 MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
                                   "stance_fraction", "pitch_rms_rad", "effort", "push_survived")
@@ -104,6 +106,8 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "survive": min(1.0, max(0.0, 1.0 - m["time_walked_s"] / obj.seconds)) if math.isfinite(
             m["time_walked_s"]) else 1.0,
         "fall": 1.0 if fell else 0.0,
+        "progress": (min(1.0, max(0.0, 1.0 - m["distance_m"] / (t.progress.target * obj.seconds)))
+                     if math.isfinite(m["distance_m"]) else 1.0),
         "speed": _sq(m["speed_mps"], t.speed.target, t.speed.tol, t.speed.cap),
         "cycle": _sq(m["gait_cycle_s"], t.cycle.target, t.cycle.tol, t.cycle.cap),
         "pitch": _sq(m["pitch_rms_rad"], 0.0, t.pitch.tol, t.pitch.cap),
@@ -137,7 +141,7 @@ def total_cost(terms: dict[str, float], obj: ObjectiveSettings) -> float:
 def worst_terms(obj: ObjectiveSettings) -> dict[str, float]:
     """The largest value of every term (used for failed evaluations)."""
     t = obj.terms
-    return {"survive": 1.0, "fall": 1.0, **{k: getattr(t, k).cap for k in GAIT_TERMS}, "robustness": 1.0}
+    return {"survive": 1.0, "fall": 1.0, "progress": 1.0, **{k: getattr(t, k).cap for k in GAIT_TERMS}, "robustness": 1.0}
 
 
 def penalty_result(obj: ObjectiveSettings, tag: tuple[int, int], status: str, error: str) -> dict:

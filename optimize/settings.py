@@ -121,10 +121,11 @@ def _term(**kw: Any) -> Any:
 
 @dataclass(frozen=True)
 class Terms:
-    """The named cost terms. ``survive``, ``fall`` and ``robustness`` lie in [0, 1]."""
+    """The named cost terms. ``survive``, ``fall``, ``progress`` and ``robustness`` lie in [0, 1]."""
 
     survive: Term = _term(weight=100.0, cap=1.0)
     fall: Term = _term(weight=20.0, cap=1.0)
+    progress: Term = _term(weight=0.0, target=1.4, cap=1.0)
     speed: Term = _term(weight=10.0, target=1.4, tol=0.1)
     cycle: Term = _term(weight=10.0, target=1.0, tol=0.05)
     pitch: Term = _term(weight=5.0, target=0.0, tol=0.05)
