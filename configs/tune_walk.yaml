@@ -33,7 +33,9 @@ space:
   # Overrides for a group or a single parameter (field by field; the most specific wins), e.g.
   #   weights.SO[1]: {hi: 3.0}
   #   posture_gains: {step: 0.2}
-  bounds: {}
+  bounds:                 # the 33 weights the paper leaves at 0 start still and explore in small steps
+    weights45: {step: 0.1}
+    weights12: {step: 0.4}
 
 objective:
   seconds: 10.0           # rollout length T [s]: "survive" = 1 - t_walked / T
@@ -43,9 +45,9 @@ objective:
   # cost = sum of weight * value; values lie in [0, cap] (survive, fall, robustness in [0, 1]), so the cost
   # is always finite; an undefined measure (no gait cycle yet) costs its cap. See optimize/objective.py.
   terms:
-    survive:    {weight: 100.0, cap: 1.0}                     # part of T not walked
-    fall:       {weight: 20.0, cap: 1.0}                      # 1 if fell or diverged
-    progress:   {weight: 100.0, target: 1.4, cap: 1.0}         # part of the distance at 1.4 m/s not covered
+    survive:    {weight: 30.0, cap: 1.0}                      # part of T not walked
+    fall:       {weight: 0.0, cap: 1.0}                       # 1 if fell or diverged
+    progress:   {weight: 150.0, target: 1.4, cap: 1.0}         # part of the distance at 1.4 m/s not covered
     speed:      {weight: 2.0, target: 1.4, tol: 0.2, cap: 25.0}    # ((v_com - 1.4 m/s) / tol)^2 (Sect. 3.1)
     cycle:      {weight: 2.0, target: 1.0, tol: 0.1, cap: 25.0}   # ((T_cycle - 1.0 s) / tol)^2 (Sect. 2.3.1)
     pitch:      {weight: 2.0, target: 0.0, tol: 0.1, cap: 25.0}    # (rms(theta_trunk - 0) / tol)^2: near vertical

@@ -95,7 +95,7 @@ def _command(prog: str, args: argparse.Namespace) -> list[str]:
         if key == "config":
             out.insert(len(prog.split()), str(val))
             continue
-        flag = "--" + key.replace("_", "-")
+        flag = "--set" if key == "config_set" else "--" + key.replace("_", "-")
         for v in (val if isinstance(val, list) else [val]):
             out += [flag] if v is True else [flag, str(v)]
     return out
