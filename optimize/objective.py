@@ -141,7 +141,8 @@ def total_cost(terms: dict[str, float], obj: ObjectiveSettings) -> float:
 def worst_terms(obj: ObjectiveSettings) -> dict[str, float]:
     """The largest value of every term (used for failed evaluations)."""
     t = obj.terms
-    return {"survive": 1.0, "fall": 1.0, "progress": 1.0, **{k: getattr(t, k).cap for k in GAIT_TERMS}, "robustness": 1.0}
+    return {"survive": 1.0, "fall": 1.0, "progress": 1.0, **{k: getattr(t, k).cap for k in GAIT_TERMS},
+            "robustness": 1.0}
 
 
 def penalty_result(obj: ObjectiveSettings, tag: tuple[int, int], status: str, error: str) -> dict:

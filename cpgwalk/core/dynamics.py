@@ -359,8 +359,8 @@ def solve_spd(M, h, out, Lf):
 def link_frames(q, P, out):
     """Positions of the model's landmarks for drawing and measures.
 
-    ``out`` (2, 13, 2) [m]: out[leg, k] for k = 0 hip, 1 knee, 2 ankle, 3 heel, 4 heel_inner, 5 toe_inner, 6 toe, 7 thigh COM,
-    8 shank COM, 9 foot COM, 10 HAT COM, 11 HAT top (2 * COM height), 12 unused.
+    ``out`` (2, 13, 2) [m]: out[leg, k] for k = 0 hip, 1 knee, 2 ankle, 3 heel, 4 heel_inner, 5 toe_inner,
+    6 toe, 7 thigh COM, 8 shank COM, 9 foot COM, 10 HAT COM, 11 HAT top (2 * COM height), 12 unused.
     """
     th0 = q[2]
     c0 = math.cos(th0)

@@ -24,7 +24,6 @@ from .initial import winter_heel_contact
 from .state import SimState
 from .trajectory import Trajectory
 
-
 _NO_REC = np.zeros((0, L.NREC))  # shared empty trajectory buffer of step() (nothing is ever written to it)
 
 
