@@ -49,6 +49,7 @@ objective:
     robustness: {weight: 0.0, cap: 1.0}                       # mean over pushes of 1 - t_walked / T_push
   # Push set of the robustness term (only used with robustness.weight > 0): the same rollout with
   # scenario.push set (force on the HAT COM, paper Sect. 3.3.1); only runs that walked the whole T are pushed.
+  also_mode: ""           # also evaluate under this phase-reset mode and average (e.g. both); "": off
   push_seconds: 0.0       # push rollout length [s]; 0: objective.seconds
   pushes:
     forward_small:  {force_N: 100.0, start_s: 4.0, duration_s: 0.1}

@@ -1,14 +1,15 @@
 # Stage-4 (phase resetting) used for configs/tuned.yaml: with the reset phases calibrated (App. A.2) the
-# closed loop of resets and contacts drifts on our body, so phi_off and phi_contact are tuned for walking with
-# resets at foot off and contact (run with --set nervous.phase_reset.mode=both). Only they change: walking
-# without reset is untouched. Otherwise as configs/tune_walk_upright.yaml (stage 3).
+# closed loop of resets and contacts drifts on our body (the model falls within 1.3 s with resets), so
+# K_phi, the reset phases, the posture parameters and the 12 paper weights are tuned in small steps for walking
+# with resets at foot off and contact (run with --set nervous.phase_reset.mode=both) AND without reset
+# (objective.also_mode: none, costs averaged). Otherwise as configs/tune_walk_upright.yaml (stage 3).
 space:
   # Groups: K_phi, pulses (= pulse_starts + pulse_widths), weights12 (the 12 weights the paper leaves
   # non-zero), weights45 (all), reset (phi_off, phi_contact), posture (= posture_refs + posture_gains), all (66).
   # Single parameters by name (0-based list indices, as in the YAML lists): K_phi, pulses.start_rad[0],
   # pulses.width_rad[4], weights.SO[1] (= the paper's w_SO,2), phase_reset.phi_off_rad, posture.K_trunk_GM, ...
   # The paper's second step tuned the weights and the six posture gains by hand (Sect. 2.4): the default.
-  include: [reset]
+  include: [K_phi, reset, posture, weights12]
   exclude: []
   # Bounds policy per kind. Give lo and hi (absolute, in the parameter's unit), or delta (x0 +- delta around
   # the base config's value). scale: linear or log (log needs lo > 0). step: initial CMA standard deviation in
@@ -29,8 +30,8 @@ space:
   #   weights.SO[1]: {hi: 3.0}
   #   posture_gains: {step: 0.2}
   bounds:                 # the 33 weights the paper leaves at 0 start still and explore in small steps
-    weights45: {step: 0.02}
-    weights12: {step: 0.05}
+    weights12: {step: 0.03}
+    reset: {step: 0.15}
 
 objective:
   seconds: 20.0           # rollout length T [s]: "survive" = 1 - t_walked / T
@@ -50,13 +51,14 @@ objective:
     robustness: {weight: 0.0, cap: 1.0}                       # mean over pushes of 1 - t_walked / T_push
   # Push set of the robustness term (only used with robustness.weight > 0): the same rollout with
   # scenario.push set (force on the HAT COM, paper Sect. 3.3.1); only runs that walked the whole T are pushed.
+  also_mode: none
   push_seconds: 0.0       # push rollout length [s]; 0: objective.seconds
   pushes:
     forward_small:  {force_N: 100.0, start_s: 4.0, duration_s: 0.1}
     backward_small: {force_N: -100.0, start_s: 4.0, duration_s: 0.1}
 
 cma:
-  sigma0: 0.2             # initial step in the normalised space u in [0, 1]^n (0.2 = a fifth of each range)
+  sigma0: 0.05            # initial step in the normalised space u in [0, 1]^n (0.2 = a fifth of each range)
   # Extra pycma options, checked against cma.CMAOptions() (unknown ones are an error). The tuner itself sets
   # bounds, BoundaryHandler, CMA_stds, popsize, randn, seed and the verbosity options.
   options:

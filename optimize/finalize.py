@@ -1,8 +1,10 @@
 """Turn the best config of the last run of a tuning pipeline into a shipped config with its full provenance.
 
-``python -m optimize.finalize RUN_DIR [RUN_DIR ...] --out configs/tuned.yaml [--dt 1e-4] [--name tuned]``
+``python -m optimize.finalize RUN_DIR [RUN_DIR ...] --out configs/tuned.yaml [--dt 1e-4] [--name tuned]
+[--config FILE] [--set KEY=VALUE ...] [--note TEXT ...]``
 
-The runs are given in pipeline order; the last run's ``best.yaml`` is re-validated with the reference
+The runs are given in pipeline order; the last run's ``best.yaml`` (or ``--config``, e.g. its phase-reset
+calibration by ``cpgwalk calibrate-reset``) is re-validated with the reference
 integration step (0.1 ms by default) and written atomically with a header that lists, for every run, the
 exact command (from ``run.json``), the generations and evaluations, and the wall time of its sessions
 (from ``log.csv``).
@@ -37,10 +39,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--dt", type=float, default=1e-4, help="integration step of the shipped config [s]")
     ap.add_argument("--name", default="tuned")
+    ap.add_argument("--config", type=Path, default=None, help="config to ship (default: the last run's best.yaml)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="config override (repeatable)")
     ap.add_argument("--note", action="append", default=[], help="extra header line (repeatable)")
     a = ap.parse_args(argv)
-    best = a.runs[-1] / "best.yaml"
-    cfg = load_config(best, overrides={"integrator.dt_s": a.dt, "name": a.name})
+    from cpgwalk.cli import parse_set
+
+    best = a.config or a.runs[-1] / "best.yaml"
+    cfg = load_config(best, overrides={**parse_set(a.set), "integrator.dt_s": a.dt, "name": a.name})
     total = 0.0
     parts = []
     for r in a.runs:
@@ -51,6 +57,7 @@ def main(argv: list[str] | None = None) -> int:
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"
               + f"\nthen: python -m optimize.finalize {' '.join(map(str, a.runs))} --out {a.out} --dt {a.dt}"
+              + (f" --config {a.config}" if a.config else "") + "".join(f" --set {x}" for x in a.set)
               + "".join(f"\n{n}" for n in a.note))
     dump_config(cfg, a.out, header)
     print(header)

@@ -164,6 +164,31 @@ def _push_config(cfg: Config, push: Any) -> Config:
 
 
 def evaluate(job: EvalJob) -> dict:
+    """Evaluate one parameter set; with ``objective.also_mode`` also under that phase-reset mode, averaged.
+
+    The term values of the two runs are averaged (so the cost is the mean cost), the status is the first
+    non-walking status, and the measures are those of the run in the config's own mode with
+    ``time_walked_s`` the shorter of the two.
+    """
+    obj = job.objective
+    first = _evaluate_one(job)
+    if not obj.also_mode or first["status"] == "error":
+        return first
+    nv = job.config.nervous
+    cfg2 = dataclasses.replace(job.config, nervous=dataclasses.replace(
+        nv, phase_reset=dataclasses.replace(nv.phase_reset, mode=obj.also_mode)))
+    second = _evaluate_one(EvalJob(cfg2, obj, job.tag))
+    if second["status"] == "error":
+        return second
+    terms = {k: 0.5 * (first["terms"][k] + second["terms"][k]) for k in first["terms"]}
+    status = first["status"] if first["status"] != "walking" else second["status"]
+    m = dict(first["measures"])
+    m["time_walked_s"] = min(first["measures"]["time_walked_s"], second["measures"]["time_walked_s"])
+    return {"tag": tuple(job.tag), "cost": total_cost(terms, obj), "status": status, "error": "",
+            "terms": terms, "measures": m}
+
+
+def _evaluate_one(job: EvalJob) -> dict:
     """Evaluate one parameter set: the unperturbed rollout, then (if it survived) the push rollouts.
 
     Returns

@@ -144,6 +144,9 @@ class ObjectiveSettings:
         "gait terms of a run that fell: cap (their maximum, so only the time survived ranks fallen runs) "
         "or measured (computed on the part walked)"))
     terms: Terms = field(default_factory=Terms)
+    also_mode: str = _choice("", "none", "off", "contact", "both", default="", doc=(
+        "if set, every candidate is also evaluated with this phase-reset mode and the term values of the two "
+        "runs are averaged (a candidate counts as walking only if both runs walk)"))
     push_seconds: float = _num("s", 0.0, default=0.0, doc="rollout length of push runs; 0: same as seconds")
     pushes: dict[str, Push] = field(default_factory=lambda: {
         "forward_small": Push(force_N=100.0, start_s=4.0, duration_s=0.1),
