@@ -40,12 +40,12 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--seed", type=int, default=0, help="seed of training, pushes and evaluation (default 0)")
     p.add_argument("--vec", choices=("subproc", "dummy"), default="subproc",
                    help="vectorisation: SB3 SubprocVecEnv (processes) or DummyVecEnv (default subproc)")
-    p.add_argument("--config", default=None, help="model config YAML (default: the env's, configs/paper.yaml)")
+    p.add_argument("--config", default=None, help="model config YAML (default: the env's, configs/tuned.yaml)")
     p.add_argument("--frame-skip", type=int, default=100, help="0.1 ms steps per control step (default 100)")
-    p.add_argument("--episode-seconds", type=float, default=3.0, help="episode length [s] (default 3)")
-    p.add_argument("--push-force", type=float, default=80.0, help="max |push force| [N] (default 80)")
-    p.add_argument("--push-start", type=float, nargs=2, default=(0.1, 0.5), metavar=("LO", "HI"),
-                   help="push start time range [s] (default 0.1 0.5)")
+    p.add_argument("--episode-seconds", type=float, default=6.0, help="episode length [s] (default 6)")
+    p.add_argument("--push-force", type=float, default=150.0, help="max |push force| [N] (default 150)")
+    p.add_argument("--push-start", type=float, nargs=2, default=(1.5, 4.0), metavar=("LO", "HI"),
+                   help="push start time range [s] (default 1.5 4.0)")
     p.add_argument("--push-duration", type=float, default=0.1, help="push duration [s] (default 0.1, as the paper)")
     p.add_argument("--eval-episodes", type=int, default=10, help="held-out pushes for evaluation (default 10)")
     p.add_argument("--n-steps", type=int, default=256, help="PPO rollout length per env (default 256)")

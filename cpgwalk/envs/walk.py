@@ -25,8 +25,8 @@ from ..params import total_mass
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "configs" / "paper.yaml"
-"""The paper's configuration (``configs/paper.yaml`` of the source tree), used when ``config`` is None."""
+DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "configs" / "tuned.yaml"
+"""The tuned walking configuration (``configs/tuned.yaml`` of the source tree), used when ``config`` is None."""
 
 ACTION_COMPONENTS: tuple[str, ...] = ("weights", "posture_gains", "residual")
 """Action components, in the order their segments appear in the action vector."""
@@ -110,8 +110,10 @@ class CPGWalkEnv(gym.Env):
     posture parameters (eq. 8-9), once per control step of `frame_skip` integration steps. A zero action leaves
     the paper's controller unchanged; in `"residual"` mode it reproduces `Simulator.step` exactly.
 
-    With the paper's parameters on the substitute body of `configs/paper.yaml` the model currently falls
-    within about 1 s (tuning is separate work); a fall ends the episode (`terminated=True`).
+    The default config is `configs/tuned.yaml` (the paper's model with CMA-tuned nervous-system parameters for
+    our substitute body, no phase resetting), which walks for over 60 s with a zero action. With the paper's
+    own values (`configs/paper.yaml`) the model falls within about 1 s. A fall ends the episode
+    (`terminated=True`).
 
     ## Action Space
     A `Box(-1, 1, (n,), float32)`, the concatenation of the segments named in `action_mode`, always in the
@@ -274,7 +276,7 @@ class CPGWalkEnv(gym.Env):
 
     | Parameter             | Type             | Default      | Description                                            |
     |-----------------------|------------------|--------------|--------------------------------------------------------|
-    | `config`              | path/dict/Config | `None`       | Model config; `None`: `configs/paper.yaml`             |
+    | `config`              | path/dict/Config | `None`       | Model config; `None`: `configs/tuned.yaml`             |
     | `config_overrides`    | dict             | `None`       | Dotted overrides, e.g. `{"nervous.K_phi": 2.0}`        |
     | `action_mode`         | str              | `"residual"` | `residual`, `weights`, `posture_gains` or a `+` join   |
     | `weight_set`          | str              | `"nonzero"`  | `"nonzero"` (config's non-zero $w_{mi}$) or `"all"`    |
@@ -456,7 +458,7 @@ class CPGWalkEnv(gym.Env):
     def _load(config: Any, overrides: dict[str, Any]) -> Config:
         if config is None:
             if not DEFAULT_CONFIG.exists():
-                raise ConfigError(f"default config {DEFAULT_CONFIG} not found; pass config=<path to paper.yaml>")
+                raise ConfigError(f"default config {DEFAULT_CONFIG} not found; pass config=<path to a config YAML>")
             config = DEFAULT_CONFIG
         if isinstance(config, Config):
             return load_config(to_dict(config), overrides) if overrides else config
