@@ -43,7 +43,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--config", default=None, help="model config YAML (default: the env's, configs/tuned.yaml)")
     p.add_argument("--frame-skip", type=int, default=100, help="0.1 ms steps per control step (default 100)")
     p.add_argument("--episode-seconds", type=float, default=6.0, help="episode length [s] (default 6)")
-    p.add_argument("--push-force", type=float, default=150.0, help="max |push force| [N] (default 150)")
+    p.add_argument("--push-force", type=float, default=100.0, help="max |push force| [N] (default 100)")
+    p.add_argument("--reset-noise", type=float, default=1e-3, help="env reset_noise_scale (default 1e-3)")
+    p.add_argument("--log-std-init", type=float, default=-2.0,
+                   help="initial log std of the Gaussian policy (default -2: small residuals at first)")
     p.add_argument("--push-start", type=float, nargs=2, default=(1.5, 4.0), metavar=("LO", "HI"),
                    help="push start time range [s] (default 1.5 4.0)")
     p.add_argument("--push-duration", type=float, default=0.1, help="push duration [s] (default 0.1, as the paper)")
@@ -93,7 +96,8 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     push_range = {"force_N": (-args.push_force, args.push_force), "start_s": tuple(args.push_start),
                   "duration_s": (args.push_duration, args.push_duration)}
-    env_kwargs = {"config": args.config, "action_mode": "residual", "frame_skip": args.frame_skip}
+    env_kwargs = {"config": args.config, "action_mode": "residual", "frame_skip": args.frame_skip,
+                  "reset_noise_scale": args.reset_noise}
     probe = gym.make(ENV_ID, **env_kwargs)
     dt = probe.unwrapped.dt
     max_steps = max(1, int(round(args.episode_seconds / dt)))
@@ -105,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
     venv = make_vec_env(ENV_ID, n_envs=args.n_envs, seed=args.seed, vec_env_cls=vec_cls,
                         env_kwargs={**env_kwargs, "push_randomization": push_range, "max_episode_steps": max_steps})
     model = PPO("MlpPolicy", venv, n_steps=args.n_steps, batch_size=64, n_epochs=5, learning_rate=3e-4,
-                gamma=0.99, gae_lambda=0.95, policy_kwargs={"net_arch": [64, 64], "log_std_init": -1.0},
+                gamma=0.99, gae_lambda=0.95, policy_kwargs={"net_arch": [64, 64], "log_std_init": args.log_std_init},
                 seed=args.seed, device=args.device, verbose=0)
     t0 = time.perf_counter()
     model.learn(total_timesteps=args.timesteps)
