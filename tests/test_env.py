@@ -15,7 +15,11 @@ import cpgwalk  # noqa: F401  (registers the env)
 from cpgwalk import Simulator
 from cpgwalk.core import layout as L
 from cpgwalk.envs import OBS_NAMES, CPGWalkEnv
-from cpgwalk.envs.walk import DEFAULT_CONFIG
+from cpgwalk.envs.walk import DEFAULT_CONFIG as TUNED_CONFIG
+
+# The tests below pin the paper's baseline config (its episodes end in a fall within ~1 s, which keeps them
+# fast and exercises termination); the env's default is the tuned walking gait (test at the end).
+DEFAULT_CONFIG = TUNED_CONFIG.parent / "paper.yaml"
 
 ENV_ID = "cpgwalk/CPGWalk-v0"
 MODES = [
@@ -31,7 +35,7 @@ REWARD_TERMS = ("forward", "alive", "effort", "action", "fall")
 
 
 def make(**kw) -> gym.Env:
-    return gym.make(ENV_ID, **kw)
+    return gym.make(ENV_ID, **{"config": DEFAULT_CONFIG, **kw})
 
 
 def rollout(env: gym.Env, actions: np.ndarray, seed: int | None = 0, options: dict | None = None):
@@ -459,3 +463,15 @@ def test_example_script_end_to_end(tmp_path):
     assert res["loaded_policy_matches"] and (tmp_path / "ppo_residual.zip").exists()
     for k in ("trained", "baseline"):
         assert 0.0 <= res[k]["success_rate"] <= 1.0 and len(res[k]["episodes"]) == 2
+
+
+def test_default_config_is_the_tuned_gait_and_walks_with_zero_action():
+    env = gym.make(ENV_ID, action_mode="residual", reset_noise_scale=0.0)
+    assert TUNED_CONFIG.name == "tuned.yaml"
+    assert env.unwrapped.config.name == "tuned"
+    env.reset(seed=0)
+    zero = np.zeros(env.action_space.shape, np.float32)
+    for _ in range(200):  # 2 s at the default 10 ms control period
+        _, _, terminated, truncated, info = env.step(zero)
+        assert not terminated and not truncated
+    assert env.unwrapped.sim.time == pytest.approx(2.0)
