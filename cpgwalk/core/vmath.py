@@ -4,7 +4,8 @@ numba calls the scalar libm for ``math.exp``/``math.sin``; the 18 muscles need 7
 evaluation, which dominated the step cost. These loops evaluate the same functions lane-parallel:
 
 * ``vexp``: Cody-Waite reduction ``x = k ln2 + r`` (|r| <= ln2/2), Taylor polynomial to r^13, scale by
-  ``2^k`` from a table. Arguments are clamped to [-700, 700].
+  ``2^k`` from a table. Arguments are clamped to [-700, 700] and the table index to its range, so a NaN
+  argument gives NaN (caught by the divergence check), never an out-of-bounds read.
 * ``vsin``: reduction ``x = k pi + r`` (|r| <= pi/2, two-constant Cody-Waite, accurate for |x| < 1e5), odd
   Taylor polynomial to r^23, sign ``(-1)^k``.
 
@@ -28,6 +29,7 @@ _PI_LO = 1.2246467991473532e-16
 _INV_PI = 0.3183098861837907
 _POW2 = np.array([2.0 ** k for k in range(-1022, 1024)])  # 2^k for k in [-1022, 1023]
 _POW2_OFF = 1022
+_POW2_LAST = len(_POW2) - 1
 
 
 @nb.njit(**JIT)
@@ -51,7 +53,9 @@ def vexp(a, out, n):
         p = p * r + 0.5
         p = p * r + 1.0
         p = p * r + 1.0
-        out[i] = p * _POW2[int(k) + _POW2_OFF]
+        j = int(k) + _POW2_OFF  # an integer clamp: safe even for a NaN argument (the result is then NaN)
+        j = min(max(j, 0), _POW2_LAST)
+        out[i] = p * _POW2[j]
 
 
 @nb.njit(**JIT)

@@ -227,6 +227,11 @@ class Simulator:
         st = self.state
         r = self._residual(residual)
         self._ensure_event_room(n_steps)
+        if self.status != "walking":
+            return self.status
+        if not (np.isfinite(st.x).all() and np.isfinite(st.D).all()):  # a state broken from outside
+            st.D[L.D_STATUS] = L.STATUS_DIVERGED
+            return self.status
         refresh_command(st.x, st.D, st.pos_buf, self.P, r)
         run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, int(n_steps), r, 0, _NO_REC, 0, self._ev)
         return self.status
