@@ -63,12 +63,28 @@ def gait_cycles(traj: Trajectory, t_from: float = 0.0, min_swing_s: float = 0.1)
     return {"cycle_s": np.asarray(cyc), "stance_fraction": np.asarray(stance)}
 
 
+def exact_mean(a) -> float:
+    """Mean with an exactly rounded sum (``math.fsum``): unlike ``np.mean`` its last bits do not depend on the
+    array's memory alignment, so results are bit-identical in every process (serial, pool, dask)."""
+    a = np.asarray(a, dtype=float).ravel()
+    return math.fsum(a) / len(a) if len(a) else math.nan
+
+
+def exact_std(a) -> float:
+    """Population standard deviation from :func:`exact_mean` (alignment-independent, see there)."""
+    a = np.asarray(a, dtype=float).ravel()
+    if not len(a):
+        return math.nan
+    m = exact_mean(a)
+    return math.sqrt(math.fsum((a - m) ** 2) / len(a))
+
+
 def _mean(a: np.ndarray) -> float:
-    return float(np.mean(a)) if len(a) else math.nan
+    return exact_mean(a) if len(a) else math.nan
 
 
 def _std(a: np.ndarray) -> float:
-    return float(np.std(a)) if len(a) > 1 else math.nan
+    return exact_std(a) if len(a) > 1 else math.nan
 
 
 def summarize(traj: Trajectory, transient_s: float = 0.0, min_swing_s: float = 0.1) -> dict:
@@ -94,9 +110,9 @@ def summarize(traj: Trajectory, transient_s: float = 0.0, min_swing_s: float = 0
         "stance_fraction": _mean(gc["stance_fraction"]),
         "n_cycles": int(len(gc["cycle_s"])),
         "trunk_pitch_max_abs_rad": float(np.max(np.abs(traj.trunk_pitch))) if len(traj.t) else math.nan,
-        "trunk_pitch_mean_rad": float(np.mean(traj.trunk_pitch[late])) if late.any() else math.nan,
-        "com_speed_std_mps": float(np.std(traj.com_vx[late])) if late.any() else math.nan,
-        "mean_activation_sq": float(np.mean(np.sum(traj.act ** 2, axis=1))) if len(traj.t) else math.nan,
+        "trunk_pitch_mean_rad": exact_mean(traj.trunk_pitch[late]) if late.any() else math.nan,
+        "com_speed_std_mps": exact_std(traj.com_vx[late]) if late.any() else math.nan,
+        "mean_activation_sq": (math.fsum((traj.act ** 2).ravel()) / len(traj.t)) if len(traj.t) else math.nan,
         "steps_right": int(len(steps(traj, 0, min_swing_s)[0])),
         "steps_left": int(len(steps(traj, 1, min_swing_s)[0])),
     }
@@ -121,7 +137,7 @@ def posture_share(traj: Trajectory, muscles: tuple[str, ...] = ("IL", "GM", "TA"
     out = {}
     for m in muscles:
         i = L.NMUS_LEG * leg + MUSCLES.index(m)
-        pos = np.abs(traj.pos[sel, i]).sum()
-        mov = np.abs(traj.mov[sel, i]).sum()
+        pos = math.fsum(np.abs(traj.pos[sel, i]))
+        mov = math.fsum(np.abs(traj.mov[sel, i]))
         out[m] = float(pos / (pos + mov)) if pos + mov > 0 else math.nan
     return out

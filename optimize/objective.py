@@ -80,11 +80,11 @@ def _sq(value: float, target: float, tol: float, cap: float) -> float:
 
 def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
     """Measures of one rollout used by the terms (NaN where undefined)."""
-    from cpgwalk.measures import summarize
+    from cpgwalk.measures import exact_mean, summarize
 
     s = summarize(traj, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
     late = traj.t >= traj.start_time + obj.transient_s
-    speed = float(np.mean(traj.com_vx[late])) if late.any() else math.nan
+    speed = exact_mean(traj.com_vx[late]) if late.any() else math.nan
     pitch = traj.trunk_pitch[late] - obj.terms.pitch.target
     return {
         "time_walked_s": s["time_walked_s"],
@@ -93,7 +93,7 @@ def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
         "gait_cycle_s": s["gait_cycle_s"],
         "n_cycles": float(s["n_cycles"]),
         "stance_fraction": s["stance_fraction"],
-        "pitch_rms_rad": float(np.sqrt(np.mean(pitch ** 2))) if late.any() else math.nan,
+        "pitch_rms_rad": math.sqrt(exact_mean(pitch ** 2)) if late.any() else math.nan,
         "effort": s["mean_activation_sq"],
     }
 

@@ -15,9 +15,8 @@ from __future__ import annotations
 import math
 from typing import Any, Sequence
 
-import numpy as np
-
 from ..config import replace
+from ..measures import exact_mean, exact_std
 from .context import ConfigEntry, Context, TraceJob, write_csv, write_summary
 from .protocol import POSTURE_MUSCLES
 from .recovery import stride_means
@@ -67,8 +66,8 @@ def run_posture(ctx: Context, entries: Sequence[ConfigEntry]) -> dict:
             strides = stride_means(tr, t_switch + (0.0 if bl.ok else p.warmup_s), p.min_swing_s)
             row["last_stride_speed_mps"] = strides[-1][2] if strides else math.nan
             late = tr.t >= tr.end_time - 2.0
-            row["com_vx_mean_last2s_mps"] = float(np.mean(tr.com_vx[late])) if late.any() else math.nan
-            row["com_vx_sd_last2s_mps"] = float(np.std(tr.com_vx[late])) if late.any() else math.nan
+            row["com_vx_mean_last2s_mps"] = float(exact_mean(tr.com_vx[late])) if late.any() else math.nan
+            row["com_vx_sd_last2s_mps"] = float(exact_std(tr.com_vx[late])) if late.any() else math.nan
             runs.setdefault(e.label, {})[v] = tr
         rows.append(row)
     for e, base, bl in zip(entries, bases, bls, strict=True):

@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from ..config import RESET_MODES, Config, replace, to_dict
-from ..measures import posture_share, steps
+from ..measures import exact_mean, exact_std, posture_share, steps
 from ..sim.simulator import Simulator
 from ..sim.state import SimState
 from ..sim.trajectory import Trajectory
@@ -273,7 +273,7 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
                            f"(status {sim.status}, t = {sim.time})")
     tail = slice_traj(traj, t_c - p.tail_s, t_c) if p.tail_s > 0 else None
     state = sim.get_state()
-    cycle_s = float(np.mean(cycles))
+    cycle_s = float(exact_mean(cycles))
     sim.step(int(round((p.window_s + cycle_s) / sim.dt)))  # the unperturbed control run
     control_status, control_end = sim.status, sim.time
     if p.require_steady and control_status != "walking":
@@ -284,9 +284,9 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
         return b
     return Baseline(
         ok=True, status=traj.status, end_time_s=float(traj.end_time), t_contact=t_c,
-        cycle_s=cycle_s, cycle_sd_s=float(np.std(cycles)) if len(cycles) > 1 else math.nan,
-        v_steady=float(np.mean(traj.com_vx[sel])), speed_mps=float(speed),
-        pitch_mean_rad=float(np.mean(traj.trunk_pitch[sel])), hip_x_m=float(sim.q[0]), shares=shares,
+        cycle_s=cycle_s, cycle_sd_s=float(exact_std(cycles)) if len(cycles) > 1 else math.nan,
+        v_steady=float(exact_mean(traj.com_vx[sel])), speed_mps=float(speed),
+        pitch_mean_rad=float(exact_mean(traj.trunk_pitch[sel])), hip_x_m=float(sim.q[0]), shares=shares,
         n_contacts=int(len(before)), control_status=control_status, control_end_s=control_end, state=state,
         tail=tail)
 

@@ -27,7 +27,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..measures import steps
+from ..measures import exact_mean, steps
 from ..sim.trajectory import Trajectory
 from .context import ConfigEntry, Context, TraceJob, write_csv, write_summary
 from .grid import classify
@@ -50,7 +50,7 @@ def stride_means(traj: Trajectory, t_from: float, min_swing_s: float = 0.1) -> l
         for a, b in zip(c[:-1], c[1:], strict=True):
             sel = (traj.t >= a) & (traj.t < b)
             if sel.any():
-                out.append((float(a), float(b), float(np.mean(traj.com_vx[sel]))))
+                out.append((float(a), float(b), float(exact_mean(traj.com_vx[sel]))))
     return sorted(out, key=lambda s: s[1])
 
 
@@ -147,4 +147,4 @@ def run_recovery(ctx: Context, entries: Sequence[ConfigEntry], pushes_text: str 
 
 def _nanmean(v: list) -> float:
     x = [a for a in v if a is not None and isinstance(a, float) and math.isfinite(a)]
-    return float(np.mean(x)) if x else math.nan
+    return float(exact_mean(x)) if x else math.nan
