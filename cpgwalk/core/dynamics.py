@@ -402,63 +402,8 @@ def link_frames(q, P, out):
 
 @nb.njit(**JIT)
 def com_state(x, P, t, out):
-    """Whole-body COM ``[x, y, vx, vy]`` (m, m/s) into ``out`` (4)."""
-    q = x[X_Q:X_Q + NQ]
-    qd = x[X_QD:X_QD + NQ]
-    th0 = q[2]
-    w0 = qd[2]
-    c0 = math.cos(th0)
-    s0 = math.sin(th0)
-    mh = hat_mass(t, P)
-    hx = P[P_CHAT_X] * c0 - P[P_CHAT_Y] * s0
-    hy = P[P_CHAT_X] * s0 + P[P_CHAT_Y] * c0
-    mt = mh
-    sx = mh * (q[0] + hx)
-    sy = mh * (q[1] + hy)
-    svx = mh * (qd[0] - w0 * hy)
-    svy = mh * (qd[1] + w0 * hx)
-    for leg in range(2):
-        j1 = 3 + 3 * leg
-        a1 = th0 + q[j1]
-        a2 = a1 + q[j1 + 1]
-        a3 = a2 + q[j1 + 2]
-        w1 = w0 + qd[j1]
-        w2 = w1 + qd[j1 + 1]
-        w3 = w2 + qd[j1 + 2]
-        s1, c1 = math.sin(a1), math.cos(a1)
-        s2, c2 = math.sin(a2), math.cos(a2)
-        s3, c3 = math.sin(a3), math.cos(a3)
-        kx, ky = P[P_L_TH] * s1, -P[P_L_TH] * c1
-        ax_, ay_ = P[P_L_SH] * s2, -P[P_L_SH] * c2
-        # thigh
-        vx, vy = P[P_C_TH] * s1, -P[P_C_TH] * c1
-        m = P[P_M_TH]
-        mt += m
-        sx += m * (q[0] + vx)
-        sy += m * (q[1] + vy)
-        svx += m * (qd[0] - w1 * vy)
-        svy += m * (qd[1] + w1 * vx)
-        # shank
-        vx, vy = P[P_C_SH] * s2, -P[P_C_SH] * c2
-        m = P[P_M_SH]
-        mt += m
-        sx += m * (q[0] + kx + vx)
-        sy += m * (q[1] + ky + vy)
-        svx += m * (qd[0] - w1 * ky - w2 * vy)
-        svy += m * (qd[1] + w1 * kx + w2 * vx)
-        # foot
-        fxv = P[P_CFT_X] * c3 - P[P_CFT_Y] * s3
-        fyv = P[P_CFT_X] * s3 + P[P_CFT_Y] * c3
-        m = P[P_M_FT]
-        mt += m
-        sx += m * (q[0] + kx + ax_ + fxv)
-        sy += m * (q[1] + ky + ay_ + fyv)
-        svx += m * (qd[0] - w1 * ky - w2 * ay_ - w3 * fyv)
-        svy += m * (qd[1] + w1 * kx + w2 * ax_ + w3 * fxv)
-    out[0] = sx / mt
-    out[1] = sy / mt
-    out[2] = svx / mt
-    out[3] = svy / mt
+    """Whole-body COM ``[x, y, vx, vy]`` (m, m/s) into ``out`` (4); see :func:`kinematics`."""
+    kinematics(x, P, t, np.empty((2 * NPT, 4)), out)
 
 
 def mass_matrix(x: np.ndarray, P: np.ndarray, t: float = 0.0) -> np.ndarray:
@@ -473,34 +418,9 @@ def mass_matrix(x: np.ndarray, P: np.ndarray, t: float = 0.0) -> np.ndarray:
 
 @nb.njit(**JIT)
 def foot_points(x, P, out):
-    """Sole-point positions and velocities ``out[NPT * leg + k] = [x, y, vx, vy]`` (8, 4) in m, m/s."""
-    q = x[X_Q:X_Q + NQ]
-    qd = x[X_QD:X_QD + NQ]
-    th0 = q[2]
-    w0 = qd[2]
-    for leg in range(2):
-        j1 = 3 + 3 * leg
-        a1 = th0 + q[j1]
-        a2 = a1 + q[j1 + 1]
-        a3 = a2 + q[j1 + 2]
-        w1 = w0 + qd[j1]
-        w2 = w1 + qd[j1 + 1]
-        w3 = w2 + qd[j1 + 2]
-        s1, c1 = math.sin(a1), math.cos(a1)
-        s2, c2 = math.sin(a2), math.cos(a2)
-        s3, c3 = math.sin(a3), math.cos(a3)
-        kx, ky = P[P_L_TH] * s1, -P[P_L_TH] * c1
-        ax_, ay_ = P[P_L_SH] * s2, -P[P_L_SH] * c2
-        for k in range(NPT):
-            lx = P[P_PT_X + k]
-            ly = P[P_PT_Y + k]
-            pvx = lx * c3 - ly * s3
-            pvy = lx * s3 + ly * c3
-            i = NPT * leg + k
-            out[i, 0] = q[0] + kx + ax_ + pvx
-            out[i, 1] = q[1] + ky + ay_ + pvy
-            out[i, 2] = qd[0] - w1 * ky - w2 * ay_ - w3 * pvy
-            out[i, 3] = qd[1] + w1 * kx + w2 * ax_ + w3 * pvx
+    """Sole-point positions and velocities ``out[NPT * leg + k] = [x, y, vx, vy]`` (8, 4) in m, m/s; see
+    :func:`kinematics`."""
+    kinematics(x, P, 0.0, out, np.empty(4))
 
 
 @nb.njit(**JIT)

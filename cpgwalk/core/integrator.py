@@ -160,20 +160,29 @@ def _contact_forces(x, P, D, pts, update):
                 D[D_ANCH_X + i] = ax
 
 
+CMD_KEEP = 0  # compute the command, leave the delay line alone (priming)
+CMD_ADVANCE = 1  # push the current posture sample, apply the one from n_pos steps ago (every step)
+CMD_REFRESH = 2  # replace the sample pushed last (after a parameter or residual change)
+
+
 @nb.njit(**JIT)
-def _command(x, D, pos_buf, P, residual, pos_now, mov, advance):
+def _command(x, D, pos_buf, P, residual, pos_now, mov, how):
     """Posture (eq. 8-10), movement (eq. 5-6) and u (eq. 3) from the current state into D (``D[D_COM]`` must
-    hold the current COM)."""
+    hold the current COM); ``how`` is one of the ``CMD_*`` delay-line actions."""
     com = D[D_COM:D_COM + 4]
     posture(x[X_Q + 2], x[X_QD + 2], com[2], D[D_GRF + 1], D[D_GRF + 3], P, pos_now)
     n_pos = int(P[P_N_POS])
     if n_pos > 0:
         head = int(D[D_POS_HEAD])
-        if advance:
+        if how == CMD_ADVANCE:
             for m in range(NMUS):
                 D[D_POS + m] = pos_buf[head, m]  # exactly n_pos steps old (eq. 10)
                 pos_buf[head, m] = pos_now[m]
             D[D_POS_HEAD] = (head + 1) % n_pos
+        elif how == CMD_REFRESH:
+            slot = (head - 1) % n_pos
+            for m in range(NMUS):
+                pos_buf[slot, m] = pos_now[m]
     else:
         for m in range(NMUS):
             D[D_POS + m] = pos_now[m]
@@ -195,25 +204,8 @@ def refresh_command(x, D, pos_buf, P, residual):
     residual or weight change acts from the very next step, and a posture change reaches ``Pos`` exactly
     ``delay / dt`` steps later.
     """
-    pos_now = np.empty(NMUS)
-    mov = np.empty(NMUS)
-    com = D[D_COM:D_COM + 4]
-    kinematics(x, P, D[D_T], np.empty((NLEG * NPT, 4)), com)  # the same code path as post_step
-    posture(x[X_Q + 2], x[X_QD + 2], com[2], D[D_GRF + 1], D[D_GRF + 3], P, pos_now)
-    n_pos = int(P[P_N_POS])
-    if n_pos > 0:
-        slot = (int(D[D_POS_HEAD]) - 1) % n_pos
-        for m in range(NMUS):
-            pos_buf[slot, m] = pos_now[m]
-    else:
-        for m in range(NMUS):
-            D[D_POS + m] = pos_now[m]
-    movement(x[X_PHI], P, 0, mov)
-    movement(x[X_PHI + 1], P, 1, mov)
-    for m in range(NMUS):
-        D[D_MOV + m] = mov[m]
-        u = mov[m] + D[D_POS + m] + residual[m]
-        D[D_U + m] = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    kinematics(x, P, D[D_T], np.empty((NLEG * NPT, 4)), D[D_COM:D_COM + 4])  # the same code path as post_step
+    _command(x, D, pos_buf, P, residual, np.empty(NMUS), np.empty(NMUS), CMD_REFRESH)
 
 
 @nb.njit(**JIT)
@@ -233,7 +225,7 @@ def prime(x, D, pos_buf, tac_buf, P, residual):
     D[D_POS_HEAD] = 0.0
     pos_now = np.zeros(NMUS)
     mov = np.zeros(NMUS)
-    _command(x, D, pos_buf, P, residual, pos_now, mov, False)
+    _command(x, D, pos_buf, P, residual, pos_now, mov, CMD_KEEP)
     for k in range(pos_buf.shape[0]):
         for m in range(NMUS):
             pos_buf[k, m] = pos_now[m]
@@ -281,7 +273,7 @@ def post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov):
         p = x[X_PHI + leg]
         if p >= TWO_PI or p < 0.0:
             x[X_PHI + leg] = p % TWO_PI
-    _command(x, D, pos_buf, P, residual, pos_now, mov, True)
+    _command(x, D, pos_buf, P, residual, pos_now, mov, CMD_ADVANCE)
     # fall criterion
     hip_h = x[X_Q + 1] - ground_height(x[X_Q], P)
     if hip_h < P[P_FALL_HIP_H] or abs(x[X_Q + 2]) > P[P_FALL_PITCH]:

@@ -5,11 +5,10 @@ from __future__ import annotations
 import io
 import os
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from ..config import atomic_write_text  # noqa: F401  (re-exported for symmetry with save)
+from ..config import atomic_write_bytes
 from ..core import layout as L
 
 FORMAT_VERSION = 1
@@ -43,17 +42,10 @@ class SimState:
 
     def save(self, path: str | os.PathLike) -> None:
         """Write the state to an ``.npz`` file atomically."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
         buf = io.BytesIO()
         np.savez(buf, x=self.x, D=self.D, pos_buf=self.pos_buf, tac_buf=self.tac_buf, dt=self.dt,
                  version=FORMAT_VERSION, nx=L.NX, nd=L.ND)
-        tmp = path.with_name(f".{path.name}.tmp")
-        with open(tmp, "wb") as fh:
-            fh.write(buf.getvalue())
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        atomic_write_bytes(path, buf.getvalue())
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "SimState":

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..config import atomic_write_bytes
 from ..core import layout as L
 
 
@@ -100,12 +101,7 @@ class Trajectory:
             pos=self.pos, grf=self.grf, com=self.com, events=self.events, status=np.array(self.status),
             end_time=self.end_time, start_time=self.start_time, q_names=np.array(L.Q_NAMES),
             event_kinds=np.array(L.EV_NAMES))
-        tmp = path.with_name(f".{path.name}.tmp")
-        with open(tmp, "wb") as fh:
-            fh.write(buf.getvalue())
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        atomic_write_bytes(path, buf.getvalue())
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "Trajectory":
