@@ -23,7 +23,7 @@ import numba as nb
 
 from .layout import P_CH, P_CV, P_KH, P_KV, P_MU, P_SLOPE_TAN, P_SLOPE_X0
 
-JIT = dict(cache=True, nogil=True, fastmath=False, error_model="numpy")
+JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 
 
 @nb.njit(**JIT)

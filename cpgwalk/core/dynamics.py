@@ -63,7 +63,7 @@ from .layout import (
 )
 from .vmath import vsin
 
-JIT = dict(cache=True, nogil=True, fastmath=False, error_model="numpy")
+JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 
 
 @nb.njit(**JIT)

@@ -82,7 +82,7 @@ from .layout import (
 from .muscles import joint_torques, muscle_forces_ws
 from .neural import TWO_PI, movement, phase_rates, posture
 
-JIT = dict(cache=True, nogil=True, fastmath=False, error_model="numpy")
+JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 QD_LIMIT = 1.0e4  # |qd| beyond this (m/s or rad/s) is treated as a numerical blow-up
 
 

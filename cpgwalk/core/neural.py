@@ -37,7 +37,7 @@ from .layout import (
     P_W,
 )
 
-JIT = dict(cache=True, nogil=True, fastmath=False, error_model="numpy")
+JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 TWO_PI = 2.0 * math.pi
 
 

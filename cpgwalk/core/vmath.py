@@ -19,7 +19,7 @@ import math
 import numba as nb
 import numpy as np
 
-JIT = dict(cache=True, nogil=True, fastmath=False, error_model="numpy")
+JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 
 _LOG2E = 1.4426950408889634
 _LN2_HI = 6.93147180369123816490e-01
