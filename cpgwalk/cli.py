@@ -26,13 +26,11 @@ import argparse
 import importlib
 import json
 import math
-import os
 import sys
 import time
 from pathlib import Path
 from typing import Any, Sequence
 
-import numpy as np
 import yaml
 
 PLUGINS: tuple[str, ...] = ("optimize.cli", "cpgwalk.experiments.cli")
@@ -67,32 +65,6 @@ def parse_set(items: Sequence[str] | None) -> dict[str, Any]:
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else "parse error"
             raise UsageError(f"--set {key}: value {text!r} is not valid YAML ({first})") from None
     return out
-
-
-def json_safe(obj: Any) -> Any:
-    """Nested copy with NaN/inf as ``None`` and NumPy scalars/arrays as Python values (strict JSON)."""
-    if isinstance(obj, dict):
-        return {str(k): json_safe(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_safe(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return json_safe(obj.tolist())
-    if isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
-
-
-def _usual_mode(*paths: Path) -> None:
-    """``atomic_write_text`` leaves mkstemp's 0600; give our outputs the permissions a plain open() would."""
-    m = os.umask(0)
-    os.umask(m)
-    for p in paths:
-        try:
-            os.chmod(p, 0o666 & ~m)
-        except OSError:
-            pass
 
 
 def _error(msg: str) -> int:
@@ -135,7 +107,7 @@ def _add_simulate(sub) -> None:
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from . import __version__
-    from .config import ConfigError, atomic_write_text, dump_config, load_config
+    from .config import ConfigError, atomic_write_text, dump_config, json_safe, load_config
     from .measures import summarize
     from .sim.simulator import Simulator
 
@@ -213,7 +185,6 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             rc = EXIT_FAILED
     summary["plots"] = plots
     atomic_write_text(out / "summary.json", json.dumps(json_safe(summary), indent=2, default=str) + "\n")
-    _usual_mode(out / "summary.json", out / "config.resolved.yaml")
 
     if not args.quiet:
         _print_summary(summary, out)

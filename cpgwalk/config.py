@@ -597,6 +597,23 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
         raise
 
 
+def json_safe(obj: Any) -> Any:
+    """Nested copy with NaN/inf as ``None`` and NumPy scalars/arrays as Python values (strict JSON)."""
+    import numpy as np
+
+    if isinstance(obj, dict):
+        return {str(k): json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return json_safe(obj.tolist())
+    if isinstance(obj, np.generic):
+        obj = obj.item()
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
 def dump_config(cfg: Config, path: str | os.PathLike, header: str = "") -> None:
     """Write the resolved config (body inline) as YAML, atomically."""
     text = yaml.safe_dump(to_dict(cfg), sort_keys=False, width=110)

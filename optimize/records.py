@@ -32,32 +32,12 @@ import math
 import os
 import pickle
 import subprocess
-import tempfile
 from pathlib import Path
 from typing import Any, Iterable
 
-from cpgwalk.config import Config, ConfigError, atomic_write_text, dump_config, to_dict
+from cpgwalk.config import Config, ConfigError, atomic_write_bytes, atomic_write_text, dump_config, json_safe, to_dict
 
 CHECKPOINT_FORMAT = 1
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (temporary file in the same folder, fsync, rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600 (as cpgwalk.config.atomic_write_text does)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def config_hash(cfg: Config) -> str:
@@ -184,7 +164,7 @@ class RunFolder:
     # ------------------------------------------------------------------ best
     def write_best(self, cfg: Config, header: str, info: dict) -> None:
         dump_config(cfg, self.best_yaml, header)
-        atomic_write_text(self.best_json, json.dumps(_jsonable(info), indent=2) + "\n")
+        atomic_write_text(self.best_json, json.dumps(json_safe(info), indent=2) + "\n")
 
 
 def _as_int(s: Any) -> float:
@@ -192,15 +172,3 @@ def _as_int(s: Any) -> float:
         return int(s)
     except (TypeError, ValueError):
         return math.inf
-
-
-def _jsonable(x: Any) -> Any:
-    if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if hasattr(x, "item"):
-        return _jsonable(x.item())
-    return x

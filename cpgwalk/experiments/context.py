@@ -16,7 +16,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..config import Config, atomic_write_text
+from ..config import Config, atomic_write_text, json_safe
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
 from .cache import BaselineStore, CellCache, cell_key
@@ -187,19 +187,7 @@ class Context:
 
 
 # ============================================================================================= files
-def json_ready(obj: Any) -> Any:
-    """Nested copy with NaN/inf as None and NumPy values as Python values."""
-    if isinstance(obj, dict):
-        return {str(k): json_ready(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_ready(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return json_ready(obj.tolist())
-    if isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
+json_ready = json_safe  # one implementation: cpgwalk.config.json_safe
 
 
 def _cell(v: Any) -> str:

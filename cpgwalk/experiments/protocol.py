@@ -41,7 +41,7 @@ from typing import Any
 
 import numpy as np
 
-from ..config import RESET_MODES, Config, replace, to_dict
+from ..config import RESET_MODES, Config, json_safe, replace, to_dict
 from ..measures import exact_mean, exact_std, posture_share, steps
 from ..sim.simulator import Simulator
 from ..sim.state import SimState
@@ -343,7 +343,7 @@ def save_baseline(b: Baseline, path: str | os.PathLike) -> None:
     """Write a baseline (state, tail, measures) to one ``.npz`` file atomically."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    arrays: dict[str, Any] = {"meta": np.array(json.dumps(_json_ready(b.measures())))}
+    arrays: dict[str, Any] = {"meta": np.array(json.dumps(json_safe(b.measures())))}
     if b.state is not None:
         arrays.update(state_x=b.state.x, state_D=b.state.D, state_pos=b.state.pos_buf, state_tac=b.state.tac_buf,
                       state_dt=np.array(b.state.dt))
@@ -375,15 +375,3 @@ def load_baseline(path: str | os.PathLike) -> Baseline:
                               status="walking", end_time=float(z["tail_t"][-1]) if len(z["tail_t"]) else 0.0,
                               start_time=float(z["tail_t"][0]) if len(z["tail_t"]) else 0.0)
     return Baseline(**meta, state=state, tail=tail)
-
-
-def _json_ready(obj: Any) -> Any:
-    if isinstance(obj, dict):
-        return {str(k): _json_ready(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_json_ready(v) for v in obj]
-    if isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
