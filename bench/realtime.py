@@ -5,8 +5,9 @@ Prints, and writes to ``--json FILE``:
 * ``rtf_single_core``: simulated seconds per wall second (median of ``--repeats``) of a ``--seconds`` rollout of
   the full model with controller at dt = 0.1 ms RK4, in this process (one core);
 * ``rtf_batch_aggregate``: aggregate factor of a batch of ``2 * cores`` such rollouts on a process pool with
-  ``cores`` workers (total simulated seconds / wall seconds, median of repeats), and ``batch_speedup`` =
-  aggregate / single, both measured in this run;
+  ``cores`` workers (total simulated seconds / wall seconds, median of repeats), and ``batch_speedup``, the
+  median over repeats of aggregate / single, where each repeat times one single-core rollout and one batch back
+  to back (the machine's speed drifts, so only side-by-side ratios are comparable);
 * ``cores``: the workers used;
 * ``rtf_dt_0p5ms``, ``rtf_dt_1ms`` and ``..._max_dev_rad``: the same single-core factor at dt = 0.5 ms and 1 ms,
   and the largest joint-angle deviation from the 0.1 ms reference over the run (rad).
@@ -72,17 +73,30 @@ def single_core(path: str, seconds: float, repeats: int, overrides: dict | None 
     return statistics.median(rtfs)
 
 
-def batch(path: str, seconds: float, repeats: int, workers: int) -> float:
-    jobs = [(path, seconds, {})] * (2 * workers)
-    rtfs = []
+def _batch_once(ex: ProcessPoolExecutor, path: str, seconds: float, workers: int) -> float:
+    """Aggregate factor of one batch of ``2 * workers`` rollouts on the pool ``ex``."""
+    jobs = [(path, seconds, {"integrator.dt_s": 1e-4})] * (2 * workers)
+    t0 = time.perf_counter()
+    results = list(ex.map(_timed_rollout, jobs))
+    wall = time.perf_counter() - t0
+    return sum(r[0] for r in results) / wall
+
+
+def single_and_batch(path: str, seconds: float, repeats: int, workers: int) -> tuple[float, float, float]:
+    """(single-core factor, batch aggregate factor, batch speed-up), each the median over ``repeats``.
+
+    Each repeat measures one single-core rollout and then one batch right after it, so the speed-up is the median
+    of ratios taken side by side (this machine's speed drifts by tens of percent from minute to minute).
+    """
+    singles, batches, ratios = [], [], []
     with ProcessPoolExecutor(max_workers=workers) as ex:
         list(ex.map(_warm, [path] * workers))  # import + load the compiled cache in every worker first
         for _ in range(repeats):
-            t0 = time.perf_counter()
-            results = list(ex.map(_timed_rollout, jobs))
-            wall = time.perf_counter() - t0
-            rtfs.append(sum(r[0] for r in results) / wall)
-    return statistics.median(rtfs)
+            simulated, wall = _timed_rollout((path, seconds, {"integrator.dt_s": 1e-4}))
+            singles.append(simulated / wall)
+            batches.append(_batch_once(ex, path, seconds, workers))
+            ratios.append(batches[-1] / singles[-1])
+    return statistics.median(singles), statistics.median(batches), statistics.median(ratios)
 
 
 def max_deviation(path: str, seconds: float, dt: float, ref_q: np.ndarray, ref_t: np.ndarray) -> float:
@@ -95,7 +109,7 @@ def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--config", default=str(Path(__file__).resolve().parents[1] / "configs" / "paper.yaml"))
     ap.add_argument("--seconds", type=float, default=10.0)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--workers", type=int, default=default_workers())
     ap.add_argument("--json", type=Path, default=None)
     a = ap.parse_args(argv)
@@ -111,10 +125,11 @@ def main(argv: list[str] | None = None) -> dict:
                  "simulated_s_no_fall_run": ref.end_time,
                  "status_reference": ref_with_fall["status"],
                  "time_walked_reference_s": ref_with_fall["time_walked_s"]}
-    out["rtf_single_core"] = single_core(a.config, a.seconds, a.repeats, {"integrator.dt_s": 1e-4})
+    single, agg, speedup = single_and_batch(a.config, a.seconds, a.repeats, a.workers)
+    out["rtf_single_core"] = single
     out["cores"] = a.workers
-    out["rtf_batch_aggregate"] = batch(a.config, a.seconds, a.repeats, a.workers)
-    out["batch_speedup"] = out["rtf_batch_aggregate"] / out["rtf_single_core"]
+    out["rtf_batch_aggregate"] = agg
+    out["batch_speedup"] = speedup
     for dt, key in ((5e-4, "rtf_dt_0p5ms"), (1e-3, "rtf_dt_1ms")):
         _timed_rollout((a.config, 0.01, {"integrator.dt_s": dt}))
         out[key] = single_core(a.config, a.seconds, a.repeats, {"integrator.dt_s": dt})

@@ -439,7 +439,7 @@ def _validate(cfg: Config) -> None:
 
 
 # --------------------------------------------------------------------------------------- public API
-class _Loader(yaml.SafeLoader):
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml when present: ~10x faster
     """SafeLoader that also reads YAML 1.2 floats such as ``2.5e4`` and ``1e-4`` as numbers."""
 
 

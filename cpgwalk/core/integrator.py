@@ -21,6 +21,7 @@ import numba as nb
 import numpy as np
 
 from .contact import ground_height, point_force, update_anchor
+from .borrow import borrow
 from .dynamics import assemble, kinematics, solve_spd
 from .layout import (
     D_ANCH_X,
@@ -332,7 +333,6 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
     -------
     (steps_done, rows_written, status)
     """
-    dt = P[P_DT]
     k1 = np.empty(NX)
     k2 = np.empty(NX)
     k3 = np.empty(NX)
@@ -351,6 +351,19 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
     mov = np.empty(NMUS)
     u = np.empty(NMUS)
     xprev = np.empty(NX)
+    # Every array reaches the loop borrowed (no reference counting, see .borrow); the originals stay alive in
+    # this frame until the call returns.
+    return _loop(borrow(x), borrow(D), borrow(pos_buf), borrow(tac_buf), borrow(P), n_steps, borrow(residual),
+                 rec_every, borrow(rec), rec_start, borrow(ev), borrow(k1), borrow(k2), borrow(k3), borrow(k4),
+                 borrow(xt), borrow(M), borrow(h), borrow(tau), borrow(force), borrow(Lf), borrow(W), borrow(grf),
+                 borrow(qdd), borrow(pts), borrow(pos_now), borrow(mov), borrow(u), borrow(xprev))
+
+
+@nb.njit(**JIT)
+def _loop(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start, ev, k1, k2, k3, k4, xt, M, h,
+          tau, force, Lf, W, grf, qdd, pts, pos_now, mov, u, xprev):
+    """The integration loop of :func:`run` on borrowed arrays and preallocated scratch."""
+    dt = P[P_DT]
     row = rec_start
     status = int(D[D_STATUS])
     done = 0
