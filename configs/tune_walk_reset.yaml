@@ -1,15 +1,15 @@
-# Stage-4 (phase resetting) used for configs/tuned.yaml: with the reset phases calibrated (App. A.2) the
-# closed loop of resets and contacts drifts on our body (the model falls within 1.3 s with resets), so
-# K_phi, the reset phases, the posture parameters and the 12 paper weights are tuned in small steps for walking
-# with resets at foot off and contact (run with --set nervous.phase_reset.mode=both) AND without reset
-# (objective.also_mode: none, costs averaged). Otherwise as configs/tune_walk_upright.yaml (stage 3).
+# Stage 5 (phase resetting) for configs/tuned.yaml. From the stage-3c gait with its reset phases calibrated
+# (App. A.2, `cpgwalk calibrate-reset`), K_phi, the reset phases, the pulses, the posture parameters and the 12
+# paper weights are tuned for walking with resets at foot off and contact (run with
+# --set nervous.phase_reset.mode=both) AND without reset (objective.also_mode: none, costs averaged), so that
+# one parameter set walks in both modes (the paper's Sect. 2.4 aim). Otherwise as configs/tune_walk_upright.yaml.
 space:
   # Groups: K_phi, pulses (= pulse_starts + pulse_widths), weights12 (the 12 weights the paper leaves
   # non-zero), weights45 (all), reset (phi_off, phi_contact), posture (= posture_refs + posture_gains), all (66).
   # Single parameters by name (0-based list indices, as in the YAML lists): K_phi, pulses.start_rad[0],
   # pulses.width_rad[4], weights.SO[1] (= the paper's w_SO,2), phase_reset.phi_off_rad, posture.K_trunk_GM, ...
   # The paper's second step tuned the weights and the six posture gains by hand (Sect. 2.4): the default.
-  include: [K_phi, reset, posture, weights12]
+  include: [K_phi, reset, posture, weights12, pulses]
   exclude: []
   # Bounds policy per kind. Give lo and hi (absolute, in the parameter's unit), or delta (x0 +- delta around
   # the base config's value). scale: linear or log (log needs lo > 0). step: initial CMA standard deviation in

@@ -207,6 +207,13 @@ class PhaseReset:
     phi_off_rad: float = _f("rad", 0, 2 * math.pi)
     phi_contact_rad: float = _f("rad", 0, 2 * math.pi)
     tau_tactile_s: float = _f("s", 0, 1)
+    # Not in the paper (our choice, see README "Modelling choices"): which GRF transitions are foot-contact
+    # events. The swing toe can brush the ground just after toe-off and the heel can bounce after contact;
+    # such transitions are not events of eq. 7 (nor gait events) when they come sooner than these times.
+    min_swing_s: float = _f("s", 0, 1, default=0.1, doc=(
+        "a foot contact is an event only if the foot was off the ground (since its last foot-off event) this long"))
+    min_stance_s: float = _f("s", 0, 1, default=0.1, doc=(
+        "a foot-off is an event only if the foot was on the ground (since its last contact event) this long"))
 
 
 @dataclass(frozen=True)

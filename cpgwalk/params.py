@@ -80,6 +80,7 @@ def build_params(cfg: Config) -> np.ndarray:
     P[L.P_PHI_OFF], P[L.P_PHI_CONTACT] = pr.phi_off_rad, pr.phi_contact_rad
     P[L.P_RESET_OFF], P[L.P_RESET_CONTACT] = reset_flags(pr.mode)
     P[L.P_N_TAC] = delay_steps(pr.tau_tactile_s, dt)
+    P[L.P_TAC_MIN_SWING], P[L.P_TAC_MIN_STANCE] = pr.min_swing_s, pr.min_stance_s
     po = nv.posture
     P[L.P_THETA_REF], P[L.P_V_REF] = po.theta_trunk_ref_rad, po.v_com_ref_m_s
     P[L.P_K_TR_IL], P[L.P_K_TR_GM] = po.K_trunk_IL, po.K_trunk_GM

@@ -1,8 +1,9 @@
 """Robustness experiments (issue 4): classification, specs, resumable cell cache, executors, bisection,
 convergence, verdicts and the ``cpgwalk robustness`` command, on CI-sized grids.
 
-No parameter set walks steadily yet (the paper's values fall after ~0.6 s on the substitute body), so the
-branching machinery is exercised on a *stand-in*: the paper config at dt = 0.5 ms under 2 m/s^2 gravity,
+The paper's values fall after ~0.6 s on the substitute body, so the branching machinery is exercised on a
+*stand-in* that does not depend on the tuned gait: the paper config at dt = 0.5 ms under 2 m/s^2 gravity, with
+every GRF transition a foot-contact event (no debounce),
 branching at the left heel contact, with ``require_steady=False``. Its "walk" falls about 0.35 s after the
 branching contact, which is all the machinery needs (real pushes change real fall times). Nothing here
 asserts a physiological result.
@@ -58,7 +59,9 @@ from cpgwalk.sim.trajectory import Trajectory
 REPO = Path(__file__).resolve().parents[1]
 PAPER = str(REPO / "configs" / "paper.yaml")
 FAST = {"integrator.dt_s": 5e-4}
-STAND_IN = {"integrator.dt_s": 5e-4, "body.gravity_m_s2": 2.0}
+# raw GRF transitions as foot-contact events (no debounce): the stand-in's first steps are short touches
+RAW_EVENTS = {"nervous.phase_reset.min_swing_s": 0.0, "nervous.phase_reset.min_stance_s": 0.0}
+STAND_IN = {"integrator.dt_s": 5e-4, "body.gravity_m_s2": 2.0, **RAW_EVENTS}
 STAND_IN_PROTOCOL = Protocol(warmup_s=0.5, window_s=2.0, early_s=0.3, leg=1, n_cycles=1, search_s=1.0, tail_s=0.5,
                              require_steady=False)
 SMALL_GRID = "impulse=-20,-5,5,20; timing=0,30,60"
@@ -284,7 +287,8 @@ def test_killed_cli_run_continues_where_it_stopped(tmp_path, stand_in):
     n = len(GridSpec.parse(grid))
     common = [PAPER, "--experiment", "grid", "--grid", grid, "--modes", "both", "--seconds", "2", "--early", "0.3",
               "--warmup", "0.5", "--leg", "left", "--allow-unsteady", "--workers", "1", "--no-figures", "--quiet",
-              "--set", "integrator.dt_s=5e-4", "--set", "body.gravity_m_s2=2.0"]
+              "--set", "integrator.dt_s=5e-4", "--set", "body.gravity_m_s2=2.0",
+              *[arg for k, v in RAW_EVENTS.items() for arg in ("--set", f"{k}={v}")]]
     out = tmp_path / "killed"
     cells = out / "cells.jsonl"
     proc = subprocess.Popen([sys.executable, "-m", "cpgwalk", "robustness", *common, "--out", str(out)], cwd=REPO,

@@ -16,7 +16,8 @@ from cpgwalk.config import MUSCLES
 from cpgwalk.core import layout as L
 from cpgwalk.core.neural import movement, phase_rates, posture, pulse
 
-PAPER = Path(__file__).resolve().parents[1] / "configs" / "paper.yaml"
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = ROOT / "configs" / "paper.yaml"
 TWO_PI = 2.0 * math.pi
 
 # Appendix A.1 of the paper
@@ -214,7 +215,7 @@ def test_phase_after_reset_equals_phi_contact_and_phi_off():
     """Re-run to the exact step of each reset and read the phase: phi_contact = 0.31, phi_off = 3.55 rad."""
     sim = _walker("both")
     x0 = sim.get_state()
-    traj = sim.rollout(1.0)
+    traj = sim.rollout(2.0)
     dt = sim.dt
     checks = []
     for kind, value in (("reset_contact", 0.31), ("reset_off", 3.55)):
@@ -344,3 +345,34 @@ def test_posture_reference_change_reaches_pos_exactly_800_steps_later():
         at800, expected800, atol=1e-12,
         err_msg=f"after 800 steps Pos still equals the old-reference command: "
                 f"{np.allclose(at800, stale800, atol=1e-12)}")
+
+
+def _reference_events(t, in_contact, min_swing, min_stance):
+    """Foot-contact events by hand from the raw contact signal: a change is an event when the foot has held its
+    previous event state for at least min_swing (before a contact) or min_stance (before a foot-off)."""
+    state, since, out = in_contact[0], t[0], []
+    for k in range(1, len(t)):
+        if in_contact[k] != in_contact[k - 1] and in_contact[k] != state:
+            if t[k] - since >= (min_swing if in_contact[k] else min_stance) - 1e-9:
+                out.append((round(t[k], 6), "contact" if in_contact[k] else "off"))
+                state, since = in_contact[k], t[k]
+    return out
+
+
+def test_foot_contact_events_ignore_short_touches_and_lifts():
+    """The tuned gait brushes the ground with the toe just after foot-off; those touches are not events."""
+    sim = Simulator.from_config(ROOT / "configs" / "tuned.yaml",
+                                overrides={"nervous.phase_reset.mode": "none", "integrator.record_dt_s": 1e-4})
+    traj = sim.rollout(4.0)
+    pr = sim.config.nervous.phase_reset
+    n_short = 0
+    for leg in (0, 1):
+        raw = traj.grf[:, leg, 1] > 0.0
+        n_changes = int(np.sum(raw[1:] != raw[:-1]))
+        want = _reference_events(traj.t, raw, pr.min_swing_s, pr.min_stance_s)
+        got = sorted((round(t, 6), kind) for kind in ("contact", "off") for t in traj.event_times(kind, leg))
+        assert got == want
+        n_short += n_changes - len(got)
+        kinds = [k for _, k in got]
+        assert all(a != b for a, b in zip(kinds, kinds[1:]))  # events alternate contact / off
+    assert n_short > 0  # the gait does make short touches, so the debounce is exercised

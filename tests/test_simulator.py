@@ -41,17 +41,17 @@ def _all_finite(traj) -> dict:
 
 # ------------------------------------------------------------------------------------------ determinism
 def test_same_config_gives_bit_identical_rollouts():
-    a = _no_fall(Simulator.from_config(PAPER)).rollout(0.6)
-    b = _no_fall(Simulator.from_config(PAPER)).rollout(0.6)
-    assert len(a.t) == 601
+    a = _no_fall(Simulator.from_config(PAPER)).rollout(1.5)  # the fallen model still kicks after 1 s
+    b = _no_fall(Simulator.from_config(PAPER)).rollout(1.5)
+    assert len(a.t) == 1501
     assert len(a.events) > 0  # contacts happened: the run is not trivial
     assert_bit_identical(a, b)
     assert (a.status, a.end_time) == (b.status, b.end_time)
     # the same simulator reset to its initial state reproduces itself too
     sim = _no_fall(Simulator.from_config(PAPER))
-    c = sim.rollout(0.6)
+    c = sim.rollout(1.5)
     sim.reset()
-    d = sim.rollout(0.6)
+    d = sim.rollout(1.5)
     assert_bit_identical(a, c)
     assert_bit_identical(c, d)
 

@@ -26,6 +26,7 @@ from optimize.space import CATALOGUE, GROUPS, ParamSpace
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "configs" / "paper.yaml")
+TUNED = str(ROOT / "configs" / "tuned.yaml")  # a walking gait: it makes foot-contact events to calibrate on
 DT = 5e-4  # 0.05 s and 0.08 s delays = 100 and 160 steps
 
 TINY = {
@@ -363,6 +364,7 @@ def test_dask_cluster_gives_the_serial_log(serial_run, tmp_path, tiny_tune):
 
 # ====================================================================================== calibration
 def test_calibration_reads_the_phase_the_core_resets(paper):
+    walker = load_config(TUNED, overrides={"integrator.dt_s": DT})
     """The phase at (event + tau_tactile) of a walk without reset is the core's phase just before a reset.
 
     A run with resets is the same walk until its first reset, so the first foot-off (foot-contact) event of
@@ -370,17 +372,17 @@ def test_calibration_reads_the_phase_the_core_resets(paper):
     from cpgwalk.sim.simulator import Simulator
     from optimize.calibrate import calibrate_reset, calibrated_config, circular_stats
 
-    cal = calibrate_reset(paper, 1.0, transient_s=0.0, fall_margin_s=0.0, min_events=1)
+    cal = calibrate_reset(walker, 1.5, transient_s=0.0, fall_margin_s=0.0, min_events=1)
     for kind in ("off", "contact"):
         first = next(e for e in cal.events if e[0] == kind)
-        cfg = load_config(to_dict(paper), overrides={"nervous.phase_reset.mode": kind})
-        tr = Simulator(cfg).rollout(1.0)
+        cfg = load_config(to_dict(walker), overrides={"nervous.phase_reset.mode": kind})
+        tr = Simulator(cfg).rollout(1.5)
         t_reset, phases = tr.reset_phases(kind, first[1])
-        assert t_reset[0] == pytest.approx(first[2] + paper.nervous.phase_reset.tau_tactile_s, abs=1e-9)
+        assert t_reset[0] == pytest.approx(first[2] + walker.nervous.phase_reset.tau_tactile_s, abs=1e-9)
         assert first[3] == pytest.approx(phases[0], abs=2e-3)
     pooled = [e[3] for e in cal.events if e[0] == "off"]
     assert cal.phi_off_rad == pytest.approx(circular_stats(np.array(pooled))[0])
-    out = calibrated_config(load_config(to_dict(paper), overrides={"nervous.phase_reset.mode": "none"}), cal)
+    out = calibrated_config(load_config(to_dict(walker), overrides={"nervous.phase_reset.mode": "none"}), cal)
     assert out.nervous.phase_reset.mode == "both"
     assert out.nervous.phase_reset.phi_off_rad == cal.phi_off_rad
     with pytest.raises(ConfigError, match="steady foot-"):
@@ -397,7 +399,8 @@ def test_calibrate_reset_command(tmp_path, capsys, paper):
     base = [PAPER, "--out", str(out), "--seconds", "1", "--dt", str(DT)]
     assert main(["calibrate-reset", *base]) == 2  # the untuned gait falls: no steady events after 3 s
     assert "steady foot-" in capsys.readouterr().err and not out.exists()
-    assert main(["calibrate-reset", *base, "--transient", "0", "--fall-margin", "0", "--min-events", "1",
+    walker = [TUNED, "--out", str(out), "--seconds", "1.5", "--dt", str(DT)]
+    assert main(["calibrate-reset", *walker, "--transient", "0", "--fall-margin", "0", "--min-events", "1",
                  "--report", str(tmp_path / "cal.json")]) == 0
     assert "phi_off" in capsys.readouterr().out
     cfg = load_config(out)
@@ -405,4 +408,28 @@ def test_calibrate_reset_command(tmp_path, capsys, paper):
     assert cfg.nervous.phase_reset.phi_off_rad == rep["phi_off_rad"]
     assert cfg.nervous.phase_reset.phi_contact_rad == rep["phi_contact_rad"]
     assert cfg.nervous.phase_reset.mode == "both" and cfg.integrator.dt_s == DT
-    assert to_dict(cfg.body) == to_dict(paper.body)
+    assert to_dict(cfg.body) == to_dict(load_config(TUNED).body)
+
+
+def test_verify_box_names_every_miss():
+    from optimize.verify import Box
+
+    ok = {"status": "walking", "time_walked_s": 60.0, "mean_speed_mps": 1.3, "gait_cycle_s": 1.0,
+          "trunk_pitch_max_abs_rad": 0.15}
+    assert Box().failures(ok, 60.0) == []
+    bad = {**ok, "status": "fell", "time_walked_s": 24.2, "mean_speed_mps": 1.1, "gait_cycle_s": 1.2,
+           "trunk_pitch_max_abs_rad": 0.21}
+    assert Box().failures(bad, 60.0) == ["fell at 24.20 s", "speed 1.100 m/s", "cycle 1.200 s", "|pitch| 0.210 rad"]
+    assert Box().failures({**ok, "gait_cycle_s": math.nan}, 60.0) == ["cycle nan s"]
+    assert Box().failures({**ok, "mean_speed_mps": 1.6}, 60.0) == []  # the box is closed
+
+
+def test_verify_rejects_the_tiny_runs_candidates(serial_run, tmp_path, capsys):
+    from optimize.verify import main
+
+    out = tmp_path / "v.yaml"
+    # the tiny run's candidates are paper-like gaits: none walks 2 s at 0.1 ms, so none passes and none is written
+    assert main([str(serial_run), "--seconds", "2", "--top", "2", "--workers", "1", "--write", str(out)]) == 1
+    text = capsys.readouterr().out
+    assert "no candidate passes" in text and "fell at" in text and not out.exists()
+    assert main([str(tmp_path / "missing"), "--top", "1"]) == 2

@@ -5,7 +5,8 @@ One integration step of length ``dt`` (0.1 ms in the paper, Sect. 2.1):
 1. RK4 on the continuous state ``X`` (skeleton, oscillator phases eq. 4, activation filter eq. 2) with the
    motor command ``u`` held constant over the step (the paper's commands are rectangular pulses anyway).
 2. End-of-step update (:func:`post_step`), in this order:
-   contact anchors; foot GRF and gait events (contact = vertical GRF > 0); the tactile delay line and phase
+   contact anchors; foot GRF and gait events (contact = vertical GRF > 0, debounced by ``min_swing_s`` and
+   ``min_stance_s`` of ``nervous.phase_reset``); the tactile delay line (of the events) and phase
    resetting (eq. 7), exactly ``tau_tactile / dt`` steps after the event; the posture command (eq. 8-9) pushed
    into its delay line and the value from exactly ``tau_posture / dt`` steps ago applied (eq. 10);
    ``Mov`` (eq. 5-6); ``u = clip(Mov + Pos + residual, 0, 1)`` (eq. 3; the clip keeps ``0 <= a <= 1``, since the
@@ -39,6 +40,8 @@ from .layout import (
     D_T,
     D_TAC_HEAD,
     D_TAC_PREV,
+    D_TAC_SINCE,
+    D_TAC_STATE,
     D_U,
     EV_CONTACT,
     EV_OFF,
@@ -56,6 +59,8 @@ from .layout import (
     P_MUSCLE_ON,
     P_N_POS,
     P_N_TAC,
+    P_TAC_MIN_STANCE,
+    P_TAC_MIN_SWING,
     P_PHI_CONTACT,
     P_PHI_OFF,
     P_RESET_CONTACT,
@@ -219,6 +224,8 @@ def prime(x, D, pos_buf, tac_buf, P, residual):
     for leg in range(NLEG):
         c = 1.0 if D[D_GRF + 2 * leg + 1] > 0.0 else 0.0
         D[D_CONTACT + leg] = c
+        D[D_TAC_STATE + leg] = c
+        D[D_TAC_SINCE + leg] = D[D_T]  # the foot entered its state now: its first change needs min_swing/stance too
         D[D_TAC_PREV + leg] = c
         for k in range(tac_buf.shape[0]):
             tac_buf[k, leg] = c
@@ -242,19 +249,26 @@ def post_step(x, D, pos_buf, tac_buf, P, residual, ev, pts, pos_now, mov):
     t = D[D_T]
     kinematics(x, P, t, pts, D[D_COM:D_COM + 4])
     _contact_forces(x, P, D, pts, True)
-    # gait events (undelayed)
+    # gait events (undelayed): a change of the foot's contact (vertical GRF > 0) is a foot-contact / foot-off
+    # event when the foot has been off / on the ground for at least min_swing / min_stance since its last event;
+    # shorter touches (toe brushing the ground in early swing) and lifts (heel bounce) are not events.
     for leg in range(NLEG):
         c = 1.0 if D[D_GRF + 2 * leg + 1] > 0.0 else 0.0
         if c != D[D_CONTACT + leg]:
-            _log(ev, D, t, leg, EV_CONTACT if c > 0.5 else EV_OFF, x[X_PHI + leg])
             D[D_CONTACT + leg] = c
-            if c > 0.5:
-                D[D_LAST_CONTACT_T + leg] = t
+            if c != D[D_TAC_STATE + leg]:
+                need = P[P_TAC_MIN_SWING] if c > 0.5 else P[P_TAC_MIN_STANCE]
+                if t - D[D_TAC_SINCE + leg] >= need - 1e-9:
+                    _log(ev, D, t, leg, EV_CONTACT if c > 0.5 else EV_OFF, x[X_PHI + leg])
+                    D[D_TAC_STATE + leg] = c
+                    D[D_TAC_SINCE + leg] = t
+                    if c > 0.5:
+                        D[D_LAST_CONTACT_T + leg] = t
     # tactile delay line and phase resetting, eq. 7
     n_tac = int(P[P_N_TAC])
     head = int(D[D_TAC_HEAD])
     for leg in range(NLEG):
-        c = D[D_CONTACT + leg]
+        c = D[D_TAC_STATE + leg]
         if n_tac > 0:
             delayed = tac_buf[head, leg]
             tac_buf[head, leg] = c

@@ -54,7 +54,9 @@ D_U = D_POS + NMUS  # u_m (18) = clip(Mov + Pos + residual, 0, 1) (eq. 3)
 D_GRF = D_U + NMUS  # [Fx_R, Fy_R, Fx_L, Fy_L] [N]
 D_COM = D_GRF + 4  # [x, y, vx, vy] of the whole-body COM
 D_LAST_CONTACT_T = D_COM + 4  # time of the last foot contact per leg (for info)
-ND = D_LAST_CONTACT_T + NLEG
+D_TAC_STATE = D_LAST_CONTACT_T + NLEG  # tactile (debounced) contact state per leg: the foot-contact events' source
+D_TAC_SINCE = D_TAC_STATE + NLEG  # time of the last tactile transition per leg [s]
+ND = D_TAC_SINCE + NLEG
 
 STATUS_OK = 0
 STATUS_FELL = 1
@@ -154,6 +156,8 @@ P_PHI_CONTACT = _alloc()
 P_RESET_OFF = _alloc()  # 1.0 enables
 P_RESET_CONTACT = _alloc()
 P_N_TAC = _alloc()  # tactile delay in steps
+P_TAC_MIN_SWING = _alloc()  # a contact is an event only after >= this long off the ground [s]
+P_TAC_MIN_STANCE = _alloc()  # a foot-off is an event only after >= this long on the ground [s]
 P_THETA_REF = _alloc()
 P_V_REF = _alloc()
 P_K_TR_IL = _alloc()

@@ -11,7 +11,7 @@ import numpy as np
 from ..config import atomic_write_bytes
 from ..core import layout as L
 
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: tactile debounce state in D
 
 
 @dataclass

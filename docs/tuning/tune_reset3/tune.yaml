@@ -3,7 +3,6 @@ space:
   - K_phi
   - reset
   - posture
-  - weights12
   exclude: []
   defaults:
     K_phi:
@@ -73,9 +72,9 @@ objective:
       tol: 1.0
       cap: 1.0
     speed:
-      weight: 2.0
-      target: 1.4
-      tol: 0.2
+      weight: 10.0
+      target: 1.45
+      tol: 0.1
       cap: 25.0
     cycle:
       weight: 2.0
@@ -109,7 +108,7 @@ objective:
       start_s: 4.0
       duration_s: 0.1
 cma:
-  sigma0: 0.05
+  sigma0: 0.03
   options:
     tolflatfitness: 10
 run:

@@ -1,10 +1,10 @@
-# cpgwalk tune: best parameters of run runs/tune_walk4
-# command: cpgwalk tune runs/calibrated.yaml --out runs/tune_walk4 --tune-config configs/tune_walk_reset.yaml --set nervous.phase_reset.mode=both --generations 30 --popsize 24 --seed 7 --workers 2
-# generation 10, evaluation 8: cost 129.577 (fell)
-# terms: survive 0.4432, fall 0.5, progress 0.474, speed 1.163, cycle 12.5, pitch 0.5951, effort 1.093, robustness 0
-# wall time: 47.8 s of tuning; written 2026-12-13T09:21:00+00:00
-# run seed 7, popsize 24; tuned: K_phi, weights.IL[2], weights.GM[4], weights.VA[0], weights.VA[3], weights.BFS[2], weights.BFS[4], weights.TA[0], weights.TA[3], weights.SO[1], weights.RF[2], weights.BFL[4], weights.GC[1], phase_reset.phi_off_rad, phase_reset.phi_contact_rad, posture.theta_trunk_ref_rad, posture.v_com_ref_m_s, posture.K_trunk_IL, posture.K_trunk_GM, posture.D_trunk_IL, posture.D_trunk_GM, posture.K_com_TA, posture.K_com_SO
-name: paper_tuned_tuned_tuned_tuned_tuned_tuned
+# cpgwalk tune: best parameters of run runs/tune_reset3
+# command: cpgwalk tune runs/tune_reset2/best.yaml --out runs/tune_reset3 --tune-config configs/tune_walk_reset3.yaml --set nervous.phase_reset.mode=both --generations 30 --popsize 16 --seed 13 --workers 2
+# generation 25, evaluation 10: cost 80.3106 (walking)
+# terms: survive 0, fall 0, progress 0.1046, speed 3.814, cycle 0.01061, pitch 0.8817, effort 1.084, robustness 0
+# wall time: 94.8 s of tuning; written 2026-12-16T01:16:12+00:00
+# run seed 13, popsize 16; tuned: K_phi, phase_reset.phi_off_rad, phase_reset.phi_contact_rad, posture.theta_trunk_ref_rad, posture.v_com_ref_m_s, posture.K_trunk_IL, posture.K_trunk_GM, posture.D_trunk_IL, posture.D_trunk_GM, posture.K_com_TA, posture.K_com_SO
+name: tuned_tuned_tuned_tuned
 body:
   preset: winter_h0918
   source: 'SUBSTITUTE preset (body_params.md recommendation): segments c1, sole points c5 (gait2d scaled), muscles
@@ -184,25 +184,25 @@ body:
       - -0.0479
 nervous:
   omega_rad_s: 6.283185307179586
-  K_phi: 2.2915758326349547
+  K_phi: 3.114551761688584
   pulses:
     start_rad:
-    - 0.26652981515816904
-    - 1.2918015481098473
-    - 1.9945653271621255
-    - 3.1800910218586145
-    - 4.910049846243341
+    - 0.2816815310754364
+    - 1.3065682872128601
+    - 2.119231365039302
+    - 3.2593913476753875
+    - 5.0038303154483055
     width_rad:
-    - 0.8381176591878177
-    - 0.3807882417380617
-    - 0.9754098357718259
-    - 2.170750973632051
-    - 2.0656933357299176
+    - 1.035302233871693
+    - 0.37572371643881075
+    - 1.1157573462923611
+    - 2.1666089910744675
+    - 1.95875738010987
   weights:
     IL:
     - 0.18062404012281483
     - 0.4775330805451686
-    - 0.9615530366342062
+    - 0.9056614066005837
     - 0.9084872954457001
     - 0.0004994711276513712
     GM:
@@ -210,35 +210,35 @@ nervous:
     - 0.4419431882230599
     - 0.45709425269280995
     - 0.12586409310054394
-    - 0.9125040413106547
+    - 0.9693187606442327
     VA:
-    - 1.3217019111907302
+    - 1.5148549399480764
     - 0.7000380488607116
     - 0.05584213241892129
-    - 0.33855870284955486
+    - 0.2015323655344239
     - 0.02228117459092019
     BFS:
     - 0.20474080357078195
     - 0.037568066553439694
-    - 1.6381625654113379
+    - 1.5736342012294875
     - 0.17102791772690226
-    - 1.0868903620894597
+    - 0.9677114816240976
     TA:
-    - 0.04233325383950698
+    - 0.19035495055248353
     - 0.5756212342929361
     - 0.18730189793157065
-    - 1.320789588643631
+    - 1.1816408514711483
     - 0.00550382991034291
     SO:
     - 0.43028957350271696
-    - 1.270176870775853
+    - 1.2403673225401108
     - 0.28270554303704715
     - 0.015473093422902442
     - 0.6521599941702848
     RF:
     - 0.015045917464833984
     - 0.0475187327441767
-    - 1.1755938012882832
+    - 1.2692267816711233
     - 0.5876289814226112
     - 0.2142079517291305
     BFL:
@@ -246,27 +246,29 @@ nervous:
     - 0.0384593971457248
     - 0.22243853585371892
     - 0.20193323705837984
-    - 0.5825420520274954
+    - 0.5851075325187516
     GC:
     - 0.7786864838340647
-    - 0.566308562252263
+    - 0.656375914000018
     - 0.4680019033866584
     - 0.007301962938642153
     - 0.9337067922223342
   phase_reset:
     mode: both
-    phi_off_rad: 3.866943173169518
-    phi_contact_rad: 6.057680115453337
+    phi_off_rad: 3.593385681209144
+    phi_contact_rad: 0.33273141815742335
     tau_tactile_s: 0.05
+    min_swing_s: 0.1
+    min_stance_s: 0.1
   posture:
-    theta_trunk_ref_rad: -0.16208393244064334
-    v_com_ref_m_s: 1.5905767805450117
-    K_trunk_IL: -4.852235236524166
-    K_trunk_GM: 1.2089718262475655
-    D_trunk_IL: -0.4890478285877369
-    D_trunk_GM: 0.502622775347366
-    K_com_TA: -1.3471099198033967
-    K_com_SO: -0.0049585379081114045
+    theta_trunk_ref_rad: -0.14935746903692348
+    v_com_ref_m_s: 1.556932089311568
+    K_trunk_IL: -4.989120198973577
+    K_trunk_GM: 1.485297687595799
+    D_trunk_IL: -0.6027136804200555
+    D_trunk_GM: 0.41880252611812985
+    K_com_TA: -1.2595897657373936
+    K_com_SO: -0.26124704854804626
     delay_s: 0.08
     trunk_enabled: true
     com_enabled: true

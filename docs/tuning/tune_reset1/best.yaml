@@ -1,0 +1,296 @@
+# cpgwalk tune: best parameters of run runs/tune_reset1
+# command: cpgwalk tune runs/calibrated.yaml --out runs/tune_reset1 --tune-config configs/tune_walk_reset.yaml --set nervous.phase_reset.mode=both --generations 80 --popsize 24 --seed 11 --workers 2
+# generation 35, evaluation 18: cost 55.4673 (walking)
+# terms: survive 0, fall 0, progress 0.1679, speed 1.561, cycle 0.4028, pitch 0.8785, effort 1.055, robustness 0
+# wall time: 129.1 s of tuning; written 2026-12-16T01:03:19+00:00
+# run seed 11, popsize 24; tuned: K_phi, pulses.start_rad[0], pulses.start_rad[1], pulses.start_rad[2], pulses.start_rad[3], pulses.start_rad[4], pulses.width_rad[0], pulses.width_rad[1], pulses.width_rad[2], pulses.width_rad[3], pulses.width_rad[4], weights.IL[2], weights.GM[4], weights.VA[0], weights.VA[3], weights.BFS[2], weights.BFS[4], weights.TA[0], weights.TA[3], weights.SO[1], weights.RF[2], weights.BFL[4], weights.GC[1], phase_reset.phi_off_rad, phase_reset.phi_contact_rad, posture.theta_trunk_ref_rad, posture.v_com_ref_m_s, posture.K_trunk_IL, posture.K_trunk_GM, posture.D_trunk_IL, posture.D_trunk_GM, posture.K_com_TA, posture.K_com_SO
+name: tuned_tuned
+body:
+  preset: winter_h0918
+  source: 'SUBSTITUTE preset (body_params.md recommendation): segments c1, sole points c5 (gait2d scaled), muscles
+    b1 + c3'
+  gravity_m_s2: 9.81
+  segments:
+    source: 'SUBSTITUTE: Winter (2004) Table 4.1 / Fig. 4.1 fractions applied to M = 75 kg, H = 1.80 m (body_params.md
+      c1); foot COM from csu-hmc/gait2d example_constants.yml (b5)'
+    hat:
+      mass_kg: 50.85
+      inertia_kgm2: 3.3619
+      com_x_m: 0.0
+      com_y_m: 0.3245
+    thigh:
+      mass_kg: 7.5
+      inertia_kgm2: 0.1522
+      length_m: 0.441
+      com_m: 0.191
+    shank:
+      mass_kg: 3.4875
+      inertia_kgm2: 0.0624
+      length_m: 0.4428
+      com_m: 0.1917
+    foot:
+      mass_kg: 1.0875
+      inertia_kgm2: 0.0184
+      com_x_m: 0.0768
+      com_y_m: -0.0351
+  contact:
+    source: 'Spring-damper coefficients: Aoi et al. 2010 Sect. 2.1. Sole points: SUBSTITUTE, gait2d heel/toe scaled
+      to H = 1.80 m (body_params.md c5)'
+    heel_m:
+    - -0.06
+    - -0.07
+    heel_inner_m:
+    - -0.02
+    - -0.07
+    toe_inner_m:
+    - 0.11
+    - -0.07
+    toe_m:
+    - 0.15
+    - -0.07
+    k_vertical_N_per_m: 25000.0
+    c_vertical_Ns_per_m: 500.0
+    k_horizontal_N_per_m: 5000.0
+    c_horizontal_Ns_per_m: 100.0
+    friction_mu: 1.0
+  joints:
+    source: Aoi et al. 2010 Sect. 2.1 (viscosity from Davy & Audu 1987); neutral angles Sect. 2.2. All values from
+      the paper.
+    viscosity_Nms_per_rad:
+      hip: 1.09
+      knee: 3.17
+      ankle: 0.943
+    neutral_rad:
+      hip: 0.0
+      knee: -0.52
+      ankle: 0.0
+    knee_range_rad:
+    - -2.8
+    - -0.1
+    ankle_range_rad:
+    - -1.0
+    - 0.54
+    knee_limit_stiffness_Nm_per_rad: 2000.0
+    knee_limit_damping_Nms_per_rad: 300.0
+    ankle_limit_stiffness_Nm_per_rad: 200.0
+    ankle_limit_damping_Nms_per_rad: 30.0
+  muscles:
+    source: 'SUBSTITUTE: F_max and l_opt from SCONE H0918 (opensim-org/SCONE@f46029f, scenarios/Examples/data/H0918.hfd,
+      body_params.md b1); constant moment arms and MTU lengths at neutral derived from H0918 geometry (c3). v_max
+      = 10 l_opt/s: SUBSTITUTE, OpenSim gait10dof18musc convention (b2). c_PD and k_PE: UNKNOWN in every source
+      (body_params.md ''Still missing''); cpgwalk default c_PD = 0.1 F_max / v_max [N s/m], k_PE = 0.01 F_max [N]
+      (a project choice, documented in README; tune or override)'
+    length_model: fibre
+    passive_length_unit: m
+    rho_rad_s: 30.0
+    IL:
+      f_max_N: 2342.0
+      l_opt_m: 0.1
+      l_mtu_neutral_m: 0.2646
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 234.2
+      k_pe_N: 23.42
+      moment_arm_m:
+      - 0.0356
+      - 0.0
+      - 0.0
+    GM:
+      f_max_N: 1944.0
+      l_opt_m: 0.147
+      l_mtu_neutral_m: 0.2095
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 132.2
+      k_pe_N: 19.44
+      moment_arm_m:
+      - -0.0557
+      - 0.0
+      - 0.0
+    VA:
+      f_max_N: 4530.0
+      l_opt_m: 0.087
+      l_mtu_neutral_m: 0.205
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 520.7
+      k_pe_N: 45.3
+      moment_arm_m:
+      - 0.0
+      - 0.0467
+      - 0.0
+    BFS:
+      f_max_N: 804.0
+      l_opt_m: 0.173
+      l_mtu_neutral_m: 0.2142
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 46.5
+      k_pe_N: 8.04
+      moment_arm_m:
+      - 0.0
+      - -0.0328
+      - 0.0
+    TA:
+      f_max_N: 1759.0
+      l_opt_m: 0.098
+      l_mtu_neutral_m: 0.3038
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 179.5
+      k_pe_N: 17.59
+      moment_arm_m:
+      - 0.0
+      - 0.0
+      - 0.046
+    SO:
+      f_max_N: 3549.0
+      l_opt_m: 0.05
+      l_mtu_neutral_m: 0.2914
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 709.8
+      k_pe_N: 35.49
+      moment_arm_m:
+      - 0.0
+      - 0.0
+      - -0.0464
+    RF:
+      f_max_N: 1169.0
+      l_opt_m: 0.114
+      l_mtu_neutral_m: 0.4294
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 102.5
+      k_pe_N: 11.69
+      moment_arm_m:
+      - 0.0417
+      - 0.0471
+      - 0.0
+    BFL:
+      f_max_N: 2594.0
+      l_opt_m: 0.109
+      l_mtu_neutral_m: 0.3879
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 238.0
+      k_pe_N: 25.94
+      moment_arm_m:
+      - -0.0569
+      - -0.0341
+      - 0.0
+    GC:
+      f_max_N: 2241.0
+      l_opt_m: 0.06
+      l_mtu_neutral_m: 0.4413
+      v_max_lopt_per_s: 10.0
+      c_pd_Ns_per_m: 373.5
+      k_pe_N: 22.41
+      moment_arm_m:
+      - 0.0
+      - -0.0222
+      - -0.0479
+nervous:
+  omega_rad_s: 6.283185307179586
+  K_phi: 2.579175324882794
+  pulses:
+    start_rad:
+    - 0.2518928922657339
+    - 1.3377203731353202
+    - 2.110804117786964
+    - 3.212587895283233
+    - 4.939970012296339
+    width_rad:
+    - 0.8132488449134689
+    - 0.32530754940004575
+    - 1.0886017050167254
+    - 2.1472003323290685
+    - 2.003601608044748
+  weights:
+    IL:
+    - 0.18062404012281483
+    - 0.4775330805451686
+    - 0.9942468275103655
+    - 0.9084872954457001
+    - 0.0004994711276513712
+    GM:
+    - 0.06622933679829127
+    - 0.4419431882230599
+    - 0.45709425269280995
+    - 0.12586409310054394
+    - 0.9353676225865456
+    VA:
+    - 1.4284665632631957
+    - 0.7000380488607116
+    - 0.05584213241892129
+    - 0.24079122673118217
+    - 0.02228117459092019
+    BFS:
+    - 0.20474080357078195
+    - 0.037568066553439694
+    - 1.6139137143156894
+    - 0.17102791772690226
+    - 1.0000500649768063
+    TA:
+    - 0.1685665329379179
+    - 0.5756212342929361
+    - 0.18730189793157065
+    - 1.2629890194396978
+    - 0.00550382991034291
+    SO:
+    - 0.43028957350271696
+    - 1.2170879933678966
+    - 0.28270554303704715
+    - 0.015473093422902442
+    - 0.6521599941702848
+    RF:
+    - 0.015045917464833984
+    - 0.0475187327441767
+    - 1.2745727808997045
+    - 0.5876289814226112
+    - 0.2142079517291305
+    BFL:
+    - 0.36335011092699465
+    - 0.0384593971457248
+    - 0.22243853585371892
+    - 0.20193323705837984
+    - 0.5921683318807601
+    GC:
+    - 0.7786864838340647
+    - 0.5395777441677462
+    - 0.4680019033866584
+    - 0.007301962938642153
+    - 0.9337067922223342
+  phase_reset:
+    mode: both
+    phi_off_rad: 3.509036470459071
+    phi_contact_rad: 0.16577254285883913
+    tau_tactile_s: 0.05
+    min_swing_s: 0.1
+    min_stance_s: 0.1
+  posture:
+    theta_trunk_ref_rad: -0.14390803459543658
+    v_com_ref_m_s: 1.4935951696773577
+    K_trunk_IL: -4.908692153482231
+    K_trunk_GM: 0.9854327615304834
+    D_trunk_IL: -0.5017967266729786
+    D_trunk_GM: 0.5081277497947347
+    K_com_TA: -1.612445905774583
+    K_com_SO: -0.041302694070727286
+    delay_s: 0.08
+    trunk_enabled: true
+    com_enabled: true
+integrator:
+  method: rk4
+  dt_s: 0.00025
+  record_dt_s: 0.001
+scenario:
+  duration_s: 10.0
+  initial_state: winter_heel_contact
+  initial_speed_m_s: 1.4
+  initial_trunk_pitch_rad: -0.012
+  ground:
+    slope_start_m: 1000000000.0
+    slope_deg: 0.0
+  push:
+    force_N: 0.0
+    start_s: 0.0
+    duration_s: 0.0
+  mass:
+    delta_kg: 0.0
+    time_s: 1000000000.0
+  fall:
+    hip_height_m: 0.6
+    pitch_rad: 0.8

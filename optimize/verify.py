@@ -1,0 +1,128 @@
+"""Re-check a tuning run's best candidates at the reference integration step, in every phase-reset mode.
+
+``python -m optimize.verify RUN_DIR [--top 12] [--seconds 60] [--dt 1e-4] [--modes none both] [--write FILE]``
+
+Tuning runs at a coarse step and for a short rollout (e.g. 0.25 ms, 20 s). A shipped gait must hold for longer
+at the reference 0.1 ms step, so this tool takes the ``--top`` lowest-cost evaluations of the run (from
+``evals.csv``, walking ones only), rebuilds each one's config from the run's base config and parameter space,
+and rolls it out for ``--seconds`` in each of ``--modes`` on a process pool. A candidate passes when every mode
+walks the whole time with mean speed, gait cycle and trunk pitch inside the acceptance box (the tuning issue's
+criteria, below). The table is printed in cost order; ``--write`` saves the first passing candidate (lowest
+tuning cost) as a config, with phase_reset.mode set to the first of ``--modes``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from cpgwalk.config import Config, ConfigError, dump_config, load_config, to_dict
+from cpgwalk.measures import summarize
+from cpgwalk.sim.batch import RolloutJob, rollout_batch
+
+from .settings import load_settings
+from .space import ParamSpace
+
+
+@dataclass(frozen=True)
+class Box:
+    """Acceptance box of a shipped gait (tuning issue, "Must show")."""
+
+    speed_mps: tuple[float, float] = (1.2, 1.6)
+    cycle_s: tuple[float, float] = (0.9, 1.1)
+    pitch_max_abs_rad: float = 0.2
+
+    def failures(self, s: dict, seconds: float) -> list[str]:
+        """What ``s`` (a :func:`cpgwalk.measures.summarize` dict) misses; empty if it passes."""
+        out = []
+        if s["status"] != "walking" or s["time_walked_s"] < seconds - 1e-9:
+            out.append(f"{s['status']} at {s['time_walked_s']:.2f} s")
+        v, c, p = s["mean_speed_mps"], s["gait_cycle_s"], s["trunk_pitch_max_abs_rad"]
+        if not (self.speed_mps[0] <= v <= self.speed_mps[1]):
+            out.append(f"speed {v:.3f} m/s")
+        if not (isinstance(c, float) and self.cycle_s[0] <= c <= self.cycle_s[1]):
+            out.append(f"cycle {c:.3f} s")
+        if not (p <= self.pitch_max_abs_rad):
+            out.append(f"|pitch| {p:.3f} rad")
+        return out
+
+
+def candidates(run: Path, top: int) -> list[tuple[int, int, float, Config]]:
+    """The ``top`` lowest-cost walking evaluations of ``run`` as (generation, index, cost, config)."""
+    base = load_config(run / "config.yaml")
+    settings = load_settings(run / "tune.yaml")
+    space = ParamSpace.from_settings(settings.space, base)
+    rows = [r for r in csv.DictReader(open(run / "evals.csv")) if r["status"] == "walking" and r["failed"] == "0"]
+    rows.sort(key=lambda r: (float(r["cost"]), int(r["generation"]), int(r["index"])))
+    out, seen = [], set()
+    for r in rows:
+        values = np.array([float(r[n]) for n in space.names])
+        key = tuple(np.round(values, 12))
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append((int(r["generation"]), int(r["index"]), float(r["cost"]), space.decode(space.to_unit(values))))
+        if len(out) == top:
+            break
+    return out
+
+
+def with_mode(cfg: Config, mode: str, dt: float) -> Config:
+    return load_config(to_dict(cfg), overrides={"nervous.phase_reset.mode": mode, "integrator.dt_s": dt})
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m optimize.verify", description=__doc__.split("\n\n")[0])
+    ap.add_argument("run", type=Path, help="tuning run folder (with config.yaml, tune.yaml, evals.csv)")
+    ap.add_argument("--top", type=int, default=12, help="candidates to check, lowest tuning cost first")
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--dt", type=float, default=1e-4, help="integration step of the check [s]")
+    ap.add_argument("--modes", nargs="+", default=["none", "both"], choices=["none", "off", "contact", "both"])
+    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--write", type=Path, default=None, help="save the first passing candidate here (YAML)")
+    a = ap.parse_args(argv)
+    try:
+        cands = candidates(a.run, a.top)
+        if not cands:
+            raise ConfigError(f"{a.run}/evals.csv: no walking evaluation to check")
+        jobs = [RolloutJob(with_mode(cfg, m, a.dt), a.seconds, tag=(i, m))
+                for i, (_, _, _, cfg) in enumerate(cands) for m in a.modes]
+    except (ConfigError, OSError, KeyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    res = {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)}
+    box = Box()
+    chosen = None
+    print(f"{'gen':>4} {'idx':>3} {'cost':>8}  " + "  ".join(f"{m:>28}" for m in a.modes) + "  verdict")
+    for i, (g, k, cost, cfg) in enumerate(cands):
+        cells, fails = [], []
+        for m in a.modes:
+            s = res[(i, m)]
+            cells.append(f"{s['time_walked_s']:5.1f}s {s['mean_speed_mps']:5.3f}m/s {s['gait_cycle_s']:5.3f}s "
+                         f"{s['trunk_pitch_max_abs_rad']:4.2f}")
+            fails += [f"{m}: {f}" for f in box.failures(s, a.seconds)]
+        print(f"{g:>4} {k:>3} {cost:8.2f}  " + "  ".join(f"{c:>28}" for c in cells) + "  "
+              + ("PASS" if not fails else "; ".join(fails)))
+        if not fails and chosen is None:
+            chosen = (g, k, cost, cfg)
+    if chosen is None:
+        print(f"no candidate passes in all of {a.modes} for {a.seconds:g} s at dt = {a.dt:g} s")
+        return 1
+    g, k, cost, cfg = chosen
+    print(f"first passing candidate: generation {g}, index {k}, tuning cost {cost:.4g}")
+    if a.write:
+        dump_config(with_mode(cfg, a.modes[0], a.dt), a.write,
+                    header=f"{a.run}: evaluation {g}/{k} (tuning cost {cost:.6g}), verified by python -m "
+                           f"optimize.verify at dt = {a.dt:g} s for {a.seconds:g} s in modes {' '.join(a.modes)}")
+        print(f"wrote {a.write}")
+    return 0 if math.isfinite(cost) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
