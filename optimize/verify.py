@@ -23,7 +23,6 @@ from pathlib import Path
 import numpy as np
 
 from cpgwalk.config import Config, ConfigError, dump_config, load_config, to_dict
-from cpgwalk.measures import summarize
 from cpgwalk.sim.batch import RolloutJob, rollout_batch
 
 from .settings import load_settings

@@ -220,6 +220,9 @@ def test_baseline_roundtrip_and_branch_reproduces_the_unperturbed_run(tmp_path, 
     ev = ref.events
     assert np.any((np.abs(ev[:, 0] - bl.t_contact) < 1e-9) & (ev[:, 1] == 1) & (ev[:, 2] == L.EV_CONTACT))
     assert bl.t_contact >= STAND_IN_PROTOCOL.warmup_s
+    # the slope experiments place the slope relative to the hip at the branching contact
+    assert bl.hip_x_m == bl.state.x[L.X_Q] == pytest.approx(ref.q[np.searchsorted(ref.t, bl.t_contact - 1e-9), 0],
+                                                             abs=0.01)
 
 
 def test_failed_baseline_gives_fell_before_push_without_simulating(tmp_path):

@@ -374,5 +374,5 @@ def test_foot_contact_events_ignore_short_touches_and_lifts():
         assert got == want
         n_short += n_changes - len(got)
         kinds = [k for _, k in got]
-        assert all(a != b for a, b in zip(kinds, kinds[1:]))  # events alternate contact / off
+        assert all(a != b for a, b in zip(kinds[:-1], kinds[1:], strict=True))  # events alternate contact / off
     assert n_short > 0  # the gait does make short touches, so the debounce is exercised

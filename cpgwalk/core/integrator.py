@@ -21,8 +21,8 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from .contact import ground_height, point_force, update_anchor
 from .borrow import borrow
+from .contact import ground_height, point_force, update_anchor
 from .dynamics import assemble, kinematics, solve_spd
 from .layout import (
     D_ANCH_X,
@@ -59,13 +59,13 @@ from .layout import (
     P_MUSCLE_ON,
     P_N_POS,
     P_N_TAC,
-    P_TAC_MIN_STANCE,
-    P_TAC_MIN_SWING,
     P_PHI_CONTACT,
     P_PHI_OFF,
     P_RESET_CONTACT,
     P_RESET_OFF,
     P_RHO,
+    P_TAC_MIN_STANCE,
+    P_TAC_MIN_SWING,
     R_ACT,
     R_COM,
     R_FORCE,

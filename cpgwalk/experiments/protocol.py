@@ -273,6 +273,7 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
                            f"(status {sim.status}, t = {sim.time})")
     tail = slice_traj(traj, t_c - p.tail_s, t_c) if p.tail_s > 0 else None
     state = sim.get_state()
+    hip_x = float(sim.q[0])  # at the branching contact (the control run below moves the simulator on)
     cycle_s = float(exact_mean(cycles))
     sim.step(int(round((p.window_s + cycle_s) / sim.dt)))  # the unperturbed control run
     control_status, control_end = sim.status, sim.time
@@ -286,7 +287,7 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
         ok=True, status=traj.status, end_time_s=float(traj.end_time), t_contact=t_c,
         cycle_s=cycle_s, cycle_sd_s=float(exact_std(cycles)) if len(cycles) > 1 else math.nan,
         v_steady=float(exact_mean(traj.com_vx[sel])), speed_mps=float(speed),
-        pitch_mean_rad=float(exact_mean(traj.trunk_pitch[sel])), hip_x_m=float(sim.q[0]), shares=shares,
+        pitch_mean_rad=float(exact_mean(traj.trunk_pitch[sel])), hip_x_m=hip_x, shares=shares,
         n_contacts=int(len(before)), control_status=control_status, control_end_s=control_end, state=state,
         tail=tail)
 
