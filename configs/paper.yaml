@@ -24,6 +24,8 @@ nervous:
     phi_off_rad: 3.55
     phi_contact_rad: 0.31
     tau_tactile_s: 0.05               # Sect. 2.3.2
+    min_swing_s: 0.1                  # NOT from the paper (our choice, README "Modelling choices"): a contact is
+    min_stance_s: 0.1                 # an event after >= 0.1 s off the ground, a foot-off after >= 0.1 s on it
   posture:                            # eq. 8-10, App. A.3
     theta_trunk_ref_rad: -0.012
     v_com_ref_m_s: 1.4

@@ -214,7 +214,8 @@ def test_pulse_start_outside_one_cycle_is_rejected(value):
     assert "nervous.pulses.start_rad[0]" in msg and repr(value) in msg and "[0, 2 pi)" in msg
 
 
-@pytest.mark.parametrize("section,key", [("phase_reset", "tau_tactile_s"), ("posture", "delay_s")])
+@pytest.mark.parametrize("section,key", [("phase_reset", "tau_tactile_s"), ("posture", "delay_s"),
+                                         ("phase_reset", "min_swing_s"), ("phase_reset", "min_stance_s")])
 def test_negative_delay_is_rejected(section, key):
     msg = _err(lambda d: d["nervous"][section].__setitem__(key, -0.01))
     assert f"nervous.{section}.{key}" in msg and "-0.01" in msg
