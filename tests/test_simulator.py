@@ -115,6 +115,12 @@ def test_saved_state_rejected_by_incompatible_config(tmp_path):
 
     with pytest.raises(ConfigError):
         other.reset(SimState.load(path))
+    # a state file of an older layout names both formats
+    z = dict(np.load(path))
+    z["version"] = np.array(int(z["version"]) - 1)
+    np.savez(tmp_path / "old.npz", **z)
+    with pytest.raises(ValueError, match=r"saved with state format \d+ .*this cpgwalk reads format"):
+        SimState.load(tmp_path / "old.npz")
 
 
 # ------------------------------------------------------------------------------------------ divergence

@@ -52,7 +52,9 @@ class SimState:
         try:
             with np.load(path) as z:
                 if int(z["version"]) != FORMAT_VERSION or int(z["nx"]) != L.NX or int(z["nd"]) != L.ND:
-                    raise ValueError(f"{path}: saved with an incompatible state layout")
+                    raise ValueError(f"{path}: saved with state format {int(z['version'])} (nx {int(z['nx'])}, nd "
+                                     f"{int(z['nd'])}); this cpgwalk reads format {FORMAT_VERSION} (nx {L.NX}, nd "
+                                     f"{L.ND}): re-run to the state and save it again")
                 return cls(z["x"].copy(), z["D"].copy(), z["pos_buf"].copy(), z["tac_buf"].copy(), float(z["dt"]))
         except FileNotFoundError:
             raise FileNotFoundError(f"saved state not found: {path}") from None
