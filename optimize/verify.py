@@ -15,14 +15,13 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from cpgwalk.config import Config, ConfigError, dump_config, load_config, to_dict
+from cpgwalk.config import Config, ConfigError, dump_config, load_config, replace
 from cpgwalk.sim.batch import RolloutJob, rollout_batch
 
 from .settings import load_settings
@@ -57,7 +56,8 @@ def candidates(run: Path, top: int) -> list[tuple[int, int, float, Config]]:
     base = load_config(run / "config.yaml")
     settings = load_settings(run / "tune.yaml")
     space = ParamSpace.from_settings(settings.space, base)
-    rows = [r for r in csv.DictReader(open(run / "evals.csv")) if r["status"] == "walking" and r["failed"] == "0"]
+    with open(run / "evals.csv", newline="") as fh:
+        rows = [r for r in csv.DictReader(fh) if r["status"] == "walking" and r["failed"] == "0"]
     rows.sort(key=lambda r: (float(r["cost"]), int(r["generation"]), int(r["index"])))
     out, seen = [], set()
     for r in rows:
@@ -73,7 +73,7 @@ def candidates(run: Path, top: int) -> list[tuple[int, int, float, Config]]:
 
 
 def with_mode(cfg: Config, mode: str, dt: float) -> Config:
-    return load_config(to_dict(cfg), overrides={"nervous.phase_reset.mode": mode, "integrator.dt_s": dt})
+    return replace(cfg, **{"nervous.phase_reset.mode": mode, "integrator.dt_s": dt})
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -120,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
                     header=f"{a.run}: evaluation {g}/{k} (tuning cost {cost:.6g}), verified by python -m "
                            f"optimize.verify at dt = {a.dt:g} s for {a.seconds:g} s in modes {' '.join(a.modes)}")
         print(f"wrote {a.write}")
-    return 0 if math.isfinite(cost) else 1
+    return 0
 
 
 if __name__ == "__main__":

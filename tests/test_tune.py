@@ -364,7 +364,6 @@ def test_dask_cluster_gives_the_serial_log(serial_run, tmp_path, tiny_tune):
 
 # ====================================================================================== calibration
 def test_calibration_reads_the_phase_the_core_resets(paper):
-    walker = load_config(TUNED, overrides={"integrator.dt_s": DT})
     """The phase at (event + tau_tactile) of a walk without reset is the core's phase just before a reset.
 
     A run with resets is the same walk until its first reset, so the first foot-off (foot-contact) event of
@@ -372,6 +371,7 @@ def test_calibration_reads_the_phase_the_core_resets(paper):
     from cpgwalk.sim.simulator import Simulator
     from optimize.calibrate import calibrate_reset, calibrated_config, circular_stats
 
+    walker = load_config(TUNED, overrides={"integrator.dt_s": DT})
     cal = calibrate_reset(walker, 1.5, transient_s=0.0, fall_margin_s=0.0, min_events=1)
     for kind in ("off", "contact"):
         first = next(e for e in cal.events if e[0] == kind)
