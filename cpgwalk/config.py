@@ -234,6 +234,23 @@ class Posture:
 
 
 @dataclass(frozen=True)
+class Tracking:
+    """Muscle-length tracking (paper Sect. 2.4): the scaffold of the paper's two-step parameter search.
+
+    Step 1 sets the activations by PD control of each muscle's length towards the length that Winter's joint
+    angles give through the constant moment arms; step 2 adds the CPG and posture commands and lowers these
+    gains to zero. The reference is read at each leg's own oscillator phase (phase 0 = heel contact of Winter's
+    cycle). Gains are our choice (the paper gives none); 0 (the default) switches tracking off, and the model
+    is then exactly the paper's (eq. 1-10). See ``cpgwalk/core/muscles.py``.
+    """
+
+    kp_per_m: float = _f("1/m", 0, 1e5, default=0.0, doc="activation per metre of excess muscle length")
+    kd_s_per_m: float = _f("s/m", 0, 1e4, default=0.0, doc="activation per m/s of excess lengthening rate")
+    reference: str = _choice("appendixA", "normative", default="appendixA", doc=(
+        "Winter's joint-angle cycle: the App. A trial (Winter 2009) or the 1991 normative means"))
+
+
+@dataclass(frozen=True)
 class Nervous:
     """All 66 nervous-system parameters of the paper (Sect. 2.4), plus omega and the delays."""
 
@@ -245,6 +262,7 @@ class Nervous:
                                 "doc": "w_mi >= 0 (eq. 6), columns = pulses 1..5"})
     phase_reset: PhaseReset = None  # type: ignore[assignment]
     posture: Posture = None  # type: ignore[assignment]
+    tracking: Tracking = field(default_factory=Tracking)
 
 
 # ------------------------------------------------------------------------------- integrator, scenario

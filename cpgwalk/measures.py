@@ -119,6 +119,26 @@ def summarize(traj: Trajectory, transient_s: float = 0.0, min_swing_s: float = 0
     return out
 
 
+def reset_jumps(traj: Trajectory, t_from: float = 0.0, targets_rad: tuple[float, float] | None = None) -> np.ndarray:
+    """Phase jumps of the resets (eq. 7) at or after ``t_from`` [rad], in event order.
+
+    A reset moves the leg's phase from the value just before it (logged with the reset event) to phi^Off or
+    phi^Contact; the jump is ``wrap(phi_reset_to - phi_before)`` in (-pi, pi]. Neutral resets (App. A.2: the
+    reset phases equal the phases the steady gait has at those instants) give jumps near 0.
+    ``targets_rad`` = (phi^Off, phi^Contact); default: those the simulator recorded in ``traj.meta``.
+    """
+    e = traj.events
+    if len(e) == 0:
+        return np.zeros(0)
+    targets = targets_rad if targets_rad is not None else traj.meta.get("reset_targets_rad")
+    if targets is None:
+        raise ValueError("reset_jumps: the trajectory records no reset phases; pass targets_rad")
+    sel = ((e[:, 2] == L.EV_RESET_CONTACT) | (e[:, 2] == L.EV_RESET_OFF)) & (e[:, 0] >= t_from)
+    ev = e[sel]
+    to = np.where(ev[:, 2] == L.EV_RESET_OFF, targets[0], targets[1])
+    return np.angle(np.exp(1j * (to - ev[:, 3])))
+
+
 def posture_share(traj: Trajectory, muscles: tuple[str, ...] = ("IL", "GM", "TA", "SO"), leg: int = 0,
                   t_from: float | None = None) -> dict[str, float]:
     """Eq. 11: int |Pos_m| / int (|Mov_m| + |Pos_m|) over one gait cycle of ``leg`` (the last full one

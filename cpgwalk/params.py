@@ -98,7 +98,31 @@ def build_params(cfg: Config) -> np.ndarray:
     P[L.P_PUSH_T1] = sc.push.start_s + sc.push.duration_s
     P[L.P_MASS_DELTA], P[L.P_MASS_T] = sc.mass.delta_kg, sc.mass.time_s
     P[L.P_FALL_HIP_H], P[L.P_FALL_PITCH] = sc.fall.hip_height_m, sc.fall.pitch_rad
+    tr = nv.tracking
+    P[L.P_TRACK_KP], P[L.P_TRACK_KD] = tr.kp_per_m, tr.kd_s_per_m
+    ref, dref = tracking_reference(tr.reference)
+    P[L.P_TRACK_REF:L.P_TRACK_REF + 3 * L.NTRACK] = ref.ravel()
+    P[L.P_TRACK_DREF:L.P_TRACK_DREF + 3 * L.NTRACK] = dref.ravel()
     return P
+
+
+def tracking_reference(source: str = "appendixA") -> tuple[np.ndarray, np.ndarray]:
+    """Winter's (hip, knee, ankle) cycle resampled at ``NTRACK`` phases ``2 pi k / NTRACK`` (Sect. 2.4).
+
+    Returns
+    -------
+    (ref, dref) : (NTRACK, 3) angles [rad, Aoi signs] and their derivatives with respect to the phase [rad/rad]
+        (periodic central differences; phase 0 = heel contact, 2 pi = one gait cycle).
+    """
+    from .reference import winter_cycle
+
+    w = winter_cycle(source)
+    pct = np.asarray(w["pct"], float)
+    grid = np.arange(L.NTRACK) * (100.0 / L.NTRACK)
+    ref = np.stack([np.interp(grid, pct, np.asarray(w[j], float)) for j in ("hip", "knee", "ankle")], axis=1)
+    h = 2.0 * math.pi / L.NTRACK
+    dref = (np.roll(ref, -1, axis=0) - np.roll(ref, 1, axis=0)) / (2.0 * h)
+    return ref, dref
 
 
 def total_mass(cfg: Config) -> float:

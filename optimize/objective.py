@@ -19,7 +19,17 @@ effort       ``(E - target) / tol`` (0 below target), E = mean over time of     
              ``sum_m a_m^2`` (18 muscles)
 robustness   mean over the push set of ``1 - t_walked / T_push``; each push run      [0, 1]
              is the same rollout with ``scenario.push`` set (paper Sect. 3.3.1)
+kinematics   ``(e / tol)^2``, e = mean over hip, knee, ankle of the RMS error of the   [0, cap]
+             right leg's mean gait cycle after the transient against Winter App. A
+             (:func:`cpgwalk.plots.rms_vs_winter`) [rad]
+reset_       ``(j / tol)^2``, j = mean |phase jump| of the resets after the          [0, cap]
+neutrality   transient (phase just before a reset minus the phase reset to,
+             wrapped) [rad]; 0 without resets. Neutral resets (App. A.2) give ~0
 ============ ======================================================================= ===========
+
+With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
+its reset phases are calibrated from that walk (App. A.2, :func:`optimize.calibrate.calibration_from`), and the
+run with resets uses them: the candidate is judged with neutral resets.
 
 A run that fell gets ``survive + fall`` (weighted) and, with ``fallen_terms: cap``, every gait term at its
 cap (and ``robustness`` 1 if it is used): any fallen run costs more than any run that walked the whole
@@ -43,10 +53,13 @@ from cpgwalk.config import Config, ConfigError
 
 from .settings import ObjectiveSettings
 
-TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness")
-GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort")
+TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness",
+                               "kinematics", "reset_neutrality")
+GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality")
 MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
-                                  "stance_fraction", "pitch_rms_rad", "effort", "push_survived")
+                                  "stance_fraction", "pitch_rms_rad", "effort", "rms_hip_rad", "rms_knee_rad",
+                                  "rms_ankle_rad", "knee_min_rad", "reset_jump_rad", "phi_off_rad", "phi_contact_rad",
+                                  "push_survived")
 
 
 @dataclass(frozen=True)
@@ -80,12 +93,17 @@ def _sq(value: float, target: float, tol: float, cap: float) -> float:
 
 def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
     """Measures of one rollout used by the terms (NaN where undefined)."""
-    from cpgwalk.measures import exact_mean, summarize
+    from cpgwalk.measures import exact_mean, reset_jumps, summarize
+    from cpgwalk.plots import gait_cycles, mean_joint_cycle, rms_vs_winter
 
     s = summarize(traj, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
     late = traj.t >= traj.start_time + obj.transient_s
     speed = exact_mean(traj.com_vx[late]) if late.any() else math.nan
     pitch = traj.trunk_pitch[late] - obj.terms.pitch.target
+    cyc = gait_cycles(traj, obj.transient_s, 0, obj.min_swing_s, fallback=False)
+    rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc)) if cyc.n else {j: math.nan for j in ("hip", "knee",
+                                                                                                  "ankle")}
+    jumps = reset_jumps(traj, traj.start_time + obj.transient_s)
     return {
         "time_walked_s": s["time_walked_s"],
         "distance_m": s["distance_m"],
@@ -95,6 +113,13 @@ def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
         "stance_fraction": s["stance_fraction"],
         "pitch_rms_rad": math.sqrt(exact_mean(pitch ** 2)) if late.any() else math.nan,
         "effort": s["mean_activation_sq"],
+        "rms_hip_rad": rms["hip"],
+        "rms_knee_rad": rms["knee"],
+        "rms_ankle_rad": rms["ankle"],
+        "knee_min_rad": float(np.min(traj.q[late, 4])) if late.any() else math.nan,
+        "reset_jump_rad": exact_mean(np.abs(jumps)) if len(jumps) else 0.0,
+        "phi_off_rad": math.nan,
+        "phi_contact_rad": math.nan,
     }
 
 
@@ -114,6 +139,9 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "effort": (min(t.effort.cap, max(0.0, (m["effort"] - t.effort.target) / t.effort.tol))
                    if math.isfinite(m["effort"]) else t.effort.cap),
         "robustness": 0.0,
+        "kinematics": _sq((m["rms_hip_rad"] + m["rms_knee_rad"] + m["rms_ankle_rad"]) / 3.0, 0.0,
+                          t.kinematics.tol, t.kinematics.cap),
+        "reset_neutrality": _sq(m["reset_jump_rad"], 0.0, t.reset_neutrality.tol, t.reset_neutrality.cap),
     }
     if fell and obj.fallen_terms == "cap":
         for k in GAIT_TERMS:
@@ -171,6 +199,8 @@ def evaluate(job: EvalJob) -> dict:
     ``time_walked_s`` the shorter of the two.
     """
     obj = job.objective
+    if obj.calibrate_resets and obj.also_mode == "none" and job.config.nervous.phase_reset.mode != "none":
+        return _evaluate_calibrated(job)
     first = _evaluate_one(job)
     if not obj.also_mode or first["status"] == "error":
         return first
@@ -178,6 +208,42 @@ def evaluate(job: EvalJob) -> dict:
     cfg2 = dataclasses.replace(job.config, nervous=dataclasses.replace(
         nv, phase_reset=dataclasses.replace(nv.phase_reset, mode=obj.also_mode)))
     second = _evaluate_one(EvalJob(cfg2, obj, job.tag))
+    return _combine(job, first, second)
+
+
+def _evaluate_calibrated(job: EvalJob) -> dict:
+    """``also_mode: none`` with ``calibrate_resets``: walk without resets, calibrate phi_off / phi_contact from
+    that walk (App. A.2), then walk in the config's mode with the calibrated phases; costs averaged. The
+    calibrated phases are returned in ``measures`` (``phi_off_rad``, ``phi_contact_rad``; NaN if the walk gave
+    too few steady events, in which case the config's own phases are used)."""
+    from .calibrate import calibrated_config, calibration_from
+
+    obj = job.objective
+    nv = job.config.nervous
+    cfg_none = dataclasses.replace(job.config, nervous=dataclasses.replace(
+        nv, phase_reset=dataclasses.replace(nv.phase_reset, mode="none")))
+    holder: dict = {}
+    second = _evaluate_one(EvalJob(cfg_none, obj, job.tag), keep=holder)
+    if second["status"] == "error":
+        return second
+    cal = None
+    try:
+        cal = calibration_from(holder["traj"], job.config, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
+        cfg = calibrated_config(job.config, cal, job.config.nervous.phase_reset.mode)
+    except ConfigError:
+        cfg = job.config
+    first = _evaluate_one(EvalJob(cfg, obj, job.tag))
+    if first["status"] == "error":
+        return first
+    out = _combine(job, first, second)
+    out["measures"]["phi_off_rad"] = cal.phi_off_rad if cal else math.nan
+    out["measures"]["phi_contact_rad"] = cal.phi_contact_rad if cal else math.nan
+    return out
+
+
+def _combine(job: EvalJob, first: dict, second: dict) -> dict:
+    """Average the term values of two runs of one candidate (see :func:`evaluate`)."""
+    obj = job.objective
     if second["status"] == "error":
         return second
     terms = {k: 0.5 * (first["terms"][k] + second["terms"][k]) for k in first["terms"]}
@@ -188,7 +254,7 @@ def evaluate(job: EvalJob) -> dict:
             "terms": terms, "measures": m}
 
 
-def _evaluate_one(job: EvalJob) -> dict:
+def _evaluate_one(job: EvalJob, keep: dict | None = None) -> dict:
     """Evaluate one parameter set: the unperturbed rollout, then (if it survived) the push rollouts.
 
     Returns
@@ -206,6 +272,8 @@ def _evaluate_one(job: EvalJob) -> dict:
     obj = job.objective
     try:
         traj = _rollout(job.config, obj.seconds)
+        if keep is not None:
+            keep["traj"] = traj
         m = gait_measures(traj, obj)
         status = traj.status
         push_times: list[float] = []

@@ -131,6 +131,8 @@ class Terms:
     pitch: Term = _term(weight=5.0, target=0.0, tol=0.05)
     effort: Term = _term(weight=0.0, target=0.0, tol=1.0)
     robustness: Term = _term(weight=0.0, cap=1.0)
+    kinematics: Term = _term(weight=0.0, target=0.0, tol=0.1)
+    reset_neutrality: Term = _term(weight=0.0, target=0.0, tol=0.05)
 
 
 @dataclass(frozen=True)
@@ -147,6 +149,10 @@ class ObjectiveSettings:
     also_mode: str = _choice("", "none", "off", "contact", "both", default="", doc=(
         "if set, every candidate is also evaluated with this phase-reset mode and the term values of the two "
         "runs are averaged (a candidate counts as walking only if both runs walk)"))
+    calibrate_resets: bool = field(default=False, metadata={"doc": (
+        "with also_mode none (or the config's mode none): run the reset-free walk first, set phi_off / "
+        "phi_contact to its App. A.2 calibration (optimize.calibrate), then run the reset mode with them, so "
+        "that every candidate is judged with neutral resets")})
     push_seconds: float = _num("s", 0.0, default=0.0, doc="rollout length of push runs; 0: same as seconds")
     pushes: dict[str, Push] = field(default_factory=lambda: {
         "forward_small": Push(force_N=100.0, start_s=4.0, duration_s=0.1),

@@ -76,6 +76,7 @@ from .layout import (
     R_Q,
     R_QD,
     R_T,
+    R_TRACK,
     STATUS_DIVERGED,
     STATUS_FELL,
     STATUS_OK,
@@ -98,7 +99,7 @@ def deriv(x, u, P, t, D, dx, M, h, tau, force, Lf, grf, qdd, W):
     for i in range(NQ):
         tau[i] = 0.0
     if P[P_MUSCLE_ON] > 0.5:
-        muscle_forces_ws(x, P, force, tau, W)
+        muscle_forces_ws(x, P, force, tau, W, D)
     joint_torques(x, P, tau)
     assemble(x, P, t, D, tau, M, h, grf, W)
     ok = solve_spd(M, h, qdd, Lf)
@@ -305,9 +306,14 @@ def record(x, D, P, rec, row, force, tau, W):
         rec[row, R_QD + i] = x[X_QD + i]
     rec[row, R_PHI] = x[X_PHI]
     rec[row, R_PHI + 1] = x[X_PHI + 1]
-    muscle_forces_ws(x, P, force, tau, W)
+    muscle_forces_ws(x, P, force, tau, W, D)
     for m in range(NMUS):
-        rec[row, R_ACT + m] = x[X_ACT + m]
+        tr = W[0, m]  # tracking activation (Sect. 2.4 scaffold; 0 when off)
+        a = x[X_ACT + m]
+        if tr != 0.0:
+            a = min(1.0, max(0.0, a + tr))
+        rec[row, R_ACT + m] = a  # the activation that drives eq. 1
+        rec[row, R_TRACK + m] = tr
         rec[row, R_FORCE + m] = force[m] if P[P_MUSCLE_ON] > 0.5 else 0.0
         rec[row, R_MOV + m] = D[D_MOV + m]
         rec[row, R_POS + m] = D[D_POS + m]

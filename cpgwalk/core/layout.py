@@ -82,7 +82,8 @@ R_MOV = R_FORCE + NMUS
 R_POS = R_MOV + NMUS
 R_GRF = R_POS + NMUS  # Fx_R, Fy_R, Fx_L, Fy_L
 R_COM = R_GRF + 4  # x, y, vx, vy
-NREC = R_COM + 4
+R_TRACK = R_COM + 4  # tracking activation (18) of the Sect. 2.4 step-1 scaffold (0 when its gains are 0)
+NREC = R_TRACK + NMUS
 
 # ------------------------------------------------------------------------ parameter vector P
 _p = 0
@@ -180,6 +181,14 @@ P_MASS_DELTA = _alloc()
 P_MASS_T = _alloc()
 P_FALL_HIP_H = _alloc()
 P_FALL_PITCH = _alloc()
+# muscle-length tracking (paper Sect. 2.4, step 1 and the homotopy of step 2; zero gains by default = off):
+# a_eff = clip(a + max(0, kp (L - L_ref(phi)) + kd (dL/dt - dL_ref/dt)), 0, 1), with the reference lengths from
+# Winter's joint angles through the constant moment arms, read at the leg's own oscillator phase.
+NTRACK = 100  # reference samples per cycle (phase 0, 2 pi / NTRACK, ...)
+P_TRACK_KP = _alloc()  # 1/m
+P_TRACK_KD = _alloc()  # s/m
+P_TRACK_REF = _alloc(3 * NTRACK)  # reference hip, knee, ankle angles [rad], row-major [sample, joint]
+P_TRACK_DREF = _alloc(3 * NTRACK)  # their derivatives d theta / d phi [rad/rad]
 # diagnostic joint servo (not part of Aoi's model; zero by default; used by the static-standing test)
 P_SERVO_KP = _alloc()
 P_SERVO_KD = _alloc()

@@ -12,6 +12,19 @@ Eq. 1:  F = Fmax k(xi) h(eta) a + c_PD dL/dt + k_PE (exp(b (L - Lbar)) - 1)
         k(xi) = 0.32 + 0.71 exp(-1.112 (xi - 1)) sin(3.722 (xi - 0.656)),  xi = L / Lbar
         h(eta) = 1 + tanh(3 eta),  eta = (dL/dt) / v_max   (lengthening > 0)
 with ``b = 15`` per metre (``passive_length_unit: m``) or ``15 / Lbar`` (``normalized``).
+
+Length tracking (paper Sect. 2.4, step 1: "muscle activation a_m by PD feedback control regarding muscle length
+to follow the desired length"; step 2: the sum of that PD term and the filtered commands, the PD gains lowered
+to zero). With gains ``kp`` [1/m], ``kd`` [s/m] the activation that drives eq. 1 is
+
+    a_eff = clip(a + track, 0, 1),  track = max(0, kp (L - L_ref) + kd (dL/dt - dL_ref/dt))
+
+where ``L_ref`` follows from Winter's joint angles ``theta_ref(phi)`` at the leg's own oscillator phase through
+the same constant moment arms, and ``dL_ref/dt`` uses ``dtheta_ref/dphi * omega``. For a leg in stance the hip
+reference is the angle that puts the trunk at its posture reference (Winter's trunk is upright): the hip error
+becomes ``-(theta_trunk - theta_trunk_ref)`` and its rate ``-dtheta_trunk/dt`` (our choice: tracking the relative
+hip angle leaves the whole body free to pitch about the stance foot, and the trunk fell within 0.7 s). With ``kp = kd = 0`` (the
+default) nothing of this is evaluated and ``a_eff = a``.
 """
 
 from __future__ import annotations
@@ -41,9 +54,19 @@ from .layout import (
     P_R,
     P_SERVO_KD,
     P_SERVO_KP,
+    P_OMEGA,
     P_SERVO_REF,
+    P_THETA_REF,
+    P_TRACK_DREF,
+    P_TRACK_KD,
+    P_TRACK_KP,
+    P_TRACK_REF,
     P_VMAX,
+    D_CONTACT,
+    ND,
+    NTRACK,
     X_ACT,
+    X_PHI,
     X_Q,
     X_QD,
 )
@@ -65,8 +88,24 @@ def force_velocity(eta):
 
 
 @nb.njit(**JIT)
-def muscle_forces_ws(x, P, force, tau, W):
+def _track_ref(phi, P, j):
+    """Reference angle [rad] and rate [rad/s] of joint ``j`` (0 hip, 1 knee, 2 ankle) at phase ``phi`` (linear
+    interpolation of the periodic table ``P_TRACK_REF`` of :mod:`.layout`)."""
+    f = phi * (NTRACK / (2.0 * math.pi))
+    k0 = int(math.floor(f))
+    w = f - k0
+    k0 = k0 % NTRACK
+    k1 = (k0 + 1) % NTRACK
+    th = (1.0 - w) * P[P_TRACK_REF + 3 * k0 + j] + w * P[P_TRACK_REF + 3 * k1 + j]
+    dth = P[P_OMEGA] * ((1.0 - w) * P[P_TRACK_DREF + 3 * k0 + j] + w * P[P_TRACK_DREF + 3 * k1 + j])
+    return th, dth
+
+
+@nb.njit(**JIT)
+def muscle_forces_ws(x, P, force, tau, W, D):
     """Tensions of all 18 muscles (eq. 1) and their joint torques, with scratch ``W`` (4, 54).
+
+    On return ``W[0, :18]`` holds the tracking activation of each muscle (0 when tracking is off).
 
     Parameters
     ----------
@@ -74,6 +113,7 @@ def muscle_forces_ws(x, P, force, tau, W):
     force : (18,) out, N; right-leg muscles 0..8, left 9..17
     tau : (9,) generalised-force accumulator, N m (joint rows 3..8 are added to)
     W : (4, 54) scratch; the transcendental functions are evaluated lane-parallel (:mod:`.vmath`)
+    D : (ND,) discrete state; only its contact flags are read, by the tracking term (stance hip)
     """
     ex = W[0]  # exp arguments: [0:18] force-length, [18:36] force-velocity, [36:54] passive elastic
     sn = W[2]  # sin arguments [0:18]; L [18:36]; dL/dt [36:54]
@@ -105,15 +145,48 @@ def muscle_forces_ws(x, P, force, tau, W):
     vsin(sn, W[3], 18)
     E = W[1]
     S = W[3]
+    kp = P[P_TRACK_KP]
+    kd = P[P_TRACK_KD]
+    tracking = kp != 0.0 or kd != 0.0
+    e0 = e1 = e2 = f0 = f1 = f2 = 0.0
     for leg in range(2):
         t0 = 0.0
         t1 = 0.0
         t2 = 0.0
+        if tracking:
+            ph = x[X_PHI + leg]
+            jq = X_Q + 3 + 3 * leg
+            jqd = X_QD + 3 + 3 * leg
+            if D[D_CONTACT + leg] > 0.5:  # stance: the hip muscles hold the trunk upright (Winter's trunk)
+                e0 = -(x[X_Q + 2] - P[P_THETA_REF])
+                f0 = -x[X_QD + 2]
+            else:
+                th, dth = _track_ref(ph, P, 0)
+                e0 = x[jq] - th
+                f0 = x[jqd] - dth
+            th, dth = _track_ref(ph, P, 1)
+            e1 = x[jq + 1] - th
+            f1 = x[jqd + 1] - dth
+            th, dth = _track_ref(ph, P, 2)
+            e2 = x[jq + 2] - th
+            f2 = x[jqd + 2] - dth
         for m in range(NMUS_LEG):
             i = NMUS_LEG * leg + m
             k = 0.32 + 0.71 * E[i] * S[i]
             h = 2.0 / (1.0 + E[18 + i])
             a = x[X_ACT + i]
+            if tracking:  # L - L_ref = -sum_j r_mj (theta_j - theta_ref_j) (constant moment arms)
+                r0 = P[P_R + 3 * m]
+                r1 = P[P_R + 3 * m + 1]
+                r2 = P[P_R + 3 * m + 2]
+                tr = -kp * (r0 * e0 + r1 * e1 + r2 * e2) - kd * (r0 * f0 + r1 * f1 + r2 * f2)
+                tr = tr if tr > 0.0 else 0.0
+                a = a + tr
+                a = a if a < 1.0 else 1.0
+                a = a if a > 0.0 else 0.0
+                W[0, i] = tr  # the exp arguments in W[0] are used up: it returns the tracking terms
+            else:
+                W[0, i] = 0.0
             F = P[P_FMAX + m] * k * h * a + P[P_CPD + m] * sn[36 + i] + P[P_KPE + m] * (E[36 + i] - 1.0)
             force[i] = F
             t0 += P[P_R + 3 * m] * F
@@ -127,7 +200,7 @@ def muscle_forces_ws(x, P, force, tau, W):
 @nb.njit(**JIT)
 def muscle_forces(x, P, force, tau):
     """:func:`muscle_forces_ws` with its own scratch (convenience for tests and analysis)."""
-    muscle_forces_ws(x, P, force, tau, np.empty((4, 54)))
+    muscle_forces_ws(x, P, force, tau, np.empty((4, 54)), np.zeros(ND))
 
 
 @nb.njit(**JIT)

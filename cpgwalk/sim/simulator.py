@@ -301,5 +301,6 @@ class Simulator:
         n_ev = int(st.D[L.D_NEV])
         ev = self._ev[ev0:n_ev]
         meta = {"config": self.config.name, "dt_s": self.dt, "record_dt_s": self.config.integrator.record_dt_s,
-                "phase_reset": self.config.nervous.phase_reset.mode}
+                "phase_reset": self.config.nervous.phase_reset.mode,
+                "reset_targets_rad": (float(self.P[L.P_PHI_OFF]), float(self.P[L.P_PHI_CONTACT]))}
         return Trajectory.from_buffer(rec[:rows], ev, self.status, self.time, t0, meta)

@@ -22,10 +22,12 @@ class Trajectory:
     t : (n,) s
     q, qd : (n, 9) generalised coordinates [m, rad] and rates (see :mod:`cpgwalk.core.layout`)
     phi : (n, 2) oscillator phases [rad], columns right, left
-    act : (n, 18) activations a_m; force : (n, 18) muscle tensions F_m [N]
+    act : (n, 18) activations a_m that drive eq. 1 (with tracking on: the filter state plus the tracking term,
+        clipped to [0, 1]); force : (n, 18) muscle tensions F_m [N]
     mov, pos : (n, 18) Mov_m and (delayed) Pos_m (eq. 3)
     grf : (n, 2, 2) ground reaction force per foot [N]: grf[:, leg, 0] horizontal, [:, leg, 1] vertical
     com : (n, 4) whole-body COM [x, y, vx, vy]
+    track : (n, 18) tracking part of ``act`` (Sect. 2.4 scaffold, ``nervous.tracking``; zeros when it is off)
     events : (k, 4) [time s, leg (0 right, 1 left), kind, phase rad]; kinds in ``layout.EV_NAMES``
         (contact, off, reset_contact, reset_off); for resets the phase is the one just before the reset
     status : ``walking`` | ``fell`` | ``diverged``
@@ -47,6 +49,11 @@ class Trajectory:
     end_time: float
     start_time: float = 0.0
     meta: dict = field(default_factory=dict)
+    track: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.track is None:
+            self.track = np.zeros_like(self.act)
 
     @classmethod
     def from_buffer(cls, rec: np.ndarray, ev: np.ndarray, status: str, end_time: float, start_time: float,
@@ -63,7 +70,7 @@ class Trajectory:
             grf=rec[:, L.R_GRF:L.R_GRF + 4].reshape(-1, 2, 2).copy(),
             com=rec[:, L.R_COM:L.R_COM + 4].copy(),
             events=ev.copy(), status=status, end_time=float(end_time), start_time=float(start_time),
-            meta=dict(meta or {}))
+            meta=dict(meta or {}), track=rec[:, L.R_TRACK:L.R_TRACK + L.NMUS].copy())
 
     # ----------------------------------------------------------------- named accessors
     @property
@@ -98,7 +105,8 @@ class Trajectory:
         buf = io.BytesIO()
         np.savez_compressed(
             buf, t=self.t, q=self.q, qd=self.qd, phi=self.phi, act=self.act, force=self.force, mov=self.mov,
-            pos=self.pos, grf=self.grf, com=self.com, events=self.events, status=np.array(self.status),
+            pos=self.pos, grf=self.grf, com=self.com, track=self.track, events=self.events,
+            status=np.array(self.status),
             end_time=self.end_time, start_time=self.start_time, q_names=np.array(L.Q_NAMES),
             event_kinds=np.array(L.EV_NAMES))
         atomic_write_bytes(path, buf.getvalue())
@@ -108,4 +116,5 @@ class Trajectory:
         with np.load(path) as z:
             return cls(**{k: z[k] for k in ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com",
                                             "events")},
-                       status=str(z["status"]), end_time=float(z["end_time"]), start_time=float(z["start_time"]))
+                       status=str(z["status"]), end_time=float(z["end_time"]), start_time=float(z["start_time"]),
+                       track=z["track"] if "track" in z.files else None)
