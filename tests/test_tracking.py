@@ -147,3 +147,45 @@ def test_tracking_pulls_the_joints_towards_winter():
 def test_negative_gain_is_refused_with_the_key():
     with pytest.raises(ConfigError, match=r"nervous\.tracking\.kp_per_m = -1\.0"):
         load_config(PAPER, {"nervous.tracking.kp_per_m": -1.0})
+
+
+# ------------------------------------------------------------------ objective terms of the human-gait stage
+def _events_traj(events, targets):
+    from cpgwalk.sim.trajectory import Trajectory
+
+    n = 3
+    z = np.zeros((n, 18))
+    return Trajectory(t=np.arange(n) * 1.0, q=np.zeros((n, 9)), qd=np.zeros((n, 9)), phi=np.zeros((n, 2)), act=z,
+                      force=z, mov=z, pos=z, grf=np.zeros((n, 2, 2)), com=np.zeros((n, 4)),
+                      events=np.asarray(events, float).reshape(-1, 4), status="walking", end_time=2.0,
+                      meta={"reset_targets_rad": targets})
+
+
+def test_reset_jumps_by_hand_including_the_wrap():
+    from cpgwalk.measures import reset_jumps
+
+    ev = [(0.5, 0, L.EV_RESET_OFF, 3.0),  # off: 3.0 -> 3.1, jump +0.1
+          (0.6, 1, L.EV_CONTACT, 1.0),  # not a reset
+          (1.2, 1, L.EV_RESET_CONTACT, 6.2),  # contact: 6.2 -> 0.05, jump +0.05 + (2 pi - 6.2) = +0.1332
+          (1.9, 0, L.EV_RESET_CONTACT, 0.3)]  # 0.3 -> 0.05: -0.25
+    tr = _events_traj(ev, (3.1, 0.05))
+    j = reset_jumps(tr)
+    assert j == pytest.approx([0.1, 0.05 + 2 * math.pi - 6.2, -0.25], abs=1e-12)
+    assert reset_jumps(tr, t_from=1.0) == pytest.approx([0.05 + 2 * math.pi - 6.2, -0.25], abs=1e-12)
+    assert reset_jumps(tr, targets_rad=(3.0, 0.3))[[0, 2]] == pytest.approx([0.0, 0.0], abs=1e-12)
+
+
+def test_kinematics_and_neutrality_terms_by_hand():
+    from optimize.objective import term_values
+    from optimize.settings import load_settings
+
+    obj = load_settings(None, {"objective.terms.kinematics": {"weight": 1.0, "tol": 0.1},
+                               "objective.terms.reset_neutrality": {"weight": 1.0, "tol": 0.05}}).objective
+    m = {"time_walked_s": obj.seconds, "distance_m": 10.0, "speed_mps": 1.4, "gait_cycle_s": 1.0,
+         "pitch_rms_rad": 0.0, "effort": 1.0, "rms_hip_rad": 0.1, "rms_knee_rad": 0.2, "rms_ankle_rad": 0.15,
+         "reset_jump_rad": 0.1}
+    t = term_values("walking", m, [], obj)
+    assert t["kinematics"] == pytest.approx((0.15 / 0.1) ** 2)  # mean RMS 0.15 rad, tol 0.1 rad
+    assert t["reset_neutrality"] == pytest.approx((0.1 / 0.05) ** 2)  # tol 0.05 rad
+    assert term_values("walking", {**m, "rms_knee_rad": math.nan}, [], obj)["kinematics"] == \
+        obj.terms.kinematics.cap
