@@ -7,7 +7,17 @@ Subcommands
     Run one rollout and write into DIR (default ``runs/<config name>-<reset mode>``): ``trajectory.npz``,
     ``summary.json``, ``config.resolved.yaml`` and the Fig. 5 PNGs (:func:`cpgwalk.plots.fig5`). Every file is
     written atomically. A bad config or ``--set`` prints one line (the :class:`~cpgwalk.config.ConfigError`
-    message) to stderr and exits with code 2 before anything is written.
+    message) to stderr and exits with code 2 before anything is written. CONFIG is a file or the name of a
+    shipped config (``tuned``, ``paper``; see ``cpgwalk configs``). ``--view`` also writes the interactive
+    viewer page ``viewer.html`` (:mod:`cpgwalk.viewer`) beside the PNGs.
+
+``cpgwalk configs [--paths]``
+    List the shipped configs (names usable wherever a config file is asked for) with a one-line description.
+
+``cpgwalk view RUN_DIR [--out FILE] [--open] [--max-frames N] [--max-rate HZ]``
+    Write one self-contained HTML page (default ``RUN_DIR/viewer.html``) with the animated stick figure and
+    linked traces of a run folder written by ``cpgwalk simulate``. A missing or unreadable run folder prints one
+    line and exits with code 2; nothing is written.
 
 Plugins
 -------
@@ -85,7 +95,8 @@ def _add_simulate(sub) -> None:
     p = sub.add_parser("simulate", help="run one rollout, write trajectory, summary, resolved config and Fig. 5",
                        description="Run one rollout of a config and write trajectory.npz, summary.json, "
                                    "config.resolved.yaml and the Fig. 5 PNGs into the output folder.")
-    p.add_argument("config", help="YAML config, e.g. configs/paper.yaml")
+    p.add_argument("config", help="YAML config file or shipped config name, e.g. tuned, paper or my.yaml "
+                                  "(`cpgwalk configs` lists the shipped ones)")
     p.add_argument("--seconds", type=float, default=None, metavar="S",
                    help="simulated time [s] (default: scenario.duration_s of the config)")
     p.add_argument("--phase-reset", choices=RESET_MODES, default=None,
@@ -101,12 +112,14 @@ def _add_simulate(sub) -> None:
     p.add_argument("--no-plots", action="store_true", help="do not draw the Fig. 5 PNGs")
     p.add_argument("--save-state", type=Path, default=None, metavar="FILE",
                    help="also save the final simulator state (.npz; usable as scenario.initial_state)")
+    p.add_argument("--view", action="store_true",
+                   help="also write the interactive viewer page viewer.html (see `cpgwalk view`)")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary on stdout")
     p.set_defaults(func=cmd_simulate)
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    from . import __version__
+    from . import __version__, shipped
     from .config import ConfigError, atomic_write_text, dump_config, json_safe, load_config
     from .measures import summarize
     from .sim.simulator import Simulator
@@ -161,6 +174,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                                  "leg": "right", "reference": "Winter App. A"},
         "config": cfg.name,
         "config_path": str(args.config),
+        "config_file": str(shipped.resolve(args.config).resolve()),
         "overrides": overrides,
         "phase_reset": mode,
         "dt_s": cfg.integrator.dt_s,
@@ -184,6 +198,16 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             summary["plot_error"] = f"{type(exc).__name__}: {exc}"
             rc = EXIT_FAILED
     summary["plots"] = plots
+    if args.view:
+        from .viewer import VIEW_FILE, Run, write_view
+
+        try:
+            write_view(Run(traj, sim.P, cfg, json_safe(summary), str(out)), out / VIEW_FILE)
+            summary["viewer"] = VIEW_FILE
+        except Exception as exc:  # as for the plots: the data are written, the failure is reported
+            print(f"cpgwalk: warning: viewer page failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+            summary["viewer_error"] = f"{type(exc).__name__}: {exc}"
+            rc = EXIT_FAILED
     atomic_write_text(out / "summary.json", json.dumps(json_safe(summary), indent=2, default=str) + "\n")
 
     if not args.quiet:
@@ -203,6 +227,75 @@ def _print_summary(s: dict, out: Path) -> None:
         f"  wall {s['wall_time_s']:.1f} s, {_fmt(s['real_time_factor'], '.2f', 'x')} real time -> {out}",
     ]
     print("\n".join(lines))
+
+
+# ============================================================================================ configs
+def _add_configs(sub) -> None:
+    p = sub.add_parser("configs", help="list the shipped configs (usable by name, e.g. `cpgwalk simulate tuned`)",
+                       description="List the configs shipped with cpgwalk, with a one-line description each. "
+                                   "Their names work wherever a config file is asked for, from any directory; a "
+                                   "file of that name in the working directory takes precedence.")
+    p.add_argument("--paths", action="store_true", help="also print the file of each config")
+    p.set_defaults(func=cmd_configs)
+
+
+def cmd_configs(args: argparse.Namespace) -> int:
+    from . import shipped
+
+    rows = shipped.table()
+    if not rows:
+        return _error(f"no shipped configs found in {shipped.configs_dir()} (a broken install?)")
+    width = max(len(n) for n, _ in rows)
+    print(f"shipped configs ({shipped.configs_dir()}):")
+    for name, desc in rows:
+        print(f"  {name:<{width}}  {desc}")
+        if args.paths:
+            print(f"  {'':<{width}}  {shipped.path(name)}")
+    return EXIT_OK
+
+
+# =============================================================================================== view
+def _add_view(sub) -> None:
+    from .viewer import MAX_FRAMES, MAX_RATE_HZ, VIEW_FILE
+
+    p = sub.add_parser("view", help="write an interactive HTML viewer of a run folder (stick figure + traces)",
+                       description="Write one self-contained HTML page (no server, no network) with the animated "
+                                   "stick figure, the ground, push and event markers and linked traces of joint "
+                                   "angles (with Winter's reference), GRF, trunk pitch and muscle activations, "
+                                   "from a run folder written by `cpgwalk simulate`.")
+    p.add_argument("run_dir", type=Path, metavar="RUN_DIR", help="run folder written by `cpgwalk simulate`")
+    p.add_argument("--out", type=Path, default=None, metavar="FILE", help=f"HTML file (default RUN_DIR/{VIEW_FILE})")
+    p.add_argument("--open", action="store_true", help="open the page in the default web browser afterwards")
+    p.add_argument("--max-frames", type=int, default=MAX_FRAMES, metavar="N",
+                   help=f"most animation frames kept (default {MAX_FRAMES}); longer runs are decimated further")
+    p.add_argument("--max-rate", type=float, default=MAX_RATE_HZ, metavar="HZ",
+                   help=f"highest frame rate kept [frames per simulated s] (default {MAX_RATE_HZ:g})")
+    p.set_defaults(func=cmd_view)
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    from .viewer import VIEW_FILE, ViewerError, load_run, write_view
+
+    if args.max_frames < 2:
+        return _error(f"--max-frames = {args.max_frames}: must be at least 2")
+    if not (math.isfinite(args.max_rate) and args.max_rate > 0):
+        return _error(f"--max-rate = {args.max_rate}: must be a finite number > 0")
+    out = args.out if args.out is not None else args.run_dir / VIEW_FILE
+    if out.is_dir():
+        return _error(f"--out {out}: is a folder; give the path of the HTML file to write")
+    try:
+        run = load_run(args.run_dir)
+    except ViewerError as exc:
+        return _error(str(exc))
+    path = write_view(run, out, args.max_rate, args.max_frames)
+    print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB, {len(run.traj.t)} samples)")
+    if args.open:
+        import webbrowser
+
+        if not webbrowser.open(path.resolve().as_uri()):
+            print(f"cpgwalk: no web browser could be started; open {path.resolve().as_uri()} yourself",
+                  file=sys.stderr)
+    return EXIT_OK
 
 
 # =============================================================================================== main
@@ -228,6 +321,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     _add_simulate(sub)
+    _add_configs(sub)
+    _add_view(sub)
     _load_plugins(sub)
     return parser
 

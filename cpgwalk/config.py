@@ -6,7 +6,9 @@ which
 
 * rejects unknown keys (and lists the valid ones),
 * rejects wrong types and values outside their allowed range, naming the dotted key, the value and the range,
-* resolves a body preset given by path (``body: body/winter_h0918.yaml``, relative to the including file),
+* resolves a body preset given by path (``body: body/winter_h0918.yaml``, relative to the including file, else
+  the shipped preset of that name),
+* finds the shipped configs by name from any directory (``load_config("tuned")``, :mod:`cpgwalk.shipped`),
 * checks that every delay is a whole number of integration steps.
 
 Nothing is written on error. :func:`dump_config` writes the fully resolved copy (body inline) atomically.
@@ -460,7 +462,11 @@ _Loader.add_implicit_resolver(
     list("-+0123456789."))
 
 
-def read_yaml(path: Path) -> dict:
+def read_yaml(path: str | os.PathLike) -> dict:
+    """Read one YAML mapping: an existing file, else a shipped config name (:func:`cpgwalk.shipped.resolve`)."""
+    from . import shipped
+
+    path = shipped.resolve(path)
     try:
         with open(path) as fh:
             data = yaml.load(fh, Loader=_Loader)
@@ -519,17 +525,31 @@ def _set_dotted(data: dict, dotted: str, value: Any) -> None:
 
 
 def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None) -> dict:
-    """Read a config (path or mapping) into a plain dict with the body preset inlined."""
+    """Read a config (path, shipped name or mapping) into a plain dict with the body preset inlined.
+
+    A path that is not a file is looked up among the shipped configs (``tuned``, ``paper``; see
+    :mod:`cpgwalk.shipped`); so is a ``body:`` preset that is not found relative to the including file.
+    """
+    from . import shipped
+
     if isinstance(source, dict):
         data = copy.deepcopy(source)
         base = base_dir or Path.cwd()
     else:
-        path = Path(source)
+        path = shipped.resolve(source)
         data = read_yaml(path)
         base = path.parent
     body = data.get("body")
     if isinstance(body, str):
+        # relative to the including file first, then a shipped preset name (``body/winter_h0918``)
         bpath = (base / body) if not Path(body).is_absolute() else Path(body)
+        if not bpath.is_file():
+            hit = shipped.find(body)
+            if hit is None:
+                src = "the config mapping" if isinstance(source, dict) else str(source)
+                raise ConfigError(shipped.not_found_message(body, "body preset", f"in {src}; not at {bpath}",
+                                                            prefix="body/"))
+            bpath = hit
         data["body"] = read_yaml(bpath)
     return data
 
@@ -548,7 +568,8 @@ def load_config(source: str | os.PathLike | dict, overrides: dict[str, Any] | No
     Parameters
     ----------
     source : path or dict
-        A YAML file (``configs/paper.yaml``) or an equivalent mapping.
+        A YAML file (``configs/paper.yaml``), a shipped config name (``"tuned"``, ``"paper"``; see
+        :mod:`cpgwalk.shipped`) or an equivalent mapping.
     overrides : dict, optional
         Dotted keys to replace before validation, e.g. ``{"nervous.phase_reset.mode": "none"}``.
 

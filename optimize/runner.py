@@ -30,6 +30,7 @@ from typing import Any, Callable
 import numpy as np
 
 from cpgwalk.config import Config, ConfigError, atomic_write_text, dump_config, load_config, read_yaml, to_dict
+from cpgwalk.shipped import resolve as resolve_path  # a file, else a shipped config name
 
 from .executors import EvalPool, Outcome
 from .objective import MEASURE_NAMES, TERM_NAMES, EvalJob, check_objective, evaluate, penalty_result
@@ -393,8 +394,8 @@ def setup(req: TuneRequest) -> Tuner:
         if seed < 0:
             raise ConfigError(f"--seed {seed}: must be >= 0")
         folder.path.mkdir(parents=True, exist_ok=True)
-        meta = {"tool": "cpgwalk tune", "created": _now(), "config_path": str(Path(config_path).resolve()),
-                "tune_config_path": None if tune_path is None else str(Path(tune_path).resolve()),
+        meta = {"tool": "cpgwalk tune", "created": _now(), "config_path": str(resolve_path(config_path).resolve()),
+                "tune_config_path": None if tune_path is None else str(resolve_path(tune_path).resolve()),
                 "tune_overrides": overrides, "config_overrides": dict(req.config_overrides or {}),
                 "dt_s": base.integrator.dt_s, "seed": int(seed), "popsize": int(popsize), "n_params": space.n,
                 "parameters": space.names, "config_hash": c_hash, "tune_hash": t_hash, "versions": _versions(),

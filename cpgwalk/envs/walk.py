@@ -11,13 +11,13 @@ import copy
 import dataclasses
 import math
 import os
-from pathlib import Path
 from typing import Any, Mapping
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from .. import shipped
 from ..config import MUSCLES, Config, ConfigError, Scenario, build_dataclass, load_config, to_dict
 from ..core import layout as L
 from ..core.contact import ground_height
@@ -25,8 +25,9 @@ from ..params import total_mass
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "configs" / "tuned.yaml"
-"""The tuned walking configuration (``configs/tuned.yaml`` of the source tree), used when ``config`` is None."""
+DEFAULT_CONFIG = shipped.path("tuned")
+"""The shipped tuned walking configuration (``configs/tuned.yaml``; :mod:`cpgwalk.shipped` finds it in a wheel
+install as in the source tree), used when ``config`` is None."""
 
 ACTION_COMPONENTS: tuple[str, ...] = ("weights", "posture_gains", "residual")
 """Action components, in the order their segments appear in the action vector."""
