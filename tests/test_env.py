@@ -20,6 +20,7 @@ from cpgwalk.envs.walk import DEFAULT_CONFIG as TUNED_CONFIG
 # The tests below pin the paper's baseline config (its episodes end in a fall within ~1 s, which keeps them
 # fast and exercises termination); the env's default is the tuned walking gait (test at the end).
 DEFAULT_CONFIG = TUNED_CONFIG.parent / "paper.yaml"
+RL_SKIP = "needs the [rl] extra (stable-baselines3, torch; pip install -e \".[rl]\"), not installed"
 
 ENV_ID = "cpgwalk/CPGWalk-v0"
 MODES = [
@@ -87,9 +88,10 @@ def test_gymnasium_check_env_passes_without_warnings(mode, weight_set):
     env.close()
 
 
+@pytest.mark.rl
 @pytest.mark.parametrize("mode,weight_set", MODES, ids=MODE_IDS)
 def test_sb3_check_env_passes(mode, weight_set):
-    pytest.importorskip("stable_baselines3")
+    pytest.importorskip("stable_baselines3", reason=RL_SKIP)
     from stable_baselines3.common.env_checker import check_env
 
     env = make(action_mode=mode, weight_set=weight_set)
@@ -427,7 +429,7 @@ def test_docstring_documents_every_observation_and_kwarg():
 # --------------------------------------------------------------------------------- RL smoke test
 @pytest.mark.rl
 def test_ppo_runs_a_few_hundred_steps(tmp_path):
-    pytest.importorskip("stable_baselines3")
+    pytest.importorskip("stable_baselines3", reason=RL_SKIP)
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
 
@@ -454,7 +456,7 @@ def test_example_script_end_to_end(tmp_path):
     import sys
     from pathlib import Path
 
-    pytest.importorskip("stable_baselines3")
+    pytest.importorskip("stable_baselines3", reason=RL_SKIP)
     script = Path(__file__).resolve().parents[1] / "examples" / "ppo_residual.py"
     subprocess.run([sys.executable, str(script), "--out", str(tmp_path), "--timesteps", "256", "--n-steps", "128",
                     "--n-envs", "2", "--vec", "dummy", "--eval-episodes", "2", "--episode-seconds", "1"],
