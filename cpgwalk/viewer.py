@@ -295,6 +295,7 @@ def view_data(run: Run, max_rate_hz: float = MAX_RATE_HZ, max_frames: int = MAX_
         "format": 1,
         "generator": f"cpgwalk {__version__}",
         "source": run.source,
+        "folder": Path(run.source).name or run.source,
         "title": {
             "config": summ.get("config", cfg.name),
             "phase_reset": summ.get("phase_reset", cfg.nervous.phase_reset.mode),
@@ -339,9 +340,9 @@ def view_data(run: Run, max_rate_hz: float = MAX_RATE_HZ, max_frames: int = MAX_
 
 # ============================================================================================ output
 def render_html(data: dict) -> str:
-    """The page: the template with ``data`` inlined as JSON (``</`` escaped so it cannot end the script)."""
+    """The page: the template with ``data`` inlined as JSON (every ``<`` escaped, so no text can end the script)."""
     template = resources.files("cpgwalk").joinpath(VIEW_FILE).read_text(encoding="utf-8")
-    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("<", "\\u003c")
     title = data["title"]
     text = f"cpgwalk viewer: {title['config']} ({title['phase_reset']}), {title['status']}"
     return template.replace("{{TITLE}}", html.escape(text)).replace("{{DATA}}", payload)
