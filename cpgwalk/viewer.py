@@ -17,7 +17,8 @@ reference :func:`cpgwalk.reference.winter_cycle`; this module only samples them 
 in fixed units, into the page template ``cpgwalk/viewer.html`` (hand-written JavaScript and SVG).
 
 Long runs are decimated: at most :data:`MAX_RATE_HZ` frames per second and :data:`MAX_FRAMES` frames in all
-(a 10 s run at the default 1 ms record step gives 1000 frames at 100 Hz and a page of about 0.3 MB).
+(a 10 s run at the default 1 ms record step gives 1001 frames at 100 Hz and a page of 0.25 MB, a 60 s run 2859
+frames at 48 Hz and 0.7 MB).
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ import html
 import json
 import math
 import os
+import re
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -345,7 +347,8 @@ def render_html(data: dict) -> str:
     payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("<", "\\u003c")
     title = data["title"]
     text = f"cpgwalk viewer: {title['config']} ({title['phase_reset']}), {title['status']}"
-    return template.replace("{{TITLE}}", html.escape(text)).replace("{{DATA}}", payload)
+    values = {"TITLE": html.escape(text), "DATA": payload}
+    return re.sub(r"\{\{(TITLE|DATA)\}\}", lambda m: values[m.group(1)], template)  # one pass: no re-expansion
 
 
 def write_view(run: Run, out: str | os.PathLike, max_rate_hz: float = MAX_RATE_HZ,
