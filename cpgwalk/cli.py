@@ -140,7 +140,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         cfg = load_config(args.config, overrides)
         sim = Simulator(cfg)
     except ConfigError as exc:
-        return _error(str(exc))
+        return _error(shipped.wrong_kind_message(args.config, "model") or str(exc))
     except (FileNotFoundError, ValueError) as exc:  # e.g. a saved initial state that cannot be read
         return _error(str(exc))
 
@@ -245,12 +245,17 @@ def cmd_configs(args: argparse.Namespace) -> int:
     rows = shipped.table()
     if not rows:
         return _error(f"no shipped configs found in {shipped.configs_dir()} (a broken install?)")
-    width = max(len(n) for n, _ in rows)
-    print(f"shipped configs ({shipped.configs_dir()}):")
-    for name, desc in rows:
-        print(f"  {name:<{width}}  {desc}")
-        if args.paths:
-            print(f"  {'':<{width}}  {shipped.path(name)}")
+    width = max(len(n) for n, _, _ in rows)
+    print(f"shipped configs in {shipped.configs_dir()} (a file of the same name in the working directory wins)")
+    for k, title in shipped.KINDS.items():
+        group = [(n, d) for n, kk, d in rows if kk == k]
+        if not group:
+            continue
+        print(f"{title}:")
+        for name, desc in group:
+            print(f"  {name:<{width}}  {desc}")
+            if args.paths:
+                print(f"  {'':<{width}}  {shipped.path(name)}")
     return EXIT_OK
 
 

@@ -179,7 +179,54 @@ def describe(file: str | os.PathLike, width: int = 100) -> str:
     return text if len(text) <= width else text[:width - 3].rstrip() + "..."
 
 
-def table() -> list[tuple[str, str]]:
-    """(name, one-line description) of every shipped config, in :func:`names` order."""
+KINDS: dict[str, str] = {
+    "model": "model configs (cpgwalk simulate NAME, load_config, gym.make(..., config=NAME))",
+    "body": "body presets (body: NAME.yaml in a model config)",
+    "tune": "tuning configs (cpgwalk tune CONFIG --tune-config NAME)",
+    "other": "other",
+}
+"""The kinds of shipped config, with how each is used."""
+
+
+def kind(file: str | os.PathLike) -> str:
+    """What a config file is, from its top-level keys: ``model``, ``body``, ``tune`` or ``other``.
+
+    Parameters
+    ----------
+    file : path of a YAML file
+    """
+    import yaml
+
+    try:
+        with open(file, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh)
+    except (OSError, yaml.YAMLError):
+        return "other"
+    keys = set(data) if isinstance(data, dict) else set()
+    if "nervous" in keys:
+        return "model"
+    if keys & {"segments", "muscles"}:
+        return "body"
+    if keys & {"space", "objective", "cma", "run"}:
+        return "tune"
+    return "other"
+
+
+def table() -> list[tuple[str, str, str]]:
+    """(name, kind, one-line description) of every shipped config, in :func:`names` order (see :func:`kind`)."""
     root = configs_dir()
-    return [(n, describe(root / f"{n}.yaml")) for n in names()]
+    return [(n, kind(root / f"{n}.yaml"), describe(root / f"{n}.yaml")) for n in names()]
+
+
+def wrong_kind_message(source: str | os.PathLike, wanted: str = "model") -> str | None:
+    """A one-line hint when ``source`` is a shipped config of another kind than ``wanted``, else None."""
+    hit = None if Path(source).is_file() else find(source)
+    if hit is None:
+        return None
+    k = kind(hit)
+    if k == wanted:
+        return None
+    fitting = ", ".join(n for n in names() if kind(configs_dir() / f"{n}.yaml") == wanted)
+    return (f"{os.fspath(source)} is a shipped {KINDS.get(k, k).split(' (')[0].rstrip('s')}, not a "
+            f"{KINDS[wanted].split(' (')[0].rstrip('s')}; usage: {KINDS.get(k, k)}; the shipped "
+            f"{KINDS[wanted].split(' (')[0]} are {fitting}")
