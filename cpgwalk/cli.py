@@ -240,6 +240,7 @@ def _add_configs(sub) -> None:
 
 
 def cmd_configs(args: argparse.Namespace) -> int:
+    """``cpgwalk configs``: print the shipped configs by kind, one line each; returns the exit code."""
     from . import shipped
 
     rows = shipped.table()
@@ -279,6 +280,7 @@ def _add_view(sub) -> None:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
+    """``cpgwalk view``: write the viewer page of a run folder; returns the exit code (2 on bad input)."""
     from .viewer import VIEW_FILE, ViewerError, load_run, write_view
 
     if args.max_frames < 2:
