@@ -248,6 +248,9 @@ class Tracking:
 
     kp_per_m: float = _f("1/m", 0, 1e5, default=0.0, doc="activation per metre of excess muscle length")
     kd_s_per_m: float = _f("s/m", 0, 1e4, default=0.0, doc="activation per m/s of excess lengthening rate")
+    stance: str = _choice("trunk", "off", default="trunk", doc=(
+        "a stance leg: trunk (its hip term holds the trunk at the posture reference, the knee and ankle track "
+        "Winter) or off (no tracking in stance: only the swing leg is shaped)"))
     reference: str = _choice("appendixA", "normative", default="appendixA", doc=(
         "Winter's joint-angle cycle: the App. A trial (Winter 2009) or the 1991 normative means"))
 

@@ -100,6 +100,7 @@ def build_params(cfg: Config) -> np.ndarray:
     P[L.P_FALL_HIP_H], P[L.P_FALL_PITCH] = sc.fall.hip_height_m, sc.fall.pitch_rad
     tr = nv.tracking
     P[L.P_TRACK_KP], P[L.P_TRACK_KD] = tr.kp_per_m, tr.kd_s_per_m
+    P[L.P_TRACK_STANCE] = 1.0 if tr.stance == "trunk" else 0.0
     ref, dref = tracking_reference(tr.reference)
     P[L.P_TRACK_REF:L.P_TRACK_REF + 3 * L.NTRACK] = ref.ravel()
     P[L.P_TRACK_DREF:L.P_TRACK_DREF + 3 * L.NTRACK] = dref.ravel()

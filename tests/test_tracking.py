@@ -189,3 +189,13 @@ def test_kinematics_and_neutrality_terms_by_hand():
     assert t["reset_neutrality"] == pytest.approx((0.1 / 0.05) ** 2)  # tol 0.05 rad
     assert term_values("walking", {**m, "rms_knee_rad": math.nan}, [], obj)["kinematics"] == \
         obj.terms.kinematics.cap
+
+
+def test_stance_off_tracks_only_the_swing_leg():
+    sim = Simulator(load_config(PAPER, {"nervous.tracking.kp_per_m": KP, "nervous.tracking.kd_s_per_m": KD,
+                                        "nervous.tracking.stance": "off"}))
+    x = _state(0.30 * 2 * math.pi, 0.80 * 2 * math.pi, act=0.0)
+    _, track_swing = _forces(x, sim.P)
+    _, track = _forces(x, sim.P, stance=(1.0, 0.0))
+    assert not track[:9].any() and track_swing[:9].any()
+    assert np.array_equal(track[9:], track_swing[9:])  # the left leg swings in both

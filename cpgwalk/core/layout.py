@@ -187,6 +187,7 @@ P_FALL_PITCH = _alloc()
 NTRACK = 100  # reference samples per cycle (phase 0, 2 pi / NTRACK, ...)
 P_TRACK_KP = _alloc()  # 1/m
 P_TRACK_KD = _alloc()  # s/m
+P_TRACK_STANCE = _alloc()  # tracking of a stance leg: 1 = trunk-holding hip term (default), 0 = none
 P_TRACK_REF = _alloc(3 * NTRACK)  # reference hip, knee, ankle angles [rad], row-major [sample, joint]
 P_TRACK_DREF = _alloc(3 * NTRACK)  # their derivatives d theta / d phi [rad/rad]
 # diagnostic joint servo (not part of Aoi's model; zero by default; used by the static-standing test)

@@ -61,6 +61,7 @@ from .layout import (
     P_TRACK_KD,
     P_TRACK_KP,
     P_TRACK_REF,
+    P_TRACK_STANCE,
     P_VMAX,
     D_CONTACT,
     ND,
@@ -153,7 +154,8 @@ def muscle_forces_ws(x, P, force, tau, W, D):
         t0 = 0.0
         t1 = 0.0
         t2 = 0.0
-        if tracking:
+        on = tracking and (D[D_CONTACT + leg] < 0.5 or P[P_TRACK_STANCE] > 0.5)
+        if on:
             ph = x[X_PHI + leg]
             jq = X_Q + 3 + 3 * leg
             jqd = X_QD + 3 + 3 * leg
@@ -175,7 +177,7 @@ def muscle_forces_ws(x, P, force, tau, W, D):
             k = 0.32 + 0.71 * E[i] * S[i]
             h = 2.0 / (1.0 + E[18 + i])
             a = x[X_ACT + i]
-            if tracking:  # L - L_ref = -sum_j r_mj (theta_j - theta_ref_j) (constant moment arms)
+            if on:  # L - L_ref = -sum_j r_mj (theta_j - theta_ref_j) (constant moment arms)
                 r0 = P[P_R + 3 * m]
                 r1 = P[P_R + 3 * m + 1]
                 r2 = P[P_R + 3 * m + 2]
