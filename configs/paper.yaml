@@ -1,11 +1,16 @@
 # Aoi, Ogihara, Funato, Sugimoto & Tsuchiya (2010), Biol. Cybern. 102:373-387 -- baseline configuration.
-# All 66 nervous-system parameters are the paper's Appendix A values (K_phi 1 + pulse starts 5 + widths 5 +
-# weights 45 + reset phases 2 + posture 8 = 66). The body is a SUBSTITUTE preset (see configs/body/).
+# All 66 nervous-system parameters are the paper's Appendix A values (K_phi 1 per reset mode + pulse starts 5 +
+# widths 5 + weights 45 + reset phases 2 + posture 8 = 66; K_phi without reset is our choice, see below). The body is a SUBSTITUTE preset (see configs/body/).
 name: paper
 body: body/winter_h0918.yaml
 nervous:
   omega_rad_s: 6.283185307179586      # eq. 4: omega = 2 pi rad/s (gait cycle 1.0 s)
-  K_phi: 1.7                          # App. A.1: 1.7 with resets at foot off and contact (4.0 off only, 2.0 contact only)
+  K_phi:                              # eq. 4, App. A.1: the paper tuned K_phi per phase-reset mode; the kernel gets the active mode's
+    none: 1.7                         # NOT from the paper (our choice): the paper gives no K_phi without reset; we use the value of
+                                      # `both` (the paper's model), so that switching the resets off changes nothing else
+    'off': 4.0                        # App. A.1: foot off only (quoted: YAML 1.1 reads off as false)
+    contact: 2.0                      # App. A.1: foot contact only
+    both: 1.7                         # App. A.1: foot off and contact
   pulses:                             # eq. 5, App. A.1 (phi = 0 at heel contact)
     start_rad: [6.10, 1.45, 2.53, 3.48, 5.35]
     width_rad: [0.70, 0.90, 0.90, 1.07, 0.96]

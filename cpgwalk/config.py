@@ -23,6 +23,7 @@ import math
 import os
 import re
 import tempfile
+import types
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -234,17 +235,56 @@ class Posture:
 
 
 @dataclass(frozen=True)
+class KPhiByMode:
+    """K_phi of eq. 4 per phase-reset mode (App. A.1: 4.0 off only, 2.0 contact only, 1.7 both) [rad/s].
+
+    The paper tuned K_phi per mode for robustness and gives no value for ``none``; all four keys are required.
+    """
+
+    none: float = _f("rad/s", 0, 100, doc="K_phi without phase resetting (not in the paper)")
+    off: float = _f("rad/s", 0, 100, doc="K_phi with resets at foot off only (App. A.1: 4.0)")
+    contact: float = _f("rad/s", 0, 100, doc="K_phi with resets at foot contact only (App. A.1: 2.0)")
+    both: float = _f("rad/s", 0, 100, doc="K_phi with resets at foot off and contact (App. A.1: 1.7)")
+
+
+@dataclass(frozen=True)
 class Nervous:
-    """All 66 nervous-system parameters of the paper (Sect. 2.4), plus omega and the delays."""
+    """All 66 nervous-system parameters of the paper (Sect. 2.4), plus omega and the delays.
+
+    ``K_phi`` is either one number (the same gain in every phase-reset mode) or a :class:`KPhiByMode` mapping
+    ``{none, off, contact, both}``; the kernel gets the value of the active ``phase_reset.mode``
+    (:attr:`k_phi`, :meth:`k_phi_for`).
+    """
 
     omega_rad_s: float = _f("rad/s", 0, lo_open=True, doc="basic frequency of eq. 4")
-    K_phi: float = _f("rad/s", 0, 100, doc="interlimb coupling gain of eq. 4")
+    K_phi: float | KPhiByMode = _f("rad/s", 0, 100, doc=(
+        "interlimb coupling gain of eq. 4: a number, or a mapping {none, off, contact, both} per reset mode"))
     pulses: Pulses = None  # type: ignore[assignment]
     weights: dict[str, tuple[float, float, float, float, float]] = field(
         default=None, metadata={"item_lo": 0.0, "unit": "", "why": "w_mi >= 0, eq. 6",
                                 "doc": "w_mi >= 0 (eq. 6), columns = pulses 1..5"})
     phase_reset: PhaseReset = None  # type: ignore[assignment]
     posture: Posture = None  # type: ignore[assignment]
+
+    @property
+    def k_phi_per_mode(self) -> bool:
+        """True when ``K_phi`` is a mapping per reset mode (False: one number for every mode)."""
+        return isinstance(self.K_phi, KPhiByMode)
+
+    def k_phi_for(self, mode: str) -> float:
+        """K_phi [rad/s] in phase-reset ``mode`` (none | off | contact | both)."""
+        if mode not in RESET_MODES:
+            raise ConfigError(f"phase-reset mode {mode!r}: allowed values are {', '.join(RESET_MODES)}")
+        return float(getattr(self.K_phi, mode)) if isinstance(self.K_phi, KPhiByMode) else float(self.K_phi)
+
+    def k_phi_table(self) -> dict[str, float]:
+        """``{mode: K_phi}`` for the four modes [rad/s]."""
+        return {m: self.k_phi_for(m) for m in RESET_MODES}
+
+    @property
+    def k_phi(self) -> float:
+        """K_phi [rad/s] of the active ``phase_reset.mode`` (what the kernel gets)."""
+        return self.k_phi_for(self.phase_reset.mode)
 
 
 # ------------------------------------------------------------------------------- integrator, scenario
@@ -345,6 +385,19 @@ def _check_range(path: str, value: float, meta: dict) -> None:
 
 def _coerce(tp: Any, value: Any, path: str, meta: dict) -> Any:
     origin = typing.get_origin(tp)
+    if origin in (typing.Union, types.UnionType):  # float | <dataclass> (K_phi): a number or a mapping
+        arms = typing.get_args(tp)
+        sections = [a for a in arms if dataclasses.is_dataclass(a)]
+        if isinstance(value, dict) and sections:
+            for k in value:
+                if isinstance(k, bool):  # YAML 1.1 reads an unquoted off / on / no / yes key as a boolean
+                    _fail(f"{path}.{k}", value[k], "a key read as a YAML boolean: quote it, e.g. 'off': 4.0")
+            return build_dataclass(sections[0], value, path)
+        if float in arms and not isinstance(value, (bool, dict)) and isinstance(value, (int, float)):
+            return _coerce(float, value, path, meta)
+        keys = ", ".join(f.name for s in sections for f in dataclasses.fields(s))
+        _fail(path, value, "expected a number" + (f" in {meta['unit']}" if meta.get("unit") else "")
+              + (f" or a mapping with the keys {keys}" if keys else ""))
     if dataclasses.is_dataclass(tp):
         if not isinstance(value, dict):
             _fail(path, value, f"expected a mapping for {_type_name(tp)}")
@@ -496,6 +549,14 @@ def _set_dotted(data: dict, dotted: str, value: Any) -> None:
             sub = typing.get_type_hints(cls)[k]
         elif typing.get_origin(cls) is dict:
             sub = typing.get_args(cls)[1]
+        elif typing.get_origin(cls) in (typing.Union, types.UnionType) and any(
+                dataclasses.is_dataclass(a) for a in typing.get_args(cls)):  # K_phi.<mode>
+            cls = next(a for a in typing.get_args(cls) if dataclasses.is_dataclass(a))
+            fields = {f.name: f for f in dataclasses.fields(cls)}
+            if k not in fields:
+                raise ConfigError(f"override {dotted}: unknown key {k!r} in {where}; valid keys are "
+                                  f"{', '.join(fields)}")
+            sub = typing.get_type_hints(cls)[k]
         else:
             raise ConfigError(f"override {dotted}: {where} is not a section")
         if last:

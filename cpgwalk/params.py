@@ -71,7 +71,7 @@ def build_params(cfg: Config) -> np.ndarray:
     P[L.P_RHO] = mus.rho_rad_s
     nv = cfg.nervous
     P[L.P_OMEGA] = nv.omega_rad_s
-    P[L.P_KPHI] = nv.K_phi
+    P[L.P_KPHI] = nv.k_phi  # the active phase-reset mode's K_phi (a number, or one entry of the per-mode mapping)
     P[L.P_PSTART:L.P_PSTART + 5] = nv.pulses.start_rad
     P[L.P_PWIDTH:L.P_PWIDTH + 5] = nv.pulses.width_rad
     for i, name in enumerate(MUSCLES):

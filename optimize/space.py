@@ -172,6 +172,8 @@ def unknown_name_message(raw: str, where: str) -> str:
 
 
 def get_value(cfg: Config, d: ParamDef) -> float:
+    if d.kind == "K_phi":  # a number, or the active reset mode's entry of a per-mode mapping
+        return cfg.nervous.k_phi
     node: Any = cfg.nervous
     for k in d.path:
         node = node[k] if isinstance(k, int) or isinstance(node, dict) else getattr(node, k)
@@ -378,6 +380,9 @@ class ParamSpace:
             node = d["nervous"]
             for k in de.path[:-1]:
                 node = node[k]
+            if de.kind == "K_phi" and isinstance(node.get("K_phi"), dict):  # per-mode K_phi: tune the active mode's
+                node["K_phi"][d["nervous"]["phase_reset"]["mode"]] = float(v)
+                continue
             node[de.path[-1]] = float(v)
         return config_from_dict(d)
 

@@ -40,8 +40,9 @@ def test_paper_config_has_all_66_nervous_parameters_with_appendix_A_values():
     cfg = load_config(PAPER)
     nv = cfg.nervous
     values = []  # collect all 66 in the order of Sect. 2.4: 1 + 5 + 5 + 45 + 2 + 8
-    assert nv.K_phi == K_PHI
-    values.append(nv.K_phi)
+    assert nv.k_phi == K_PHI  # mode both; App. A.1 per mode (none: our choice, the value of both)
+    assert nv.k_phi_table() == {"none": 1.7, "off": 4.0, "contact": 2.0, "both": 1.7}
+    values.append(nv.k_phi)
     assert list(nv.pulses.start_rad) == STARTS
     assert list(nv.pulses.width_rad) == WIDTHS
     values += list(nv.pulses.start_rad) + list(nv.pulses.width_rad)
