@@ -45,7 +45,7 @@ _PKG = Path(__file__).resolve().parents[1]
 
 PHYSICS_SOURCES: tuple[str, ...] = ("core/*.py", "sim/*.py", "params.py", "measures.py",
                                     "experiments/protocol.py", "experiments/grid.py",
-                                    "experiments/thresholds.py", "experiments/recovery.py")
+                                    "experiments/thresholds.py", "experiments/recovery.py", "experiments/neutral.py")
 """Source files (relative to the package) whose content is part of every key."""
 
 

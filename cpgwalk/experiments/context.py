@@ -16,15 +16,24 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..config import Config, atomic_write_text, json_safe
+from ..config import Config, atomic_write_text, json_safe, replace
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
 from .cache import BaselineStore, CellCache, cell_key
-from .protocol import Baseline, Protocol, base_config, branch_simulator, disable_fall_check, physics_dict, warm_up
+from .protocol import (
+    Baseline,
+    Protocol,
+    Replicate,
+    base_config,
+    branch_simulator,
+    disable_fall_check,
+    physics_dict,
+    warm_up,
+)
 from .runner import MapStats, Runner
 
-__all__ = ["ConfigEntry", "Context", "TraceStore", "TraceJob", "run_trace", "compute_baseline", "write_csv",
-           "read_csv", "write_summary", "decimate", "json_ready"]
+__all__ = ["ConfigEntry", "Context", "TraceStore", "TraceJob", "run_trace", "compute_baseline", "run_calibration",
+           "write_csv", "read_csv", "write_summary", "decimate", "json_ready"]
 
 
 @dataclass(frozen=True)
@@ -37,10 +46,28 @@ class ConfigEntry:
 
 
 # ============================================================================================ jobs
-def compute_baseline(job: tuple[Config, Protocol]) -> Baseline:
-    """Job function: :func:`~cpgwalk.experiments.protocol.warm_up` of ``(base config, protocol)``."""
-    cfg, protocol = job
-    return warm_up(cfg, protocol)
+def compute_baseline(job: tuple) -> Baseline:
+    """Job function: :func:`~cpgwalk.experiments.protocol.warm_up` of ``(base config, protocol[, replicate])``."""
+    cfg, protocol, *rest = job
+    return warm_up(cfg, protocol, rest[0] if rest else None)
+
+
+def run_calibration(job: tuple[Config, float, float]) -> dict[str, Any]:
+    """Job function: App. A.2 calibration (:func:`~cpgwalk.experiments.neutral.calibrate_reset`) of
+    ``(config in mode none, walk length [s], transient [s])``; ``ok`` False with the reason when it fails."""
+    from ..config import ConfigError
+    from .neutral import calibrate_reset
+
+    cfg, seconds, transient = job
+    try:
+        cal = calibrate_reset(cfg, seconds, transient_s=transient)
+    except ConfigError as exc:
+        return {"ok": False, "reason": str(exc)}
+    st = cal.stats
+    return {"ok": True, "reason": "", "phi_off_rad": cal.phi_off_rad, "phi_contact_rad": cal.phi_contact_rad,
+            "off_std_rad": st["off"]["std_rad"], "contact_std_rad": st["contact"]["std_rad"],
+            "n_off": st["off"]["n"], "n_contact": st["contact"]["n"], "status": cal.status,
+            "end_time_s": cal.end_time_s, "seconds": seconds, "transient_s": transient}
 
 
 @dataclass(frozen=True)
@@ -123,8 +150,13 @@ class Context:
     protocol : the :class:`~cpgwalk.experiments.protocol.Protocol`
     runner : where jobs run (:class:`~cpgwalk.experiments.runner.Runner`)
     figures : draw the PNGs
-    mode_kphi : K_phi per phase-reset mode (modes not listed keep the config's value)
+    mode_kphi : K_phi per phase-reset mode given on the command line (``--mode-kphi``; modes not listed keep the
+        config's value for that mode)
     log : one-line progress messages (stderr by default)
+    reset_phases : ``config`` (use the config's phi_off / phi_contact) or ``calibrate`` (App. A.2 for the gait
+        under test: a walk without reset at the mode's K_phi; see :meth:`ensure_calibrations`)
+    calibrate_s, calibrate_transient_s : length of that walk and the transient skipped [s] (our choice: 10 and 3)
+    choice : ``{config label: {mode: {"K_phi": value, "kphi_source": text}}}`` (filled by the K_phi set-up)
     """
 
     out: Path
@@ -133,6 +165,10 @@ class Context:
     figures: bool = True
     mode_kphi: dict[str, float] = field(default_factory=dict)
     log: Callable[[str], None] = _stderr
+    reset_phases: str = "config"
+    calibrate_s: float = 10.0
+    calibrate_transient_s: float = 3.0
+    choice: dict[str, dict[str, dict]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.out = Path(self.out)
@@ -140,22 +176,85 @@ class Context:
         self.baseline_store = BaselineStore(self.out / "baselines")
         self.traces = TraceStore(self.out / "traces")
         self._baselines: dict[str, Baseline] = {}
+        self._calibrations: dict[str, dict] = {}
 
     def folder(self, name: str) -> Path:
         p = self.out / name
         p.mkdir(parents=True, exist_ok=True)
         return p
 
-    def base(self, cfg: Config, mode: str, K_phi: float | None = None) -> Config:
-        """The base config of ``mode`` (K_phi: explicit, else ``mode_kphi``, else the config's)."""
-        return base_config(cfg, mode, K_phi if K_phi is not None else self.mode_kphi.get(mode))
+    def kphi_of(self, entry: ConfigEntry | Config, mode: str) -> tuple[float, str]:
+        """(K_phi [rad/s], how it was chosen) of ``mode`` for a config: the set-up's choice (``--kphi tune``), else
+        ``--mode-kphi``, else the config's value for that mode."""
+        cfg, label = (entry.config, entry.label) if isinstance(entry, ConfigEntry) else (entry, None)
+        ch = self.choice.get(label, {}).get(mode) if label is not None else None
+        if ch:
+            return float(ch["K_phi"]), str(ch["kphi_source"])
+        if mode in self.mode_kphi:
+            return float(self.mode_kphi[mode]), "--mode-kphi"
+        src = "config (per mode)" if cfg.nervous.k_phi_per_mode else "config (one value for every mode)"
+        return cfg.nervous.k_phi_for(mode), src
 
-    def baseline_key(self, base: Config) -> str:
-        return cell_key("baseline", physics_dict(base), self.protocol.baseline_key(), {})
+    def _uncalibrated(self, entry: ConfigEntry | Config, mode: str, K_phi: float | None) -> Config:
+        cfg = entry.config if isinstance(entry, ConfigEntry) else entry
+        return base_config(cfg, mode, K_phi if K_phi is not None else self.kphi_of(entry, mode)[0])
 
-    def baselines(self, bases: Sequence[Config]) -> list[Baseline]:
-        """The baseline of each base config: from memory, from ``baselines/`` or computed (in parallel)."""
-        keys = [self.baseline_key(b) for b in bases]
+    def calibration_key(self, base: Config) -> str:
+        """Cache key of the App. A.2 calibration walk of a base config (mode none, same K_phi)."""
+        walk = base_config(base, "none", base.nervous.k_phi)
+        return cell_key("calibration", physics_dict(walk), {}, {"seconds": self.calibrate_s,
+                                                                 "transient_s": self.calibrate_transient_s})
+
+    def ensure_calibrations(self, items: Sequence[tuple[ConfigEntry | Config, str, float | None]]) -> None:
+        """Compute (in parallel, cached as cells) the calibrations the bases of ``(entry, mode, K_phi)`` need."""
+        if self.reset_phases != "calibrate":
+            return
+        todo: dict[str, Config] = {}
+        for entry, mode, k in items:
+            if mode == "none":
+                continue
+            b = self._uncalibrated(entry, mode, k)
+            key = self.calibration_key(b)
+            if key not in self._calibrations:
+                todo.setdefault(key, base_config(b, "none", b.nervous.k_phi))
+        if not todo:
+            return
+        jobs = [(c, self.calibrate_s, self.calibrate_transient_s) for c in todo.values()]
+        res, _ = self.runner.map_cached(run_calibration, jobs, list(todo), self.cache, kind="calibration",
+                                        desc="reset calibration (App. A.2)")
+        for key, r in zip(todo, res, strict=True):
+            if r is not None:
+                self._calibrations[key] = r
+
+    def calibration(self, entry: ConfigEntry | Config, mode: str, K_phi: float | None = None) -> dict | None:
+        """The calibration result used for ``mode`` (None: not calibrating, mode none, or not computed)."""
+        if self.reset_phases != "calibrate" or mode == "none":
+            return None
+        return self._calibrations.get(self.calibration_key(self._uncalibrated(entry, mode, K_phi)))
+
+    def base(self, entry: ConfigEntry | Config, mode: str, K_phi: float | None = None) -> Config:
+        """The base config of ``mode``: K_phi explicit, else :meth:`kphi_of`; with ``reset_phases = calibrate``
+        the phases of its App. A.2 calibration (kept from the config if the calibration failed)."""
+        b = self._uncalibrated(entry, mode, K_phi)
+        if self.reset_phases == "calibrate" and mode != "none":
+            key = self.calibration_key(b)
+            if key not in self._calibrations:
+                self.ensure_calibrations([(entry, mode, K_phi)])
+            cal = self._calibrations.get(key)
+            if cal and cal.get("ok"):
+                b = replace(b, **{"nervous.phase_reset.phi_off_rad": cal["phi_off_rad"],
+                                  "nervous.phase_reset.phi_contact_rad": cal["phi_contact_rad"]})
+        return b
+
+    def baseline_key(self, base: Config, replicate: Replicate | None = None) -> str:
+        return cell_key("baseline", physics_dict(base), self.protocol.baseline_key(),
+                        replicate.key() if replicate is not None else {})
+
+    def baselines(self, bases: Sequence[Config], replicate: Replicate | None = None) -> list[Baseline]:
+        """The baseline of each base config (of one seed replicate, default nominal): from memory, from
+        ``baselines/`` or computed (in parallel)."""
+        rep = replicate if replicate is not None and not replicate.nominal else None
+        keys = [self.baseline_key(b, rep) for b in bases]
         missing: dict[str, Config] = {}
         for k, b in zip(keys, bases, strict=True):
             if k in self._baselines or k in missing:
@@ -167,7 +266,8 @@ class Context:
                 missing[k] = b
         if missing:
             self.log(f"warm-up of {len(missing)} base config(s) ({self.protocol.warmup_s:g} s each)")
-            res = self.runner.map(compute_baseline, [(b, self.protocol) for b in missing.values()], desc="warm-up")
+            res = self.runner.map(compute_baseline, [(b, self.protocol, rep) for b in missing.values()],
+                                  desc="warm-up")
             for k, bl in zip(missing, res, strict=True):
                 self.baseline_store.put(k, bl)
                 self._baselines[k] = bl

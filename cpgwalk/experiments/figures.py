@@ -52,10 +52,12 @@ def _short(text: str, n: int = 90) -> str:
 
 # ============================================================================================ Fig. 7
 def fig7_heatmaps(rows: Sequence[dict], grid: GridSpec, modes: Sequence[str], path: str | Path,
-                  labels: dict[str, str], title: str = "") -> Path:
+                  labels: dict[str, str], title: str = "", kphi: dict[str, float] | None = None) -> Path:
     """One heatmap (impulse x timing) per mode, coloured by outcome, and the count table below.
 
-    ``rows`` are the grid rows of one config (:data:`~cpgwalk.experiments.grid.RESULT_COLUMNS`).
+    ``rows`` are the grid rows of one config and one replicate (:data:`~cpgwalk.experiments.grid.RESULT_COLUMNS`);
+    ``kphi`` the K_phi of each mode (shown in the panel titles and the table). The figure is at least 11 inches
+    wide whatever the number of modes, so the table's labels and the legend are never clipped.
     """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
@@ -63,7 +65,8 @@ def fig7_heatmaps(rows: Sequence[dict], grid: GridSpec, modes: Sequence[str], pa
     codes = list(OUTCOMES) + ["pending"]
     cmap = ListedColormap([OUTCOME_COLORS[c] for c in codes])
     n = max(1, len(modes))
-    fig = _figure(3.3 * n + 0.6, 5.6)
+    width = max(3.3 * n + 0.6, 11.0)
+    fig = _figure(width, 5.8)
     gs = fig.add_gridspec(2, n, height_ratios=[4.0, 1.2])
     imps, tims = list(grid.impulses_Ns), list(grid.timings_pct)
     for k, m in enumerate(modes):
@@ -82,8 +85,9 @@ def fig7_heatmaps(rows: Sequence[dict], grid: GridSpec, modes: Sequence[str], pa
         if k == 0:
             ax.set_ylabel("impulse [N s]  (+ forward, - backward)", fontsize=8)
         c = count_outcomes(sel)
+        kp = f", K_phi {kphi[m]:g}" if kphi and m in kphi else ""
         ax.set_title(f"{'ABCD'[k] if k < 4 else ''} {m}: {MODE_TITLES.get(m, m)}\n"
-                     f"{c['walked']} of {c['total']} walked", fontsize=9)
+                     f"{c['walked']} of {c['total']} walked{kp}", fontsize=9)
         if sel and c["fell_before_push"] == c["total"]:
             reason = next((r.get("reason") or "" for r in sel if r.get("reason")), "")
             _note(ax, "no walking baseline:\nevery cell fell before the push\n" + _short(reason, 60).replace(
@@ -91,18 +95,22 @@ def fig7_heatmaps(rows: Sequence[dict], grid: GridSpec, modes: Sequence[str], pa
     # count table
     tax = fig.add_subplot(gs[1, :])
     tax.axis("off")
-    cols = [labels.get(o, o) for o in OUTCOMES] + ["not run", "total"]
+    cols = ["mode", "K_phi"] + [labels.get(o, o) for o in OUTCOMES] + ["not run", "total"]
     cell_text = []
     for m in modes:
         c = count_outcomes([r for r in rows if r["mode"] == m])
-        cell_text.append([str(c[o]) for o in OUTCOMES] + [str(c["pending"]), str(c["total"])])
+        kp = f"{kphi[m]:g}" if kphi and m in kphi else ""
+        cell_text.append([m, kp] + [str(c[o]) for o in OUTCOMES] + [str(c["pending"]), str(c["total"])])
     if cell_text:
-        tab = tax.table(cellText=cell_text, rowLabels=list(modes), colLabels=cols, loc="center", cellLoc="center")
+        # the mode is a column (row labels are drawn outside the axes and were clipped); widths from the text
+        tab = tax.table(cellText=cell_text, colLabels=cols, loc="center", cellLoc="center")
         tab.auto_set_font_size(False)
         tab.set_fontsize(8)
+        tab.auto_set_column_width(list(range(len(cols))))
         tab.scale(1.0, 1.2)
+    ncol = len(codes) if width >= 11.0 else 3
     fig.legend(handles=[Patch(fc=OUTCOME_COLORS[c], ec="0.4", label=labels.get(c, "not run")) for c in codes],
-               loc="outside lower center", ncol=len(codes), fontsize=8, frameon=False)
+               loc="outside lower center", ncol=ncol, fontsize=8, frameon=False)
     fig.suptitle(f"Fig. 7  Tolerance of perturbing forces (push {grid.describe()})" + (f" - {title}" if title else ""),
                  fontsize=10)
     return save_figure(fig, path)

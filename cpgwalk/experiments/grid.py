@@ -21,6 +21,17 @@ diverged       the integration diverged after the push (a numerical failure,    
 ============== ================================================================== ===========
 
 A cell counts as *successful* only when it walked (the paper's white boxes, also counted in Fig. 9).
+
+Protocol of issue 15 (fair between reset modes, with uncertainty)
+-----------------------------------------------------------------
+* each mode runs at its own K_phi (``K_phi`` and ``kphi_source`` columns) and, with ``--reset-phases
+  calibrate``, with reset phases calibrated for the gait under test (App. A.2); the mean phase jump of each
+  mode's resets is reported and a mode whose resets jump by more than 0.05 rad on average is flagged;
+* every grid is repeated over seed replicates (:class:`~cpgwalk.experiments.protocol.Replicate`); the walked
+  cells are pooled into a binomial interval (:mod:`~cpgwalk.experiments.stats`) and given per seed;
+* the paper-like grid is kept, and with ``--widen auto`` the impulse range is scaled by ``factor`` until the
+  best mode fails in at least ``target`` (a third) of its cells (nominal replicate); the widened grid is then
+  run with every replicate and is the *main* grid of the comparison (``main`` column of ``counts.csv``).
 """
 
 from __future__ import annotations
@@ -33,11 +44,14 @@ from typing import Any, Sequence
 from ..config import RESET_MODES, Config
 from .cache import cell_key
 from .context import ConfigEntry, Context, write_csv, write_summary
-from .protocol import Baseline, Protocol, physics_dict, push_config, snap
+from .neutral import NEUTRAL_JUMP_RAD
+from .protocol import Baseline, Protocol, Replicate, physics_dict, push_config, snap
 from .spec import SpecError, parse_spec, parse_values
+from .stats import count_interval, widen_impulses
 
 __all__ = ["OUTCOMES", "OUTCOME_LABELS", "SUCCESS", "classify", "GridSpec", "PushCell", "PushJob",
-           "run_push_cell", "run_grid_cells", "count_outcomes", "run_grid", "GRID_PRESETS", "RESULT_COLUMNS"]
+           "run_push_cell", "run_grid_cells", "count_outcomes", "run_grid", "GRID_PRESETS", "RESULT_COLUMNS",
+           "WidenSpec", "COUNT_COLUMNS"]
 
 WALKED, FELL_LATE, FELL_EARLY, FELL_BEFORE_PUSH, DIVERGED = (
     "walked", "fell_late", "fell_early", "fell_before_push", "diverged")
@@ -172,20 +186,23 @@ class PushJob:
     baseline: Baseline  # light copy
     cell: PushCell
     protocol: Protocol
+    replicate: Replicate | None = None  # None / index 0: nominal (no jitter)
 
 
 def run_push_cell(job: PushJob) -> dict[str, Any]:
     """Job function: simulate one push cell and classify it (see the module docstring)."""
     b, p, c = job.baseline, job.protocol, job.cell
+    imp, tim = job.replicate.jitter(c.impulse_Ns, c.timing_pct) if job.replicate is not None else (
+        c.impulse_Ns, c.timing_pct)
     if not b.ok:
         return {"outcome": FELL_BEFORE_PUSH, "status": b.status, "t_push_s": None, "end_time_s": b.end_time_s,
-                "fall_after_push_s": None, "force_N": c.impulse_Ns / p.push_duration_s,
-                "reason": f"baseline failed: {b.reason}"}
+                "fall_after_push_s": None, "force_N": imp / p.push_duration_s,
+                "reason": f"baseline failed: {b.reason}", "impulse_actual_Ns": imp, "timing_actual_pct": tim}
     from .protocol import branch_simulator
 
     dt = job.config.integrator.dt_s
-    t_push = snap(b.t_contact + c.timing_pct / 100.0 * b.cycle_s, dt)
-    cfg = push_config(job.config, t_push, c.impulse_Ns, p.push_duration_s)
+    t_push = snap(b.t_contact + tim / 100.0 * b.cycle_s, dt)
+    cfg = push_config(job.config, t_push, imp, p.push_duration_s)
     sim = branch_simulator(cfg, b, p.fall_check)
     sim.step(int(round((t_push + p.window_s - sim.time) / dt)))
     status, end = sim.status, sim.time
@@ -195,37 +212,43 @@ def run_push_cell(job: PushJob) -> dict[str, Any]:
         reason = f"{status} at t = {end:.3f} s, before the push onset"
     return {"outcome": outcome, "status": status, "t_push_s": t_push, "end_time_s": end,
             "fall_after_push_s": None if status == "walking" else end - t_push,
-            "force_N": c.impulse_Ns / p.push_duration_s, "reason": reason}
+            "force_N": imp / p.push_duration_s, "reason": reason, "impulse_actual_Ns": imp, "timing_actual_pct": tim}
 
 
-def push_key(ctx: Context, base: Config, cell: PushCell) -> str:
-    return cell_key("push", physics_dict(base), ctx.protocol.key(), dataclasses.asdict(cell))
+def push_key(ctx: Context, base: Config, cell: PushCell, replicate: Replicate | None = None) -> str:
+    spec = dataclasses.asdict(cell)
+    if replicate is not None and not replicate.nominal:
+        spec["replicate"] = replicate.key()
+    return cell_key("push", physics_dict(base), ctx.protocol.key(), spec)
 
 
-RESULT_COLUMNS = ("config", "mode", "K_phi", "impulse_Ns", "direction", "timing_pct", "outcome", "success",
-                  "t_push_s", "fall_after_push_s", "end_time_s", "status", "force_N", "reason", "cell_key")
+RESULT_COLUMNS = ("config", "grid", "replicate", "mode", "K_phi", "impulse_Ns", "direction", "timing_pct",
+                  "impulse_actual_Ns", "timing_actual_pct", "outcome", "success", "t_push_s", "fall_after_push_s",
+                  "end_time_s", "status", "force_N", "reason", "cell_key")
 
 
 def run_grid_cells(ctx: Context, groups: Sequence[tuple[dict, Config]], cells: Sequence[PushCell],
-                   desc: str = "push cells") -> list[dict]:
+                   desc: str = "push cells", replicate: Replicate | None = None) -> list[dict]:
     """Run (or reuse) every cell of every group; one row per (group, cell) with the group's fields.
 
     Parameters
     ----------
     groups : (fields, base config) pairs; ``fields`` (e.g. config label, mode) are copied into each row
-    cells : the push cells
+    cells : the push cells (nominal values)
+    replicate : the seed replicate (default: nominal): its start-state noise and per-cell push jitter
 
     Returns
     -------
     Rows with :data:`RESULT_COLUMNS` (``outcome`` is None for a pending cell, see ``--max-cells``).
     """
-    keys = [[push_key(ctx, base, c) for c in cells] for _, base in groups]
+    rep = replicate if replicate is not None and not replicate.nominal else None
+    keys = [[push_key(ctx, base, c, rep) for c in cells] for _, base in groups]
     need = [gi for gi, ks in enumerate(keys) if any(k not in ctx.cache for k in ks)]
-    bls = dict(zip(need, ctx.baselines([groups[gi][1] for gi in need]), strict=True)) if need else {}
+    bls = dict(zip(need, ctx.baselines([groups[gi][1] for gi in need], rep), strict=True)) if need else {}
     jobs, flat_keys, meta = [], [], []
     for gi, (fields, base) in enumerate(groups):
         for c, k in zip(cells, keys[gi], strict=True):
-            jobs.append(PushJob(base, bls[gi].light(), c, ctx.protocol) if gi in bls else None)
+            jobs.append(PushJob(base, bls[gi].light(), c, ctx.protocol, rep) if gi in bls else None)
             flat_keys.append(k)
             meta.append((fields, base, c))
     results, stats = ctx.runner.map_cached(run_push_cell, jobs, flat_keys, ctx.cache, kind="push", desc=desc)
@@ -233,7 +256,8 @@ def run_grid_cells(ctx: Context, groups: Sequence[tuple[dict, Config]], cells: S
             + (f", {stats.pending} pending (cell budget reached)" if stats.pending else ""))
     rows = []
     for (fields, base, c), k, r in zip(meta, flat_keys, results, strict=True):
-        row: dict[str, Any] = {**fields, "K_phi": base.nervous.K_phi, "impulse_Ns": c.impulse_Ns,
+        row: dict[str, Any] = {"replicate": 0 if rep is None else rep.index, **fields, "K_phi": base.nervous.k_phi,
+                               "impulse_Ns": c.impulse_Ns,
                                "direction": c.direction, "timing_pct": c.timing_pct, "cell_key": k[:16]}
         if r is not None:
             row.update(r)
@@ -259,44 +283,165 @@ def count_outcomes(rows: Sequence[dict]) -> dict[str, int]:
 
 
 # ======================================================================================== experiment
-def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes: Sequence[str]) -> dict:
-    """Fig. 7 for every config and mode: ``grid/results.csv``, ``grid/counts.csv``, ``fig7_<config>.png``.
+@dataclass(frozen=True)
+class WidenSpec:
+    """The automatic widening of a saturated grid (``--widen``; see :func:`~cpgwalk.experiments.stats.widen_impulses`).
+
+    ``target`` 1/3 is the issue's; ``factor`` 1.5 per round and at most ``max_rounds`` 8 are our choice.
+    """
+
+    enabled: bool = True
+    target: float = 1.0 / 3.0
+    factor: float = 1.5
+    max_rounds: int = 8
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.target <= 1.0:
+            raise SpecError(f"--widen-target {self.target!r}: allowed range is (0, 1] (fraction of failed cells)")
+        if not 1.0 < self.factor <= 10.0:
+            raise SpecError(f"--widen-factor {self.factor!r}: allowed range is (1, 10]")
+
+
+COUNT_COLUMNS = ("config", "grid", "main", "impulse_max_Ns", "mode", "K_phi", "kphi_source", "phi_off_rad",
+                 "phi_contact_rad", "reset_phases", "reset_jump_rad", "neutral", "seeds", "walked", "cells",
+                 "walked_pct", "ci_lo_pct", "ci_hi_pct", "walked_per_seed", *OUTCOMES, "pending", "total")
+
+
+def _groups(ctx: Context, entries: Sequence[ConfigEntry], modes: Sequence[str]) -> list[tuple[dict, Config]]:
+    return [({"config": e.label, "mode": m}, ctx.base(e, m)) for e in entries for m in modes]
+
+
+def _walked(rows: Sequence[dict]) -> int:
+    return sum(1 for r in rows if r.get("outcome") == SUCCESS)
+
+
+def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes: Sequence[str],
+             replicates: Sequence[Replicate] | None = None, widen: WidenSpec | None = None,
+             interval: str = "wilson") -> dict:
+    """Fig. 7 for every config and mode, over seed replicates, on the paper-like grid and (``widen``) a widened
+    one: ``grid/results.csv`` (one row per cell and replicate), ``grid/counts.csv`` (one row per config, grid
+    and mode, with K_phi, reset phases, mean phase jump and the walked cells with an interval),
+    ``fig7_<config>.png`` and ``fig7_<config>_widened.png`` (nominal replicate).
 
     Returns
     -------
-    The summary: per config, per mode, the outcome counts, the baseline measures and whether complete.
+    The summary: per config the grids (``paper``, ``widened``) and the main one; per grid and mode the outcome
+    counts of the nominal replicate, the pooled interval, the baseline measures and whether complete.
     """
     for m in modes:
         if m not in RESET_MODES:
             raise SpecError(f"mode {m!r}: allowed values are {', '.join(RESET_MODES)}")
+    reps = list(replicates) if replicates else [Replicate()]
     folder = ctx.folder("grid")
-    groups = [({"config": e.label, "mode": m}, ctx.base(e.config, m)) for e in entries for m in modes]
-    rows = run_grid_cells(ctx, groups, grid.cells(), desc="Fig. 7 grid")
+    ctx.ensure_calibrations([(e, m, None) for e in entries for m in modes])
+    groups = _groups(ctx, entries, modes)
+
+    def run_on(g: GridSpec, name: str, rs: Sequence[Replicate]) -> list[dict]:
+        out = []
+        for r in rs:
+            tag = "" if r.nominal else f", seed replicate {r.index}"
+            out += [{**row, "grid": name} for row in run_grid_cells(ctx, groups, g.cells(), f"Fig. 7 {name} grid{tag}",
+                                                                   r)]
+        return out
+
+    rows = run_on(grid, "paper", reps)
+    grids: dict[str, dict[str, tuple[GridSpec, Any]]] = {e.label: {"paper": (grid, None)} for e in entries}
+    if widen is not None and widen.enabled:
+        for e in entries:
+            def fail_fraction(imp: tuple[float, ...], e=e) -> tuple[float, str]:
+                g = GridSpec(tuple(imp), grid.timings_pct, f"impulse x{imp[-1] / grid.impulses_Ns[-1]:g}")
+                gr = [(f, b) for f, b in groups if f["config"] == e.label]
+                rr = run_grid_cells(ctx, gr, g.cells(),
+                                    f"widening ({e.label}, |impulse| <= {max(map(abs, imp)):g} N s)")
+                if any(r.get("outcome") is None for r in rr):
+                    return 1.0, "pending"  # budget: stop widening here
+                walked = {m: _walked([r for r in rr if r["mode"] == m]) for m in modes}
+                best = max(modes, key=lambda m: walked[m])
+                return 1.0 - walked[best] / len(g), best
+
+            w = widen_impulses(fail_fraction, grid.impulses_Ns, widen.target, widen.factor,
+                               max_rounds=widen.max_rounds)
+            if w.widened:
+                fin = w.final
+                g = GridSpec(fin.impulses, grid.timings_pct, f"paper impulses x{fin.scale:g}")
+                grids[e.label]["widened"] = (g, w)
+                sub = [gp for gp in groups if gp[0]["config"] == e.label]
+                for r in reps:
+                    tag = "" if r.nominal else f", seed replicate {r.index}"
+                    rows += [{**row, "grid": "widened"} for row in run_grid_cells(
+                        ctx, sub, g.cells(), f"Fig. 7 widened grid{tag}", r)]
+            else:
+                grids[e.label]["paper"] = (grid, w)
     write_csv(folder / "results.csv", rows, RESULT_COLUMNS)
 
     summary: dict[str, Any] = {"experiment": "grid", "grid": grid.describe(), "grid_spec": grid.text,
                                "impulses_Ns": list(grid.impulses_Ns), "timings_pct": list(grid.timings_pct),
                                "modes": list(modes), "window_s": ctx.protocol.window_s,
-                               "early_s": ctx.protocol.early_s, "configs": {}}
+                               "early_s": ctx.protocol.early_s, "seeds": len(reps),
+                               "seed": reps[0].seed, "noise": dataclasses.asdict(reps[0].noise),
+                               "interval": interval, "widen": dataclasses.asdict(widen) if widen else None,
+                               "neutral_jump_rad": NEUTRAL_JUMP_RAD, "configs": {}, "grids": {}}
     count_rows = []
-    need_bl = [b for _, b in groups]
-    baselines = ctx.baselines(need_bl)
-    for (fields, base), bl in zip(groups, baselines, strict=True):
-        sel = [r for r in rows if r["config"] == fields["config"] and r["mode"] == fields["mode"]]
-        counts = count_outcomes(sel)
-        count_rows.append({**fields, "K_phi": base.nervous.K_phi, **counts})
-        summary["configs"].setdefault(fields["config"], {})[fields["mode"]] = {
-            "K_phi": base.nervous.K_phi, "counts": counts, "complete": counts["pending"] == 0,
-            "baseline": bl.measures()}
-    write_csv(folder / "counts.csv", count_rows, ("config", "mode", "K_phi", *OUTCOMES, "pending", "total"))
+    baselines = ctx.baselines([b for _, b in groups])
+    for e in entries:
+        main = "widened" if "widened" in grids[e.label] else "paper"
+        summary["grids"][e.label] = {"main": main}
+        for gname, (g, w) in grids[e.label].items():
+            gsum: dict[str, Any] = {"grid": g.describe(), "impulses_Ns": list(g.impulses_Ns),
+                                    "timings_pct": list(g.timings_pct), "main": gname == main}
+            if w is not None:
+                gsum["widening"] = {"steps": [{"scale": st.scale, "impulse_max_Ns": max(map(abs, st.impulses)),
+                                               "fail_fraction": st.fail_fraction, "best": st.best}
+                                              for st in w.steps],
+                                    "reached": w.reached, "target": w.target, "note": w.note}
+            summary["grids"][e.label][gname] = gsum
+            for (fields, base), bl in zip(groups, baselines, strict=True):
+                if fields["config"] != e.label:
+                    continue
+                m = fields["mode"]
+                sel = [r for r in rows if r["config"] == e.label and r["mode"] == m and r["grid"] == gname]
+                nominal = [r for r in sel if r["replicate"] == 0]
+                counts = count_outcomes(nominal)
+                per_seed = [_walked([r for r in sel if r["replicate"] == rp.index]) for rp in reps]
+                ci = count_interval(per_seed, len(g), interval)
+                _, src = ctx.kphi_of(e, m)
+                cal = ctx.calibration(e, m)
+                phases = ("n/a (no reset)" if m == "none" else "config" if ctx.reset_phases != "calibrate" else
+                          "calibrated (App. A.2)" if cal and cal.get("ok") else
+                          f"config (calibration failed: {(cal or {}).get('reason', 'not run')})")
+                jump = bl.reset_jump_rad
+                neutral = "" if m == "none" or not math.isfinite(jump) else ("yes" if jump <= NEUTRAL_JUMP_RAD
+                                                                             else "NO")
+                pend = sum(1 for r in sel if r.get("outcome") is None)
+                pr = base.nervous.phase_reset
+                count_rows.append({
+                    "config": e.label, "grid": gname, "main": int(gname == main),
+                    "impulse_max_Ns": max(map(abs, g.impulses_Ns)), "mode": m, "K_phi": base.nervous.k_phi,
+                    "kphi_source": src, "phi_off_rad": pr.phi_off_rad, "phi_contact_rad": pr.phi_contact_rad,
+                    "reset_phases": phases, "reset_jump_rad": jump, "neutral": neutral, "seeds": len(reps),
+                    "walked": ci.k, "cells": ci.n, "walked_pct": 100 * ci.p, "ci_lo_pct": 100 * ci.lo,
+                    "ci_hi_pct": 100 * ci.hi, "walked_per_seed": " ".join(map(str, per_seed)), **counts,
+                    "pending": pend})
+                summary["configs"].setdefault(e.label, {})
+                d = {"K_phi": base.nervous.k_phi, "kphi_source": src, "phi_off_rad": pr.phi_off_rad,
+                     "phi_contact_rad": pr.phi_contact_rad, "reset_phases": phases, "calibration": cal,
+                     "reset_jump_rad": jump, "neutral": neutral, "counts": counts, "interval": ci.as_dict(),
+                     "complete": pend == 0, "baseline": bl.measures()}
+                summary["grids"][e.label][gname].setdefault("modes", {})[m] = d
+                if gname == "paper":
+                    summary["configs"][e.label][m] = d
+    write_csv(folder / "counts.csv", count_rows, COUNT_COLUMNS)
     if ctx.figures:
         from .figures import fig7_heatmaps
 
         labels = outcome_labels(ctx.protocol.window_s, ctx.protocol.early_s)
         summary["figures"] = []
         for e in entries:
-            sel = [r for r in rows if r["config"] == e.label]
-            p = fig7_heatmaps(sel, grid, modes, folder / f"fig7_{e.label}.png", labels, title=e.label)
-            summary["figures"].append(p.name)
+            for gname, (g, _) in grids[e.label].items():
+                sel = [r for r in rows if r["config"] == e.label and r["grid"] == gname and r["replicate"] == 0]
+                kp = {m: ctx.base(e, m).nervous.k_phi for m in modes}
+                name = f"fig7_{e.label}.png" if gname == "paper" else f"fig7_{e.label}_widened.png"
+                p = fig7_heatmaps(sel, g, modes, folder / name, labels, title=f"{e.label}, {gname} grid", kphi=kp)
+                summary["figures"].append(p.name)
     write_summary(folder, summary)
     return summary

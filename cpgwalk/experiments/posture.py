@@ -38,7 +38,7 @@ def run_posture(ctx: Context, entries: Sequence[ConfigEntry]) -> dict:
     """Posture shares and Fig. 6 ablations: ``posture/results.csv``, ``shares.csv`` and ``fig6_<config>.png``."""
     folder = ctx.folder("posture")
     p = ctx.protocol
-    bases = [ctx.base(e.config, e.config.nervous.phase_reset.mode) for e in entries]
+    bases = [ctx.base(e, e.config.nervous.phase_reset.mode) for e in entries]
     bls = ctx.baselines(bases)
     jobs, meta = [], []
     for e, base, bl in zip(entries, bases, bls, strict=True):

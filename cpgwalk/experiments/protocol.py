@@ -26,12 +26,35 @@ The warm-up fails (``Baseline.ok`` false) when the model falls or diverges befor
 when there are too few contacts to measure a cycle; every branch of a failed baseline is then reported as
 "fell before push" with the reason, never simulated.
 
-Everything here is deterministic: a baseline is a pure function of (base config, protocol).
+Seed replicates (issue 15, our choice; :class:`Replicate`)
+----------------------------------------------------------
+To give every count a spread, a grid is repeated with seed replicates. Replicate 0 is the nominal protocol above
+(no noise). Replicate ``r >= 1`` of seed ``s`` adds small perturbations (:class:`Noise`), each drawn from its own
+``numpy.random.Generator`` seeded by ``SeedSequence(s, spawn_key=(r, ...))``:
+
+* start-state noise: uniform noise of half-width ``start`` (m, rad, m/s, rad/s) on every coordinate but the hip x
+  position and on every velocity of the initial state (as ``CPGWalkEnv(reset_noise_scale=...)``), so the
+  warm-up, the branching state and the steady cycle differ per replicate;
+* push jitter: the onset timing moves by U(-``timing_pct``, ``timing_pct``) % of the cycle (clipped into
+  [0, 100) %) and the impulse is scaled by 1 + U(-``impulse_rel``, ``impulse_rel``), per cell. The draws depend
+  only on (seed, replicate, nominal cell), never on the order of evaluation, and are the same in every mode
+  and config (common random numbers, so modes are compared on the same perturbations).
+
+Same seed -> identical results, serially, on a process pool or on dask.
+
+Reset phase jumps
+-----------------
+Every baseline also records the phase jumps of its resets in the second half of the warm-up (the steady part,
+our choice) up to the branching contact (:func:`cpgwalk.experiments.neutral.reset_jumps`): ``reset_jump_rad`` is
+the mean |jump| (NaN in mode none).
+
+Everything here is deterministic: a baseline is a pure function of (base config, protocol, replicate).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import math
 import os
@@ -48,8 +71,9 @@ from ..sim.state import SimState
 from ..sim.trajectory import Trajectory
 from .spec import SpecError
 
-__all__ = ["Protocol", "Baseline", "base_config", "physics_dict", "warm_up", "snap", "push_config",
-           "mass_config", "slope_config", "branch_simulator", "disable_fall_check", "slice_traj", "concat",
+__all__ = ["Protocol", "Noise", "Replicate", "replicates", "Baseline", "base_config", "physics_dict", "warm_up",
+           "snap", "push_config", "mass_config", "slope_config", "branch_simulator", "disable_fall_check", "slice_traj",
+           "concat",
            "save_baseline", "load_baseline", "POSTURE_MUSCLES"]
 
 POSTURE_MUSCLES: tuple[str, ...] = ("IL", "GM", "TA", "SO")
@@ -72,6 +96,10 @@ class Protocol:
     search_s : how long after ``warmup_s`` to wait for the branching contact
     tail_s : length of the warm-up kept with a baseline for plots (does not change any result)
     slope_ahead_m : a slope starts this far ahead of the hip at the branching contact [m]
+    resets_on_s : the warm-up runs without phase resetting (same K_phi) for this long and then switches the
+        mode's resets on (0: resets from the start). Our choice for a fair comparison (issue 15): every mode then
+        starts from the same reset-free steady gait, and with neutral resets (App. A.2) keeps it; the phase jumps
+        are measured from the later of this time and half the warm-up.
     require_steady : a baseline is valid only if the *unperturbed* walk goes on for ``window_s`` plus one
         cycle after the branching contact (the control run); otherwise every perturbation of it is
         "fell before push". Switch off only to exercise the machinery on a model that does not walk.
@@ -89,6 +117,7 @@ class Protocol:
     search_s: float = 3.0
     tail_s: float = 2.0
     slope_ahead_m: float = 0.5
+    resets_on_s: float = 0.0
     require_steady: bool = True
     fall_check: bool = True
 
@@ -107,6 +136,9 @@ class Protocol:
             raise SpecError(f"protocol tail_s = {self.tail_s!r}: must be >= 0 s")
         if not (math.isfinite(self.min_swing_s) and self.min_swing_s >= 0):
             raise SpecError(f"protocol min_swing_s = {self.min_swing_s!r}: must be >= 0 s")
+        if not (isinstance(self.resets_on_s, (int, float)) and 0 <= self.resets_on_s <= self.warmup_s):
+            raise SpecError(f"protocol resets_on_s = {self.resets_on_s!r}: allowed range is [0, warmup_s = "
+                            f"{self.warmup_s:g}] s")
         if not math.isfinite(self.slope_ahead_m):
             raise SpecError(f"protocol slope_ahead_m = {self.slope_ahead_m!r}: must be finite")
 
@@ -120,9 +152,98 @@ class Protocol:
         """The fields a baseline depends on."""
         keys = ("warmup_s", "leg", "min_swing_s", "n_cycles", "search_s", "require_steady", "fall_check")
         out = {k: getattr(self, k) for k in keys}
+        if self.resets_on_s:
+            out["resets_on_s"] = self.resets_on_s
         if self.require_steady:
             out["window_s"] = self.window_s
         return out
+
+
+# ========================================================================================= replicates
+@dataclass(frozen=True)
+class Noise:
+    """Half-widths of the perturbations of a seed replicate (all values our choice; see the module docstring).
+
+    Attributes
+    ----------
+    start : start-state noise (m, rad, m/s, rad/s); 5e-3 is ``CPGWalkEnv``'s default ``reset_noise_scale``
+    timing_pct : push-onset jitter [% of the gait cycle]; 2.5 % keeps the paper's 10 % timing columns apart
+    impulse_rel : relative push-impulse jitter [-]; 0.05 keeps neighbouring 1 N s rows of the paper grid apart
+    """
+
+    start: float = 5e-3
+    timing_pct: float = 2.5
+    impulse_rel: float = 0.05
+
+    def __post_init__(self) -> None:
+        for name, hi in (("start", 0.1), ("timing_pct", 50.0), ("impulse_rel", 0.5)):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and 0.0 <= v <= hi):
+                raise SpecError(f"--noise {name} = {v!r}: allowed range is [0, {hi:g}]")
+
+
+def _word(x: float) -> int:
+    """A stable non-negative 32-bit integer of a number (for seed spawn keys)."""
+    return int.from_bytes(hashlib.sha256(repr(round(float(x), 9)).encode()).digest()[:4], "little")
+
+
+@dataclass(frozen=True)
+class Replicate:
+    """Seed replicate ``index`` of ``seed`` (0 = the nominal protocol, no noise)."""
+
+    seed: int = 0
+    index: int = 0
+    noise: Noise = field(default_factory=Noise)
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.seed, int) and self.seed >= 0):
+            raise SpecError(f"--seed {self.seed!r}: must be an integer >= 0")
+        if not (isinstance(self.index, int) and self.index >= 0):
+            raise SpecError(f"replicate index {self.index!r}: must be an integer >= 0")
+
+    @property
+    def nominal(self) -> bool:
+        return self.index == 0
+
+    def key(self) -> dict[str, Any]:
+        """What the results depend on ({} for the nominal replicate, so its cells are the plain grid's)."""
+        return {} if self.nominal else {"seed": self.seed, "replicate": self.index, "noise": dataclasses.asdict(
+            self.noise)}
+
+    def rng(self, *words: int) -> np.random.Generator:
+        """The generator of one draw: ``SeedSequence(seed, spawn_key=(index, *words))``."""
+        return np.random.Generator(np.random.PCG64(np.random.SeedSequence(self.seed, spawn_key=(self.index,
+                                                                                                 *words))))
+
+    def start_state(self, sim: Simulator) -> SimState:
+        """The configured initial state of ``sim``, with this replicate's start-state noise."""
+        st = sim.initial_state()
+        eps = self.noise.start
+        if self.nominal or eps == 0:
+            return st
+        from ..core import layout as L
+
+        g = self.rng(0)
+        x = st.x.copy()
+        x[L.X_Q + 1:L.X_Q + L.NQ] += g.uniform(-eps, eps, L.NQ - 1)
+        x[L.X_QD:L.X_QD + L.NQ] += g.uniform(-eps, eps, L.NQ)
+        return sim.make_state(x)
+
+    def jitter(self, impulse_Ns: float, timing_pct: float) -> tuple[float, float]:
+        """(impulse [N s], onset timing [%]) of the nominal cell ``(impulse_Ns, timing_pct)`` in this replicate."""
+        if self.nominal:
+            return float(impulse_Ns), float(timing_pct)
+        g = self.rng(1, _word(impulse_Ns), _word(timing_pct))
+        dt, di = g.uniform(-1.0, 1.0, 2)
+        t = min(max(timing_pct + dt * self.noise.timing_pct, 0.0), 99.999)
+        return round(float(impulse_Ns * (1.0 + di * self.noise.impulse_rel)), 9), round(float(t), 9)
+
+
+def replicates(n: int, seed: int = 0, noise: Noise | None = None) -> list[Replicate]:
+    """Replicates 0 (nominal) .. n-1 of ``seed``."""
+    if not (isinstance(n, int) and n >= 1):
+        raise SpecError(f"--seeds {n!r}: must be an integer >= 1 (1 = the nominal grid only)")
+    return [Replicate(seed, i, noise or Noise()) for i in range(n)]
 
 
 # ============================================================================================ configs
@@ -190,6 +311,9 @@ class Baseline:
     shares : posture share (eq. 11) of IL, GM, TA, SO of the reference leg over the last cycle
     n_contacts : counted heel contacts of the reference foot before ``t_contact``
     control_status, control_end_s : status and end time of the unperturbed control run
+    n_resets : resets in the steady part of the warm-up (second half, up to the branching contact)
+    reset_jump_rad : their mean |phase jump| [rad] (NaN without resets); ``..._off_rad`` / ``..._contact_rad`` per
+        kind, ``..._mean_rad`` the signed means (+: the reset moves the phase forward)
     state : the simulator state right after the branching contact (None unless ``ok``)
     tail : the warm-up over ``[t_contact - tail_s, t_contact]`` for plots (None in a light copy)
     """
@@ -209,6 +333,12 @@ class Baseline:
     n_contacts: int = 0
     control_status: str = ""
     control_end_s: float = math.nan
+    n_resets: int = 0
+    reset_jump_rad: float = math.nan
+    reset_jump_off_rad: float = math.nan
+    reset_jump_contact_rad: float = math.nan
+    reset_jump_off_mean_rad: float = math.nan
+    reset_jump_contact_mean_rad: float = math.nan
     state: SimState | None = None
     tail: Trajectory | None = None
 
@@ -223,39 +353,71 @@ class Baseline:
         return out
 
 
-def _fail(reason: str, traj: Trajectory, n_contacts: int = 0) -> Baseline:
+def _jump_fields(traj: Trajectory, cfg: Config, t_from: float, t_to: float) -> dict[str, Any]:
+    from .neutral import reset_jumps
+
+    pr = cfg.nervous.phase_reset
+    j = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from, t_to)
+    return {"n_resets": j["n"], "reset_jump_rad": j["mean_abs_rad"], "reset_jump_off_rad": j["off"]["mean_abs_rad"],
+            "reset_jump_contact_rad": j["contact"]["mean_abs_rad"], "reset_jump_off_mean_rad": j["off"]["mean_rad"],
+            "reset_jump_contact_mean_rad": j["contact"]["mean_rad"]}
+
+
+def _fail(reason: str, traj: Trajectory, n_contacts: int = 0, jumps: dict | None = None) -> Baseline:
     return Baseline(ok=False, reason=reason, status=traj.status, end_time_s=float(traj.end_time),
-                    n_contacts=n_contacts)
+                    n_contacts=n_contacts, **(jumps or {}))
 
 
-def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
+def warm_up(cfg: Config, protocol: Protocol, replicate: Replicate | None = None) -> Baseline:
     """Run the warm-up of ``cfg`` (a base config, see :func:`base_config`) and return its baseline.
 
-    See the module docstring for the definitions. Never raises for a walk that fails: the returned baseline
-    then has ``ok = False`` and the reason.
+    See the module docstring for the definitions; ``replicate`` (default: nominal) adds its start-state noise.
+    Never raises for a walk that fails: the returned baseline then has ``ok = False`` and the reason.
     """
     p = protocol
-    sim = Simulator(cfg)
-    if not p.fall_check:
-        disable_fall_check(sim)
+    mode = cfg.nervous.phase_reset.mode
+    switch = p.resets_on_s > 0 and mode != "none"
+    cfg_free = replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi}
+                       ) if switch else cfg
+    sim = Simulator(cfg_free)
+    start = replicate.start_state(sim) if replicate is not None else None
+
+    def set_mode(on: bool) -> None:
+        if switch:
+            sim.set_config(cfg if on else cfg_free)
+        if not p.fall_check:
+            disable_fall_check(sim)
+
+    set_mode(False)
+    sim.reset(start)
     t0 = sim.time
-    traj = sim.rollout(p.warmup_s + p.search_s)
+    n_on = int(round(p.resets_on_s / sim.dt)) if switch else 0
+    if switch:
+        first = sim.rollout(n_on * sim.dt)
+        set_mode(True)
+        traj = concat(first, sim.rollout(p.warmup_s + p.search_s - n_on * sim.dt)) if first.status == "walking" \
+            else first
+    else:
+        traj = sim.rollout(p.warmup_s + p.search_s)
     contacts, _ = steps(traj, p.leg, p.min_swing_s)
     after = contacts[contacts >= t0 + p.warmup_s]
     leg_name = ("right", "left")[p.leg]
+    t_steady = t0 + max(0.5 * p.warmup_s, p.resets_on_s if switch else 0.0)
     if len(after) == 0:
+        jumps = _jump_fields(traj, cfg, t_steady, math.inf)
         if traj.status != "walking":
             return _fail(f"{traj.status} at t = {traj.end_time:.2f} s, before the end of the {p.warmup_s:g} s "
                          f"warm-up" if traj.end_time < t0 + p.warmup_s else
                          f"{traj.status} at t = {traj.end_time:.2f} s, before the next {leg_name} heel contact "
-                         f"after the warm-up", traj, len(contacts))
+                         f"after the warm-up", traj, len(contacts), jumps)
         return _fail(f"no {leg_name} heel contact within {p.search_s:g} s after the {p.warmup_s:g} s warm-up",
-                     traj, len(contacts))
+                     traj, len(contacts), jumps)
     t_c = float(after[0])
+    jumps = _jump_fields(traj, cfg, t_steady, t_c)
     before = contacts[contacts <= t_c]
     if len(before) < 2:
         return _fail(f"only {len(before)} {leg_name} heel contact(s) up to t = {t_c:.2f} s: no gait cycle to "
-                     f"measure", traj, len(before))
+                     f"measure", traj, len(before), jumps)
     cycles = np.diff(before)[-p.n_cycles:]
     c_prev = float(before[-2])
     sel = (traj.t >= c_prev) & (traj.t < t_c)
@@ -265,9 +427,13 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
     shares = posture_share(traj, POSTURE_MUSCLES, p.leg, t_from=c_prev)
 
     # the exact state right after the contact event: replay the same (deterministic) run to that step
-    sim.reset()
+    set_mode(False)
+    sim.reset(start)
     n = int(round((t_c - t0) / sim.dt))
-    sim.step(n)
+    if switch:
+        sim.step(n_on)
+        set_mode(True)
+    sim.step(n - n_on)
     if sim.status != "walking" or abs(sim.time - t_c) > 0.5 * sim.dt:  # pragma: no cover - determinism guard
         raise RuntimeError(f"replaying the warm-up did not reach the contact at t = {t_c} s "
                            f"(status {sim.status}, t = {sim.time})")
@@ -279,7 +445,7 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
     control_status, control_end = sim.status, sim.time
     if p.require_steady and control_status != "walking":
         b = _fail(f"the unperturbed walk {control_status} at t = {control_end:.2f} s, {control_end - t_c:.2f} s "
-                  f"after the branching contact (within the {p.window_s:g} s window)", traj, len(before))
+                  f"after the branching contact (within the {p.window_s:g} s window)", traj, len(before), jumps)
         b.t_contact, b.cycle_s, b.control_status, b.control_end_s = t_c, cycle_s, control_status, control_end
         b.status, b.end_time_s = control_status, control_end
         return b
@@ -289,7 +455,7 @@ def warm_up(cfg: Config, protocol: Protocol) -> Baseline:
         v_steady=float(exact_mean(traj.com_vx[sel])), speed_mps=float(speed),
         pitch_mean_rad=float(exact_mean(traj.trunk_pitch[sel])), hip_x_m=hip_x, shares=shares,
         n_contacts=int(len(before)), control_status=control_status, control_end_s=control_end, state=state,
-        tail=tail)
+        tail=tail, **jumps)
 
 
 def branch_simulator(cfg: Config, baseline: Baseline, fall_check: bool = True) -> Simulator:

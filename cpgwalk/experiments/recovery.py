@@ -92,7 +92,7 @@ def run_recovery(ctx: Context, entries: Sequence[ConfigEntry], pushes_text: str 
     p = ctx.protocol
     jobs, meta = [], []
     for e in entries:
-        bases = {m: ctx.base(e.config, m) for m in RECOVERY_MODES}
+        bases = {m: ctx.base(e, m) for m in RECOVERY_MODES}
         bls = dict(zip(RECOVERY_MODES, ctx.baselines(list(bases.values())), strict=True))
         for m in RECOVERY_MODES:
             bl = bls[m]

@@ -18,7 +18,7 @@ from typing import Any, Sequence
 from .context import ConfigEntry, Context, write_csv, write_summary
 from .grid import OUTCOMES, GridSpec, count_outcomes, run_grid_cells
 
-__all__ = ["DEFAULT_KPHI", "analyse_sweep", "crossings", "run_kphi_sweep"]
+__all__ = ["DEFAULT_KPHI", "analyse_sweep", "crossings", "run_kphi_sweep", "best_kphi", "tune_kphi"]
 
 DEFAULT_KPHI = "0.2,0.5,0.8,1.1,1.4,1.7,2.0,2.5,3.0,3.4,4.0,5.0"
 """Default K_phi values [rad/s] (around the paper's optimum 1.7 and its crossings 0.8 / 3.4)."""
@@ -62,11 +62,12 @@ def run_kphi_sweep(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec,
     """Fig. 9 for every config: ``kphi/results.csv`` (one row per K_phi and mode) and ``fig9_<config>.png``."""
     folder = ctx.folder("kphi")
     kphi = sorted(float(k) for k in kphi)
+    ctx.ensure_calibrations([(e, "both", k) for e in entries for k in kphi])
     groups = []
     for e in entries:
-        groups.append(({"config": e.label, "mode": "none", "role": "reference"}, ctx.base(e.config, "none")))
+        groups.append(({"config": e.label, "mode": "none", "role": "reference"}, ctx.base(e, "none")))
         for k in kphi:
-            groups.append(({"config": e.label, "mode": "both", "role": "sweep"}, ctx.base(e.config, "both", k)))
+            groups.append(({"config": e.label, "mode": "both", "role": "sweep"}, ctx.base(e, "both", k)))
     rows = run_grid_cells(ctx, groups, grid.cells(), desc="Fig. 9 K_phi sweep")
 
     table, summary = [], {"experiment": "kphi", "grid": grid.describe(), "K_phi": kphi, "configs": {}}
@@ -82,7 +83,7 @@ def run_kphi_sweep(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec,
             counts.append(c["walked"])
             table.append({"config": e.label, "mode": "both", "role": "sweep", "K_phi": k, **c})
         ana = analyse_sweep(kphi, counts, ref["walked"])
-        bases = [ctx.base(e.config, "none")] + [ctx.base(e.config, "both", k) for k in kphi]
+        bases = [ctx.base(e, "none")] + [ctx.base(e, "both", k) for k in kphi]
         bls = ctx.baselines(bases)
         summary["configs"][e.label] = {
             "walked": counts, "reference_walked": ref["walked"], "reference_K_phi": ref_rows[0]["K_phi"],
@@ -97,5 +98,52 @@ def run_kphi_sweep(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec,
 
         summary["figures"] = [fig9_kphi(summary["configs"][e.label], kphi, folder / f"fig9_{e.label}.png",
                                         title=e.label).name for e in entries]
+    write_summary(folder, summary)
+    return summary
+
+
+def best_kphi(kphi: Sequence[float], walked: Sequence[int], prefer: float) -> float:
+    """The K_phi with the most walked cells; ties go to the value closest to ``prefer`` (the config's; our choice:
+    the least change), then to the smaller one."""
+    best = max(walked)
+    tied = [float(k) for k, w in zip(kphi, walked, strict=True) if w == best]
+    return min(tied, key=lambda k: (abs(k - prefer), k))
+
+
+def tune_kphi(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, kphi: Sequence[float],
+              modes: Sequence[str]) -> dict:
+    """``--kphi tune``: each mode's most robust K_phi (the paper's way, Sect. 3.3.2 / App. A.1), ``none`` included.
+
+    For every config, mode and K_phi of the list, the grid is run (nominal replicate; reset phases calibrated per
+    K_phi when calibrating) and the K_phi with the most walked cells is chosen (:func:`best_kphi`). The choice is
+    stored in ``ctx.choice`` so that every later experiment uses it. Writes ``kphi_tune/results.csv`` and
+    ``summary.json``.
+    """
+    folder = ctx.folder("kphi_tune")
+    kphi = sorted(float(k) for k in kphi)
+    ctx.ensure_calibrations([(e, m, k) for e in entries for m in modes for k in kphi])
+    groups = [({"config": e.label, "mode": m, "K_phi_sweep": k}, ctx.base(e, m, k))
+              for e in entries for m in modes for k in kphi]
+    rows = run_grid_cells(ctx, groups, grid.cells(), desc="K_phi tuning per mode")
+    table, summary = [], {"experiment": "kphi_tune", "grid": grid.describe(), "K_phi": kphi, "modes": list(modes),
+                          "configs": {}}
+    for e in entries:
+        for m in modes:
+            walked, pend = [], 0
+            for k in kphi:
+                sel = [r for r in rows if r["config"] == e.label and r["mode"] == m and r["K_phi_sweep"] == k]
+                c = count_outcomes(sel)
+                pend += c["pending"]
+                walked.append(c["walked"])
+                table.append({"config": e.label, "mode": m, "K_phi": k, **c})
+            prefer = e.config.nervous.k_phi_for(m)
+            best = best_kphi(kphi, walked, prefer)
+            ks = ", ".join(f"{k:g}" for k in kphi)
+            src = f"tuned: most walked cells ({max(walked)} of {len(grid)}, seed replicate 0) over K_phi {ks}"
+            ctx.choice.setdefault(e.label, {})[m] = {"K_phi": best, "kphi_source": src}
+            summary["configs"].setdefault(e.label, {})[m] = {"walked": walked, "best_K_phi": best,
+                                                             "config_K_phi": prefer, "complete": pend == 0,
+                                                             "source": src}
+    write_csv(folder / "results.csv", table, ("config", "mode", "K_phi", *OUTCOMES, "pending", "total"))
     write_summary(folder, summary)
     return summary

@@ -32,7 +32,7 @@ from typing import Any, Sequence
 from ..config import Config
 from .cache import cell_key
 from .context import ConfigEntry, Context, TraceJob, write_csv, write_summary
-from .protocol import Baseline, Protocol, branch_simulator, mass_config, physics_dict, slope_config
+from .protocol import Baseline, Protocol, Replicate, branch_simulator, mass_config, physics_dict, slope_config
 from .spec import SpecError, parse_spec, parse_values
 
 __all__ = ["QUANTITIES", "BisectSpec", "parse_bisect", "Bisection", "ScenarioJob", "run_scenario_cell",
@@ -182,21 +182,33 @@ def run_scenario_cell(job: ScenarioJob) -> dict[str, Any]:
             "fall_after_s": None if ok else sim.time - b.t_contact, "reason": ""}
 
 
-def scenario_key(ctx: Context, base: Config, quantity: str, value: float) -> str:
-    return cell_key("scenario", physics_dict(base), ctx.protocol.key(), {"quantity": quantity, "value": value})
+def scenario_key(ctx: Context, base: Config, quantity: str, value: float, replicate: Replicate | None = None) -> str:
+    spec: dict[str, Any] = {"quantity": quantity, "value": value}
+    if replicate is not None and not replicate.nominal:
+        spec["replicate"] = replicate.key()
+    return cell_key("scenario", physics_dict(base), ctx.protocol.key(), spec)
 
 
 # ======================================================================================== experiment
-def run_thresholds(ctx: Context, entries: Sequence[ConfigEntry], specs: dict[str, BisectSpec]) -> dict:
-    """Bisect every (config, mode in none/both, quantity); ``thresholds/results.csv`` (one row per evaluation),
-    ``thresholds/thresholds.csv`` and the Fig. 10-12 PNGs."""
+def run_thresholds(ctx: Context, entries: Sequence[ConfigEntry], specs: dict[str, BisectSpec],
+                   replicates: Sequence[Replicate] | None = None) -> dict:
+    """Bisect every (config, mode in none/both, quantity, seed replicate); ``thresholds/results.csv`` (one row per
+    evaluation), ``thresholds/thresholds.csv`` (one row per replicate) and the Fig. 10-12 PNGs (nominal).
+
+    Each replicate starts from its own noisy start state (:class:`~cpgwalk.experiments.protocol.Replicate`); the
+    summary gives the nominal threshold and its median, min and max over the replicates."""
+    from .stats import spread
+
+    reps = list(replicates) if replicates else [Replicate()]
     folder = ctx.folder("thresholds")
-    items = []  # (entry, mode, base, bisection)
-    for e in entries:
-        for m in THRESHOLD_MODES:
-            base = ctx.base(e.config, m)
-            for s in specs.values():
-                items.append((e, m, base, Bisection(s)))
+    ctx.ensure_calibrations([(e, m, None) for e in entries for m in THRESHOLD_MODES])
+    items = []  # (entry, mode, base, bisection, replicate)
+    for r_ in reps:
+        for e in entries:
+            for m in THRESHOLD_MODES:
+                base = ctx.base(e, m)
+                for s in specs.values():
+                    items.append((e, m, base, Bisection(s), r_))
     bl_of = {}
     pending = False
     rows: list[dict] = []
@@ -207,46 +219,58 @@ def run_thresholds(ctx: Context, entries: Sequence[ConfigEntry], specs: dict[str
         if not probes:
             break
         rnd += 1
-        keys = [scenario_key(ctx, it[2], it[3].spec.quantity, v) for it, v in probes]
+        keys = [scenario_key(ctx, it[2], it[3].spec.quantity, v, it[4]) for it, v in probes]
         need = [i for i, k in enumerate(keys) if k not in ctx.cache]
-        if need:
-            bases = [probes[i][0][2] for i in need]
-            for i, bl in zip(need, ctx.baselines(bases), strict=True):
-                bl_of[i] = bl
+        for r_ in reps:
+            sub = [i for i in need if probes[i][0][4] == r_]
+            if sub:
+                for i, bl in zip(sub, ctx.baselines([probes[i][0][2] for i in sub], r_), strict=True):
+                    bl_of[i] = bl
         jobs = [ScenarioJob(it[2], bl_of[i].light(), it[3].spec.quantity, v, ctx.protocol) if i in bl_of else None
                 for i, (it, v) in enumerate(probes)]
         bl_of.clear()
         results, stats = ctx.runner.map_cached(run_scenario_cell, jobs, keys, ctx.cache, kind="scenario",
                                                desc=f"bisection round {rnd}")
         for (it, v), k, r in zip(probes, keys, results, strict=True):
-            e, m, base, bis = it
+            e, m, base, bis, r_ = it
             if r is None:
                 bis.done = True
                 bis.note = "incomplete (cell budget reached)"
                 pending = True
                 continue
             bis.update(v, bool(r["tolerated"]))
-            rows.append({"config": e.label, "mode": m, "quantity": bis.spec.quantity, "unit":
+            rows.append({"config": e.label, "replicate": r_.index, "mode": m, "quantity": bis.spec.quantity, "unit":
                          QUANTITIES[bis.spec.quantity]["unit"], "value": v, "tolerated": int(bool(r["tolerated"])),
                          "status": r["status"], "end_time_s": r["end_time_s"], "fall_after_s": r["fall_after_s"],
                          "reason": r["reason"], "round": rnd, "cell_key": k[:16]})
     ctx.log(f"thresholds: {rnd} bisection round(s), {len(rows)} evaluations")
-    write_csv(folder / "results.csv", rows, ("config", "mode", "quantity", "unit", "value", "tolerated", "status",
+    write_csv(folder / "results.csv", rows, ("config", "replicate", "mode", "quantity", "unit", "value", "tolerated",
+                                             "status",
                                              "end_time_s", "fall_after_s", "reason", "round", "cell_key"))
     thr_rows = []
-    summary: dict[str, Any] = {"experiment": "thresholds", "window_s": ctx.protocol.window_s,
+    summary: dict[str, Any] = {"experiment": "thresholds", "window_s": ctx.protocol.window_s, "seeds": len(reps),
                                "specs": {q: vars(s) for q, s in specs.items()}, "configs": {}, "complete": not pending}
-    for e, m, _, bis in items:
+    for e, m, base, bis, r_ in items:
         q = bis.spec.quantity
-        d = {"config": e.label, "mode": m, "quantity": q, "unit": QUANTITIES[q]["unit"], "threshold": bis.threshold,
+        d = {"config": e.label, "replicate": r_.index, "mode": m, "K_phi": base.nervous.k_phi, "quantity": q,
+             "unit": QUANTITIES[q]["unit"], "threshold": bis.threshold,
              "censored": int(bis.censored), "failing": bis.failing, "resolution": bis.spec.resolution,
              "lo": bis.spec.lo, "hi": bis.spec.hi, "n_evaluations": len(bis.evaluations), "note": bis.note,
              "paper": QUANTITIES[q][f"paper_{m}"]}
         thr_rows.append(d)
-        summary["configs"].setdefault(e.label, {}).setdefault(q, {})[m] = d
-    write_csv(folder / "thresholds.csv", thr_rows, ("config", "quantity", "mode", "unit", "threshold", "censored",
-                                                    "failing", "resolution", "lo", "hi", "n_evaluations", "paper",
-                                                    "note"))
+        slot = summary["configs"].setdefault(e.label, {}).setdefault(q, {})
+        if r_.nominal:
+            slot[m] = {**d, "per_seed": []}
+    for e, m, _, bis, _r in items:  # the spread over the replicates
+        slot = summary["configs"][e.label][bis.spec.quantity][m]
+        slot["per_seed"].append(bis.threshold)
+    for by_q in summary["configs"].values():
+        for by_m in by_q.values():
+            for d in by_m.values():
+                d["spread"] = spread(d["per_seed"])
+    write_csv(folder / "thresholds.csv", thr_rows, ("config", "replicate", "quantity", "mode", "K_phi", "unit",
+                                                    "threshold", "censored", "failing", "resolution", "lo", "hi",
+                                                    "n_evaluations", "paper", "note"))
     if ctx.figures:
         summary["figures"] = _figures(ctx, entries, specs, summary, folder)
     write_summary(folder, summary)
@@ -269,7 +293,7 @@ def _figures(ctx: Context, entries: Sequence[ConfigEntry], specs: dict[str, Bise
 
     jobs, meta = [], []
     for e in entries:
-        bases = {m: ctx.base(e.config, m) for m in THRESHOLD_MODES}
+        bases = {m: ctx.base(e, m) for m in THRESHOLD_MODES}
         bls = dict(zip(THRESHOLD_MODES, ctx.baselines(list(bases.values())), strict=True))
         for q, s in specs.items():
             value, why = figure_value(q, summary["configs"][e.label][q], s)
