@@ -4,8 +4,21 @@ Usage::
 
     cpgwalk robustness CONFIG [CONFIG ...] --experiment NAME --out DIR
         [--modes none,off,contact,both] [--workers N | --scheduler ADDRESS] [--grid SPEC] [--seconds S]
-        [--early S] [--warmup S] [--kphi LIST] [--kphi-grid SPEC] [--pushes LIST] [--bisect SPEC]
+        [--early S] [--warmup S] [--kphi config|tune] [--kphi-values LIST] [--kphi-grid SPEC]
+        [--reset-phases calibrate|config] [--calibrate-seconds S] [--resets-on S]
+        [--seeds N] [--seed S] [--noise SPEC] [--widen auto|off] [--widen-target F] [--widen-factor F]
+        [--interval wilson|clopper-pearson] [--pushes LIST] [--bisect SPEC]
         [--mode-kphi paper|MODE=K,...] [--set KEY=VALUE ...] [--max-cells N] [--no-figures] [--quiet]
+
+The comparison between reset modes follows issue 15: every mode runs at its own K_phi (``nervous.K_phi`` may be
+a mapping per mode; ``--kphi tune`` picks each mode's most robust value), with reset phases calibrated for the
+gait under test (App. A.2) and the mean phase jump of its resets checked (> 0.05 rad is flagged), on the
+paper-like grid and on a grid widened until the best mode fails in a third of its cells, repeated over seed
+replicates so that every count has a binomial interval and every threshold a spread.
+
+The full protocol on the shipped gait (four modes, 3 seeds, widening; the benchmark of issue 15)::
+
+    cpgwalk robustness configs/tuned.yaml --experiment all --out docs/robustness --workers 2
 
 NAME is one of posture (Fig. 6), grid (Fig. 7), recovery (Fig. 8), kphi (Fig. 9), thresholds (mass and slope,
 Figs. 10-12), report (rebuild ``DIR/report.md`` from what is there) or all (everything, then the report).
@@ -28,7 +41,7 @@ def register(subparsers) -> None:
     """Add the ``robustness`` subcommand to the ``cpgwalk`` parser (called by :mod:`cpgwalk.cli`)."""
     from ..config import RESET_MODES
     from .grid import GRID_PRESETS
-    from .run import ALIASES, EXPERIMENTS
+    from .run import ALIASES, DEFAULT_NOISE, EXPERIMENTS, TUNE_GRID, TUNE_KPHI
     from .sweep import DEFAULT_KPHI
     from .thresholds import DEFAULT_BISECT
 
@@ -53,8 +66,39 @@ def register(subparsers) -> None:
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="dask.distributed scheduler (tcp://host:8786) instead of local processes")
     p.add_argument("--grid", default="paper", metavar="SPEC", help="perturbation grid (default: paper)")
-    p.add_argument("--kphi-grid", default=None, metavar="SPEC", help="grid of the K_phi sweep (default: --grid)")
-    p.add_argument("--kphi", default=DEFAULT_KPHI, metavar="LIST", help=f"K_phi values (default {DEFAULT_KPHI})")
+    p.add_argument("--kphi", choices=("config", "tune"), default="config",
+                   help="K_phi per mode: 'config' (default: nervous.K_phi, a number or a mapping per mode) or "
+                        "'tune' (each mode's most robust K_phi of --kphi-values on --kphi-grid, none included; "
+                        "the paper's way, App. A.1)")
+    p.add_argument("--kphi-values", default=None, metavar="LIST",
+                   help=f"K_phi values [rad/s] of the Fig. 9 sweep (default {DEFAULT_KPHI}) and of --kphi tune "
+                        f"(default {TUNE_KPHI})")
+    p.add_argument("--kphi-grid", default=None, metavar="SPEC",
+                   help=f"grid of the K_phi sweep (default: --grid) and of --kphi tune (default: {TUNE_GRID})")
+    p.add_argument("--reset-phases", choices=("calibrate", "config"), default="calibrate",
+                   help="phi_off / phi_contact: 'calibrate' (default: App. A.2 for the gait under test, a walk "
+                        "without reset at each mode's K_phi) or 'config' (as given; still checked)")
+    p.add_argument("--calibrate-seconds", type=float, default=10.0, metavar="S",
+                   help="length of the calibration walk [s] (default 10; the first 3 s are skipped)")
+    p.add_argument("--resets-on", type=float, default=0.0, metavar="S",
+                   help="warm up without reset for S s, then switch the mode's resets on (default 0: resets from "
+                        "the start, as the paper's model)")
+    p.add_argument("--seeds", type=int, default=3, metavar="N",
+                   help="seed replicates of every grid and threshold (default 3; 1 = nominal only): replicate 0 is "
+                        "the nominal protocol, the others add the --noise perturbations")
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the replicates (default 0)")
+    p.add_argument("--noise", default=DEFAULT_NOISE, metavar="SPEC",
+                   help=f"perturbations of the replicates (default '{DEFAULT_NOISE}': start-state noise [m, rad, "
+                        f"m/s, rad/s], push-onset jitter [%% of the cycle], relative impulse jitter)")
+    p.add_argument("--widen", choices=("auto", "off"), default="auto",
+                   help="widen the impulse range until the best mode fails in at least --widen-target of its cells "
+                        "(default auto); both grids are reported, the widened one is the main one")
+    p.add_argument("--widen-target", type=float, default=1.0 / 3.0, metavar="F",
+                   help="fraction of failed cells of the best mode that stops the widening (default 1/3)")
+    p.add_argument("--widen-factor", type=float, default=1.5, metavar="F",
+                   help="impulse scale factor per widening round (default 1.5)")
+    p.add_argument("--interval", choices=("wilson", "clopper-pearson"), default="wilson",
+                   help="95 %% binomial interval of the walked cells (default wilson)")
     p.add_argument("--pushes", default="2@0,-2@15,7@15,-7@10", metavar="LIST",
                    help="Fig. 8 pushes IMPULSE@TIMING (N s @ %%), run in modes none and both")
     p.add_argument("--bisect", default=DEFAULT_BISECT, metavar="SPEC",
@@ -97,7 +141,11 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     try:
         overrides = parse_set(args.overrides)
         name = resolve_experiment(args.experiment)
-        settings = Settings(modes=args.modes, grid=args.grid, kphi_grid=args.kphi_grid, kphi=args.kphi,
+        settings = Settings(modes=args.modes, grid=args.grid, kphi_grid=args.kphi_grid, kphi_values=args.kphi_values,
+                            kphi=args.kphi, reset_phases=args.reset_phases, calibrate_s=args.calibrate_seconds,
+                            resets_on_s=args.resets_on, seeds=args.seeds, seed=args.seed, noise=args.noise,
+                            widen=args.widen, widen_target=args.widen_target, widen_factor=args.widen_factor,
+                            interval=args.interval,
                             pushes=args.pushes, bisect=args.bisect, window_s=args.seconds, early_s=args.early,
                             warmup_s=args.warmup, leg=args.leg, require_steady=not args.allow_unsteady,
                             mode_kphi=args.mode_kphi, overrides=overrides,
@@ -131,7 +179,10 @@ def _argv(args: argparse.Namespace) -> list[str]:
     out = list(map(str, args.configs)) + ["--experiment", args.experiment, "--out", str(args.out)]
     for flag, val in (("--modes", args.modes), ("--grid", args.grid), ("--seconds", args.seconds),
                       ("--warmup", args.warmup), ("--leg", args.leg), ("--workers", args.workers),
-                      ("--max-cells", args.max_cells)):
+                      ("--max-cells", args.max_cells), ("--kphi", args.kphi), ("--kphi-values", args.kphi_values),
+                      ("--kphi-grid", args.kphi_grid), ("--reset-phases", args.reset_phases),
+                      ("--seeds", args.seeds), ("--seed", args.seed), ("--noise", args.noise),
+                      ("--widen", args.widen), ("--interval", args.interval), ("--resets-on", args.resets_on)):
         if val is not None:
             out += [flag, str(val)]
     for o in args.overrides:

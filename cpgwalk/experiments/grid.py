@@ -105,6 +105,7 @@ def classify(status: str, end_time_s: float, t_push_s: float, window_s: float = 
 GRID_PRESETS: dict[str, str] = {
     "paper": "impulse=-10:-1:1,1:10:1; timing=0:90:10",
     "fine": "impulse=-10:-1:1,1:10:1; timing=0:95:5",
+    "coarse": "impulse=-10:-2:2,2:10:2; timing=0:80:20",
     "ci": "impulse=-6,6; timing=0,50",
     "tiny": "impulse=-5,5; timing=0",
 }
@@ -303,8 +304,9 @@ class WidenSpec:
 
 
 COUNT_COLUMNS = ("config", "grid", "main", "impulse_max_Ns", "mode", "K_phi", "kphi_source", "phi_off_rad",
-                 "phi_contact_rad", "reset_phases", "reset_jump_rad", "neutral", "seeds", "walked", "cells",
-                 "walked_pct", "ci_lo_pct", "ci_hi_pct", "walked_per_seed", *OUTCOMES, "pending", "total")
+                 "phi_contact_rad", "reset_phases", "reset_jump_rad", "neutral", "seeds", "walked_pooled",
+                 "cells_pooled", "walked_pct", "ci_lo_pct", "ci_hi_pct", "walked_per_seed", *OUTCOMES, "pending",
+                 "total")
 
 
 def _groups(ctx: Context, entries: Sequence[ConfigEntry], modes: Sequence[str]) -> list[tuple[dict, Config]]:
@@ -320,7 +322,8 @@ def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes
              interval: str = "wilson") -> dict:
     """Fig. 7 for every config and mode, over seed replicates, on the paper-like grid and (``widen``) a widened
     one: ``grid/results.csv`` (one row per cell and replicate), ``grid/counts.csv`` (one row per config, grid
-    and mode, with K_phi, reset phases, mean phase jump and the walked cells with an interval),
+    and mode, with K_phi, reset phases, mean phase jump, the walked cells pooled over the replicates with their
+    interval in %, the walked cells per replicate, and the outcome counts of replicate 0, the nominal grid),
     ``fig7_<config>.png`` and ``fig7_<config>_widened.png`` (nominal replicate).
 
     Returns
@@ -419,7 +422,7 @@ def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes
                     "impulse_max_Ns": max(map(abs, g.impulses_Ns)), "mode": m, "K_phi": base.nervous.k_phi,
                     "kphi_source": src, "phi_off_rad": pr.phi_off_rad, "phi_contact_rad": pr.phi_contact_rad,
                     "reset_phases": phases, "reset_jump_rad": jump, "neutral": neutral, "seeds": len(reps),
-                    "walked": ci.k, "cells": ci.n, "walked_pct": 100 * ci.p, "ci_lo_pct": 100 * ci.lo,
+                    "walked_pooled": ci.k, "cells_pooled": ci.n, "walked_pct": 100 * ci.p, "ci_lo_pct": 100 * ci.lo,
                     "ci_hi_pct": 100 * ci.hi, "walked_per_seed": " ".join(map(str, per_seed)), **counts,
                     "pending": pend})
                 summary["configs"].setdefault(e.label, {})

@@ -9,13 +9,19 @@ claim (paper)                "reproduced" when
 ============================ ====================================================================
 speed 1.4 m/s, cycle 1.0 s   within :data:`REL_TOL_GAIT` (10 %) of the paper's value
 posture shares 4/23/3/4 %    every share within :data:`SHARE_TOL_PP` (5 percentage points)
-Fig. 7 ordering              walked cells strictly none < off < contact < both ("partly": both is
-                             the best and none the worst, but the middle order differs)
+Fig. 7 ordering              on the main grid (widened if it was), with the walked cells of every
+                             mode pooled over the seed replicates and their binomial intervals:
+                             "reproduced" when every neighbour pair none < off < contact < both is
+                             distinguishable and increasing, "not reproduced" when a pair is
+                             distinguishably reversed, else "not distinguishable" (overlapping
+                             intervals); a mode whose resets are not neutral is named (without
+                             seeds: strict counts, "partly" when both is best and none worst)
 K_phi optimum 1.7            an optimum within :data:`REL_TOL_KPHI` (25 %) of 1.7
 K_phi crossings 0.8 / 3.4    both crossings exist and are within 25 % of 0.8 and 3.4 ("partly": one)
 mass / slope thresholds      the reset tolerates more than no reset and both values are within
                              :data:`REL_TOL_THRESHOLD` (25 %) of the paper's ("qualitatively": only
-                             the reset tolerates more)
+                             the reset tolerates more); "not distinguishable" when the min-max ranges
+                             over the seed replicates overlap
 recovery (Fig. 8)            with reset, more pushes converge (or the same number, faster)
 ============================ ====================================================================
 
@@ -31,8 +37,10 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from ..config import atomic_write_text
+from .stats import ordering_with_intervals
 
-__all__ = ["build_report", "verdict_close", "verdict_shares", "verdict_ordering", "verdict_kphi",
+__all__ = ["build_report", "verdict_close", "verdict_shares", "verdict_ordering", "verdict_ordering_intervals",
+           "verdict_kphi",
            "verdict_threshold", "verdict_recovery", "REL_TOL_GAIT", "SHARE_TOL_PP", "REL_TOL_KPHI",
            "REL_TOL_THRESHOLD", "PAPER"]
 
@@ -98,6 +106,28 @@ def verdict_ordering(walked: dict[str, int], fell_before: dict[str, int] | None 
     return NOT
 
 
+def verdict_ordering_intervals(modes: dict[str, dict], pending: int = 0) -> str:
+    """Fig. 7 with intervals: ``modes[m]`` holds ``interval`` ({lo, hi} fractions), ``counts`` and ``neutral``.
+
+    See the module docstring; n/a without all four modes, with pending cells or a mode without a walking
+    baseline."""
+    missing = [m for m in MODES4 if m not in modes]
+    if missing:
+        return _na(f"needs all four modes; missing {', '.join(missing)}")
+    if pending:
+        return _na(f"incomplete grid: {pending} cell(s) not run")
+    dead = [m for m in MODES4 if modes[m]["counts"]["total"] and
+            modes[m]["counts"]["fell_before_push"] == modes[m]["counts"]["total"]]
+    if dead:
+        return _na(f"no walking baseline in mode(s) {', '.join(dead)}: every cell fell before the push")
+    iv = {m: (modes[m]["interval"]["lo"], modes[m]["interval"]["hi"]) for m in MODES4}
+    v = ordering_with_intervals(iv, MODES4)["verdict"]
+    bad = [m for m in MODES4 if modes[m].get("neutral") == "NO"]
+    if bad:
+        v += f"; resets not neutral in {', '.join(bad)}"
+    return v
+
+
 def verdict_kphi(optimum: Sequence[float], crossings: tuple[float, float], best_count: int | None,
                  reference_ok: bool = True, any_baseline: bool = True) -> tuple[str, str]:
     """(optimum verdict, crossings verdict) for Fig. 9."""
@@ -120,9 +150,14 @@ def verdict_kphi(optimum: Sequence[float], crossings: tuple[float, float], best_
 
 
 def verdict_threshold(none: dict | None, both: dict | None, paper: tuple[float, float]) -> str:
-    """Mass / slope: the reset tolerates more (qualitatively), and both values within 25 % (reproduced)."""
+    """Mass / slope: the reset tolerates more (qualitatively), and both values within 25 % (reproduced);
+    "not distinguishable" when both carry a ``spread`` over seeds whose min-max ranges overlap."""
     if not none or not both:
         return _na("not run")
+    sa, sb = none.get("spread") or {}, both.get("spread") or {}
+    if (sa.get("n") or 0) > 1 and (sb.get("n") or 0) > 1 and _finite(sa.get("min")) and _finite(sb.get("min")) \
+            and not (sa["max"] < sb["min"] or sb["max"] < sa["min"]):
+        return "not distinguishable (the ranges over the seeds overlap)"
     a, b = none.get("threshold"), both.get("threshold")
     if not (_finite(a) and _finite(b)):
         return _na("the unperturbed walk fails" if (none.get("note") or both.get("note") or "").startswith("fails")
@@ -219,8 +254,10 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
         L += ["", f"Protocol: warm-up {pr.get('warmup_s')} s, then branch at the next {leg} heel contact; {steady}; "
                   f"observation window {pr.get('window_s')} s after each perturbation (fell early: within "
                   f"{pr.get('early_s')} s); pushes last {pr.get('push_duration_s')} s. Grid: "
-                  f"{run.get('grid', 'n/a')}. K_phi per mode: "
-                  f"{run.get('mode_kphi') or 'the config value for every mode'}."]
+                  f"{run.get('grid', 'n/a')}. K_phi per mode: `--kphi {run.get('kphi', 'config')}`"
+                  f"{' with --mode-kphi ' + str(run.get('mode_kphi')) if run.get('mode_kphi') else ''} (see Sect. 0); "
+                  f"reset phases: `--reset-phases {run.get('reset_phases', 'config')}`; {run.get('seeds', 1)} seed "
+                  f"replicate(s) (seed {run.get('seed', 0)}); {run.get('interval', 'wilson')} intervals."]
         st = run.get("stats", {})
         if st:
             L.append(f"Cells this run: {st.get('computed', 0)} computed, {st.get('cached', 0)} reused from the "
@@ -282,6 +319,16 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
         if not g:
             cells.append(("not run", _na("grid not run")))
             continue
+        gg = (grid.get("grids") or {}).get(lab)
+        if gg and gg.get(gg.get("main", "paper"), {}).get("modes"):
+            main = gg["main"]
+            md = gg[main]["modes"]
+            pend = sum(d["counts"]["pending"] for d in md.values())
+            txt = "; ".join(f"{m} {100 * md[m]['interval']['p']:.0f} % [{100 * md[m]['interval']['lo']:.0f}-"
+                            f"{100 * md[m]['interval']['hi']:.0f}]" for m in MODES4 if m in md)
+            txt += f" ({main} grid, {grid.get('seeds', 1)} seed(s))"
+            cells.append((txt, verdict_ordering_intervals(md, pend)))
+            continue
         walked = {m: d["counts"]["walked"] for m, d in g.items()}
         fb = {m: d["counts"]["fell_before_push"] for m, d in g.items()}
         tot = {m: d["counts"]["total"] for m, d in g.items()}
@@ -342,6 +389,7 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
     L.append("")
 
     # ---------------------------------------------------------------- sections
+    L += _setup_section(_load(out, "setup") or {}, labels)
     L += _posture_section(post, labels)
     L += _grid_section(grid, labels)
     L += _recovery_section(rec, labels)
@@ -372,7 +420,34 @@ def _thr(d: dict) -> str:
     t = d.get("threshold")
     if not _finite(t):
         return "n/a"
-    return (">= " if d.get("censored") else "") + f"{t:g}"
+    sp = d.get("spread") or {}
+    rng = f" ({sp['min']:g}-{sp['max']:g} over {sp['n']} seeds)" if (sp.get("n") or 0) > 1 else ""
+    return (">= " if d.get("censored") else "") + f"{t:g}" + rng
+
+
+def _setup_section(st: dict, labels: Sequence[str]) -> list[str]:
+    L = ["## 0  Set-up of the comparison: K_phi and reset phases per mode (App. A.1-A.2)", ""]
+    if not st or not st.get("configs"):
+        return L + ["Not recorded (run any experiment).", ""]
+    thr = st.get("neutral_jump_rad", 0.05)
+    L += [f"K_phi: `--kphi {st.get('kphi')}`; reset phases: `--reset-phases {st.get('reset_phases')}` (App. A.2: a "
+          f"{_f(st.get('calibrate_s'), 'g')} s walk without reset at the mode's K_phi, first "
+          f"{_f(st.get('calibrate_transient_s'), 'g')} s skipped). Mean |phase jump| = mean over the resets of the "
+          f"steady warm-up of |wrap(reset phase - phase just before the reset)|; resets with a mean jump above "
+          f"{thr:g} rad are **not neutral** and the comparisons that use them are flagged.", "",
+          "| parameter set | mode | K_phi [rad/s] | K_phi chosen by | phi_off / phi_contact [rad] | phases | "
+          r"mean \|jump\| [rad] (off / contact signed) | neutral | baseline |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    for lab in labels:
+        for m, d in (st["configs"].get(lab) or {}).items():
+            jumps = (f"{_f(d.get('reset_jump_rad'), '.3f')} ({_f(d.get('reset_jump_off_mean_rad'), '+.3f')} / "
+                     f"{_f(d.get('reset_jump_contact_mean_rad'), '+.3f')})") if m != "none" else "n/a"
+            bl = d.get("baseline")
+            L.append(f"| {lab} | {m} | {_f(d.get('K_phi'), '.3g')} | {d.get('kphi_source')} | "
+                     f"{_f(d.get('phi_off_rad'), '.3f')} / {_f(d.get('phi_contact_rad'), '.3f')} | "
+                     f"{d.get('reset_phases')} | {jumps} | {d.get('neutral')} | "
+                     f"{'walking' if bl == 'walking' else 'no: ' + str(bl)} |")
+    return L + [""]
 
 
 def _posture_section(post: dict, labels: Sequence[str]) -> list[str]:
@@ -399,14 +474,46 @@ def _grid_section(grid: dict, labels: Sequence[str]) -> list[str]:
     if not grid:
         return L + ["Not run (`--experiment grid`).", ""]
     w, e = grid.get("window_s"), grid.get("early_s")
-    L += [f"Grid: {grid.get('grid')}; window {w} s.", "",
-          f"| parameter set | mode | K_phi | walked > {w:g} s | fell within {w:g} s | fell within {e:g} s | "
-          "fell before push | diverged | not run |", "|---|---|---|---|---|---|---|---|---|"]
+    seeds = grid.get("seeds", 1)
+    noise = grid.get("noise") or {}
+    L += [f"Paper-like grid: {grid.get('grid')}; window {w} s. {seeds} seed replicate(s): replicate 0 is the "
+          f"nominal grid, the others add start-state noise +-{noise.get('start', 0):g}, push-onset jitter "
+          f"+-{noise.get('timing_pct', 0):g} % and impulse jitter +-{100 * noise.get('impulse_rel', 0):g} % (our "
+          f"choice). *walked* pools the replicates, with the 95 % {grid.get('interval', 'wilson')} interval; the "
+          f"outcome columns are replicate 0.", ""]
     for lab in labels:
-        for m, d in (grid.get("configs", {}).get(lab) or {}).items():
-            c = d["counts"]
-            L.append(f"| {lab} | {m} | {d.get('K_phi')} | {c['walked']} | {c['fell_late']} | {c['fell_early']} | "
-                     f"{c['fell_before_push']} | {c['diverged']} | {c['pending']} |")
+        gg = (grid.get("grids") or {}).get(lab)
+        if not gg:
+            continue
+        for gname in ("paper", "widened"):
+            gs = gg.get(gname)
+            if not gs:
+                continue
+            main = " (**main grid**)" if gs.get("main") else ""
+            L += [f"**{lab}, {gname} grid**{main}: {gs.get('grid')}.", ""]
+            wd = gs.get("widening")
+            if wd:
+                steps = "; ".join(f"x{st['scale']:g} (|impulse| <= {st['impulse_max_Ns']:g} N s): best mode "
+                                  f"{st['best']} fails {100 * st['fail_fraction']:.0f} %" for st in wd["steps"])
+                L += [f"Widening (target: the best mode fails in >= {100 * wd['target']:.0f} % of its cells): "
+                      f"{steps}." + (f" {wd['note']}" if wd.get("note") else ""), ""]
+            L += [f"| mode | K_phi | walked (pooled, 95 % CI; per seed) | walked > {w:g} s | fell within {w:g} s | "
+                  f"fell within {e:g} s | fell before push | diverged | not run | neutral resets |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+            for m, d in (gs.get("modes") or {}).items():
+                c, iv = d["counts"], d["interval"]
+                per = iv.get("per_seed") or []
+                ci = (f"{iv['k']} of {iv['n']} ({100 * iv['p']:.1f} %, {100 * iv['lo']:.1f}-{100 * iv['hi']:.1f} %; "
+                      f"{'/'.join(map(str, per))})") if iv.get("n") else "n/a"
+                L.append(f"| {m} | {_f(d.get('K_phi'), '.3g')} | {ci} | {c['walked']} | {c['fell_late']} | "
+                         f"{c['fell_early']} | {c['fell_before_push']} | {c['diverged']} | {c['pending']} | "
+                         f"{d.get('neutral') or 'n/a'} |")
+            L.append("")
+    if not grid.get("grids"):  # an older summary
+        for lab in labels:
+            for m, d in (grid.get("configs", {}).get(lab) or {}).items():
+                c = d["counts"]
+                L.append(f"- {lab} {m} (K_phi {d.get('K_phi')}): {c['walked']} of {c['total']} walked")
     L += [""] + _img("grid", grid.get("figures")) + [""]
     return L
 

@@ -24,10 +24,11 @@ from ..config import RESET_MODES, atomic_write_text, load_config
 from . import EXPERIMENTS
 from .cache import code_digest
 from .context import ConfigEntry, Context, json_ready
-from .grid import GridSpec
-from .protocol import Protocol
+from .grid import GridSpec, WidenSpec
+from .protocol import Noise, Protocol, replicates
 from .runner import Runner
-from .spec import SpecError, parse_mode_map, parse_values
+from .spec import SpecError, parse_mode_map, parse_spec, parse_values
+from .stats import INTERVAL_METHODS
 from .sweep import DEFAULT_KPHI
 from .thresholds import DEFAULT_BISECT, parse_bisect
 
@@ -38,6 +39,20 @@ ALIASES: dict[str, str] = {"fig6": "posture", "fig7": "grid", "fig8": "recovery"
                            "mass": "thresholds", "slope": "thresholds"}
 PAPER_MODE_KPHI: dict[str, float] = {"off": 4.0, "contact": 2.0, "both": 1.7}
 """App. A.1: the K_phi the paper used per mode (``--mode-kphi paper``)."""
+DEFAULT_NOISE = "start=0.005; timing=2.5; impulse=0.05"
+"""Perturbations of the seed replicates (our choice; :class:`~cpgwalk.experiments.protocol.Noise`)."""
+TUNE_KPHI = "0.5,1.0,1.7,2.0,3.0,4.0,5.0"
+"""K_phi values of ``--kphi tune`` [rad/s] (our choice: around the paper's 1.7 / 2.0 / 4.0)."""
+TUNE_GRID = "coarse"
+"""Grid of ``--kphi tune`` unless ``--kphi-grid`` is given (our choice, for the wall-time budget)."""
+
+
+def parse_noise(text: str) -> Noise:
+    """``"start=0.005; timing=2.5; impulse=0.05"`` -> :class:`Noise` (keys optional; each a single number)."""
+    parts = parse_spec(text, ("start", "timing", "impulse"), "--noise")
+    vals = {k: parse_values(v, f"--noise {k}")[0] for k, v in parts.items()}
+    return Noise(start=vals.get("start", 0.005), timing_pct=vals.get("timing", 2.5),
+                 impulse_rel=vals.get("impulse", 0.05))
 
 
 def resolve_experiment(name: str) -> str:
@@ -55,8 +70,19 @@ class Settings:
 
     modes: Sequence[str] = RESET_MODES
     grid: str = "paper"
-    kphi_grid: str | None = None  # default: the same grid
-    kphi: str = DEFAULT_KPHI
+    kphi_grid: str | None = None  # default: the same grid (Fig. 9), "coarse" for --kphi tune
+    kphi_values: str | None = None  # default: DEFAULT_KPHI (Fig. 9), TUNE_KPHI (--kphi tune)
+    kphi: str = "config"  # config: each mode's K_phi from the config; tune: each mode's most robust on the grid
+    reset_phases: str = "calibrate"  # calibrate (App. A.2 for the gait under test) | config
+    calibrate_s: float = 10.0
+    seeds: int = 3
+    seed: int = 0
+    noise: str = DEFAULT_NOISE
+    widen: str = "auto"  # auto | off
+    widen_target: float = 1.0 / 3.0
+    widen_factor: float = 1.5
+    interval: str = "wilson"
+    resets_on_s: float = 0.0
     pushes: str = "2@0,-2@15,7@15,-7@10"
     bisect: str = DEFAULT_BISECT
     window_s: float = 10.0
@@ -82,13 +108,32 @@ class Settings:
         early = self.window_s / 2.0 if self.early_s is None else self.early_s
         if self.leg not in ("right", "left"):
             raise SpecError(f"--leg {self.leg!r}: allowed values are right, left")
+        if self.kphi not in ("config", "tune"):
+            raise SpecError(f"--kphi {self.kphi!r}: allowed values are config, tune (the K_phi list of the sweep is "
+                            f"--kphi-values)")
+        if self.reset_phases not in ("calibrate", "config"):
+            raise SpecError(f"--reset-phases {self.reset_phases!r}: allowed values are calibrate, config")
+        if self.widen not in ("auto", "off"):
+            raise SpecError(f"--widen {self.widen!r}: allowed values are auto, off")
+        if self.interval not in INTERVAL_METHODS:
+            raise SpecError(f"--interval {self.interval!r}: allowed values are {', '.join(INTERVAL_METHODS)}")
+        if not (isinstance(self.calibrate_s, (int, float)) and 4.0 <= self.calibrate_s <= 600.0):
+            raise SpecError(f"--calibrate-seconds {self.calibrate_s!r}: allowed range is [4, 600] s")
         protocol = Protocol(warmup_s=self.warmup_s, window_s=self.window_s, early_s=early,
-                            leg=("right", "left").index(self.leg), require_steady=self.require_steady)
+                            leg=("right", "left").index(self.leg), require_steady=self.require_steady,
+                            resets_on_s=self.resets_on_s)
         grid = GridSpec.parse(self.grid, protocol.push_duration_s)
-        kgrid = GridSpec.parse(self.kphi_grid, protocol.push_duration_s) if self.kphi_grid else grid
-        kphi = parse_values(self.kphi, "--kphi")
+        tune = self.kphi == "tune"
+        kgrid_text = self.kphi_grid or (TUNE_GRID if tune else None)
+        kgrid = GridSpec.parse(kgrid_text, protocol.push_duration_s) if kgrid_text else grid
+        kphi_text = self.kphi_values or (TUNE_KPHI if tune else DEFAULT_KPHI)
+        kphi = parse_values(kphi_text, "--kphi-values")
         if any(k < 0 or k > 100 for k in kphi):
-            raise SpecError(f"--kphi {self.kphi!r}: allowed range is [0, 100] rad/s")
+            raise SpecError(f"--kphi-values {kphi_text!r}: allowed range is [0, 100] rad/s")
+        if tune and self.mode_kphi not in (None, "", "config"):
+            raise SpecError("--kphi tune and --mode-kphi exclude each other (tune chooses every mode's K_phi)")
+        reps = replicates(self.seeds, self.seed, parse_noise(self.noise))
+        widen = WidenSpec(self.widen == "auto", self.widen_target, self.widen_factor)
         from .spec import parse_pushes
 
         parse_pushes(self.pushes)
@@ -106,7 +151,7 @@ class Settings:
         if self.max_cells is not None and self.max_cells < 0:
             raise SpecError(f"--max-cells {self.max_cells}: must be >= 0")
         return {"modes": modes, "protocol": protocol, "grid": grid, "kphi_grid": kgrid, "kphi": kphi,
-                "bisect": bisect, "mode_kphi": mk}
+                "bisect": bisect, "mode_kphi": mk, "replicates": reps, "widen": widen}
 
 
 def load_entries(paths: Sequence[str | os.PathLike], overrides: dict[str, Any] | None = None) -> list[ConfigEntry]:
@@ -168,7 +213,8 @@ def run_experiments(configs: Sequence[str | os.PathLike], experiment: str, out: 
     own = runner is None
     runner = runner or Runner(settings.workers, settings.scheduler, progress=settings.progress,
                               max_new=settings.max_cells)
-    ctx = Context(out, r["protocol"], runner, figures=settings.figures, mode_kphi=r["mode_kphi"], log=log)
+    ctx = Context(out, r["protocol"], runner, figures=settings.figures, mode_kphi=r["mode_kphi"], log=log,
+                  reset_phases=settings.reset_phases, calibrate_s=settings.calibrate_s)
     if ctx.cache.torn_lines:
         log(f"cell cache: skipped {ctx.cache.torn_lines} incomplete line(s) of an interrupted run")
     todo = ["posture", "grid", "recovery", "kphi", "thresholds"] if name == "all" else [name]
@@ -177,11 +223,27 @@ def run_experiments(configs: Sequence[str | os.PathLike], experiment: str, out: 
         "command": command or " ".join(shlex.quote(a) for a in sys.argv),
         "experiment": name, "started": started, "version": _version(), "code_digest": code_digest(),
         "configs": [{"label": e.label, "path": e.path, "dt_s": e.config.integrator.dt_s,
-                     "K_phi": e.config.nervous.K_phi, "mode": e.config.nervous.phase_reset.mode} for e in entries],
+                     "K_phi": e.config.nervous.k_phi_table() if e.config.nervous.k_phi_per_mode
+                     else e.config.nervous.k_phi, "mode": e.config.nervous.phase_reset.mode} for e in entries],
         "overrides": settings.overrides, "modes": r["modes"], "grid": r["grid"].describe(),
         "grid_spec": settings.grid, "protocol": dataclasses.asdict(r["protocol"]), "mode_kphi": r["mode_kphi"],
+        "kphi": settings.kphi, "reset_phases": settings.reset_phases, "seeds": settings.seeds, "seed": settings.seed,
+        "noise": dataclasses.asdict(r["replicates"][0].noise), "widen": dataclasses.asdict(r["widen"]),
+        "interval": settings.interval,
     }
     try:
+        from .setup import run_setup
+
+        needed = set(r["modes"]) if name == "grid" else set()
+        if name in ("all", "recovery", "kphi", "thresholds"):
+            needed |= {"none", "both"}
+        if name in ("all", "posture"):
+            needed |= {e.config.nervous.phase_reset.mode for e in entries}
+        if name == "all":
+            needed |= set(r["modes"])
+        log("== setup (K_phi and reset phases per mode)")
+        results["setup"] = run_setup(ctx, entries, [m for m in RESET_MODES if m in needed], settings.kphi,
+                                     r["kphi_grid"], r["kphi"])
         for exp in todo:
             log(f"== {exp}")
             if exp == "posture":
@@ -191,7 +253,8 @@ def run_experiments(configs: Sequence[str | os.PathLike], experiment: str, out: 
             elif exp == "grid":
                 from .grid import run_grid
 
-                results[exp] = run_grid(ctx, entries, r["grid"], r["modes"])
+                results[exp] = run_grid(ctx, entries, r["grid"], r["modes"], r["replicates"], r["widen"],
+                                        settings.interval)
             elif exp == "recovery":
                 from .recovery import run_recovery
 
@@ -203,7 +266,7 @@ def run_experiments(configs: Sequence[str | os.PathLike], experiment: str, out: 
             elif exp == "thresholds":
                 from .thresholds import run_thresholds
 
-                results[exp] = run_thresholds(ctx, entries, r["bisect"])
+                results[exp] = run_thresholds(ctx, entries, r["bisect"], r["replicates"])
     except BaseException:
         if own:
             runner.close(cancel=True)  # an interrupt: stop the workers, keep what the cache holds
