@@ -290,6 +290,7 @@ def test_killed_cli_run_continues_where_it_stopped(tmp_path, stand_in):
     n = len(GridSpec.parse(grid))
     common = [PAPER, "--experiment", "grid", "--grid", grid, "--modes", "both", "--seconds", "2", "--early", "0.3",
               "--warmup", "0.5", "--leg", "left", "--allow-unsteady", "--workers", "1", "--no-figures", "--quiet",
+              "--seeds", "1", "--widen", "off", "--reset-phases", "config",
               "--set", "integrator.dt_s=5e-4", "--set", "body.gravity_m_s2=2.0",
               *[arg for k, v in RAW_EVENTS.items() for arg in ("--set", f"{k}={v}")]]
     out = tmp_path / "killed"
@@ -431,7 +432,8 @@ def test_cli_all_on_the_paper_config_reports_honestly(tmp_path, capsys):
     """The paper config falls within ~0.6 s: every cell is 'fell before push' and the report says so."""
     out = tmp_path / "rob"
     args = ["robustness", PAPER, "--experiment", "all", "--out", str(out), "--grid", "tiny", "--seconds", "1",
-            "--warmup", "0.5", "--kphi", "1.7", "--bisect", "mass=0:4:1; upslope=0:1:0.5; downslope=0:1:0.5",
+            "--warmup", "0.5", "--kphi-values", "1.7", "--seeds", "1", "--widen", "off",
+            "--bisect", "mass=0:4:1; upslope=0:1:0.5; downslope=0:1:0.5",
             "--pushes", "2@0", "--workers", "1", "--quiet", "--set", "integrator.dt_s=5e-4"]
     assert main(args) == 0
     for f in ("report.md", "run.json", "cells.jsonl", "grid/results.csv", "grid/counts.csv", "grid/fig7_paper.png",
@@ -454,7 +456,8 @@ def test_cli_all_on_the_paper_config_reports_honestly(tmp_path, capsys):
 
 def test_library_run_with_budget_reports_pending(tmp_path, stand_in):
     s = Settings(grid=SMALL_GRID, modes=["both"], window_s=2.0, early_s=0.3, warmup_s=0.5, leg="left",
-                 require_steady=False, overrides=STAND_IN, max_cells=3, figures=False, quiet=True)
+                 require_steady=False, overrides=STAND_IN, max_cells=3, figures=False, quiet=True, seeds=1,
+                 widen="off", reset_phases="config")
     res = run_experiments([PAPER], "grid", tmp_path, s)
     assert res["stats"]["computed"] == 3 and res["stats"]["pending"] == len(GridSpec.parse(SMALL_GRID)) - 3
     rows = _csv(tmp_path / "grid" / "results.csv")
