@@ -6,7 +6,12 @@ Modules (one job each)
 * :mod:`~cpgwalk.experiments.protocol` -- warm-up to steady walking, the branching state, perturbed configs
 * :mod:`~cpgwalk.experiments.cache` -- the resumable cell cache (JSON lines) and the baseline store
 * :mod:`~cpgwalk.experiments.runner` -- jobs on a process pool, dask or in-process, with the cache
-* :mod:`~cpgwalk.experiments.context` -- what every experiment is given; CSV / summary writing
+* :mod:`~cpgwalk.experiments.context` -- what every experiment is given (K_phi and reset phases per mode);
+  CSV / summary writing
+* :mod:`~cpgwalk.experiments.neutral` -- App. A.2 reset-phase calibration and the phase-jump check
+* :mod:`~cpgwalk.experiments.stats` -- binomial intervals, spreads, interval comparisons, grid widening
+* :mod:`~cpgwalk.experiments.setup` -- issue 15's set-up before every experiment: K_phi per mode (config or
+  tuned), calibrated reset phases, neutrality of the resets
 * :mod:`~cpgwalk.experiments.posture` -- Sect. 3.2 / Fig. 6: posture shares (eq. 11) and ablations
 * :mod:`~cpgwalk.experiments.grid` -- Fig. 7: perturbation grid and outcome classification
 * :mod:`~cpgwalk.experiments.recovery` -- Fig. 8: recovery traces and the convergence measure
