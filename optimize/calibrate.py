@@ -11,6 +11,7 @@ from cpgwalk.experiments.neutral import (  # noqa: F401 - re-exported
     TWO_PI,
     ResetCalibration,
     calibrate_reset,
+    calibration_from,
     calibrated_config,
     circular_stats,
     phase_at,

@@ -105,11 +105,18 @@ def calibrate_reset(cfg: Config, seconds: float, transient_s: float = 3.0, min_s
     ConfigError
         Too few steady events (the walk fell early or never stepped).
     """
-    from ..measures import steps
     from ..sim.simulator import Simulator
 
     walk_cfg = replace(cfg, **{"nervous.phase_reset.mode": "none"})
     traj = Simulator(walk_cfg).rollout(seconds)
+    return calibration_from(traj, cfg, transient_s, min_swing_s, fall_margin_s, min_events)
+
+
+def calibration_from(traj, cfg: Config, transient_s: float = 3.0, min_swing_s: float = 0.1,
+                     fall_margin_s: float = 1.0, min_events: int = 2) -> ResetCalibration:
+    """:func:`calibrate_reset` on an existing walk ``traj`` of ``cfg`` without phase resetting."""
+    from ..measures import steps
+
     tau = cfg.nervous.phase_reset.tau_tactile_s
     t_hi = traj.end_time - (fall_margin_s if traj.status != "walking" else 0.0)
     t_lo = traj.start_time + transient_s
