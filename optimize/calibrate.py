@@ -11,8 +11,8 @@ from cpgwalk.experiments.neutral import (  # noqa: F401 - re-exported
     TWO_PI,
     ResetCalibration,
     calibrate_reset,
-    calibration_from,
     calibrated_config,
+    calibration_from,
     circular_stats,
     phase_at,
 )
