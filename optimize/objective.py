@@ -23,8 +23,8 @@ kinematics   ``(e / tol)^2``, e = mean over hip, knee, ankle of the RMS error of
              right leg's mean gait cycle after the transient against Winter App. A
              (:func:`cpgwalk.plots.rms_vs_winter`) [rad]
 reset_       ``(j / tol)^2``, j = mean |phase jump| of the resets after the          [0, cap]
-neutrality   transient (phase just before a reset minus the phase reset to,
-             wrapped) [rad]; 0 without resets. Neutral resets (App. A.2) give ~0
+neutrality   transient (the phase reset to minus the phase just before,
+             wrapped, :func:`cpgwalk.experiments.neutral.reset_jumps`) [rad]; 0 without resets. Neutral resets (App. A.2) give ~0
 ============ ======================================================================= ===========
 
 With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
@@ -93,7 +93,8 @@ def _sq(value: float, target: float, tol: float, cap: float) -> float:
 
 def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
     """Measures of one rollout used by the terms (NaN where undefined)."""
-    from cpgwalk.measures import exact_mean, reset_jumps, summarize
+    from cpgwalk.experiments.neutral import reset_jumps
+    from cpgwalk.measures import exact_mean, summarize
     from cpgwalk.plots import gait_cycles, mean_joint_cycle, rms_vs_winter
 
     s = summarize(traj, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
@@ -103,7 +104,7 @@ def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
     cyc = gait_cycles(traj, obj.transient_s, 0, obj.min_swing_s, fallback=False)
     rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc)) if cyc.n else {j: math.nan for j in ("hip", "knee",
                                                                                                   "ankle")}
-    jumps = reset_jumps(traj, traj.start_time + obj.transient_s)
+    jumps = reset_jumps(traj, *traj.meta["reset_targets_rad"], t_from=traj.start_time + obj.transient_s)
     return {
         "time_walked_s": s["time_walked_s"],
         "distance_m": s["distance_m"],
@@ -117,7 +118,7 @@ def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
         "rms_knee_rad": rms["knee"],
         "rms_ankle_rad": rms["ankle"],
         "knee_min_rad": float(np.min(traj.q[late, 4])) if late.any() else math.nan,
-        "reset_jump_rad": exact_mean(np.abs(jumps)) if len(jumps) else 0.0,
+        "reset_jump_rad": jumps["mean_abs_rad"] if jumps["n"] else 0.0,
         "phi_off_rad": math.nan,
         "phi_contact_rad": math.nan,
     }

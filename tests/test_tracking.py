@@ -162,17 +162,19 @@ def _events_traj(events, targets):
 
 
 def test_reset_jumps_by_hand_including_the_wrap():
-    from cpgwalk.measures import reset_jumps
+    from cpgwalk.experiments.neutral import reset_jumps
 
     ev = [(0.5, 0, L.EV_RESET_OFF, 3.0),  # off: 3.0 -> 3.1, jump +0.1
           (0.6, 1, L.EV_CONTACT, 1.0),  # not a reset
           (1.2, 1, L.EV_RESET_CONTACT, 6.2),  # contact: 6.2 -> 0.05, jump +0.05 + (2 pi - 6.2) = +0.1332
           (1.9, 0, L.EV_RESET_CONTACT, 0.3)]  # 0.3 -> 0.05: -0.25
     tr = _events_traj(ev, (3.1, 0.05))
-    j = reset_jumps(tr)
-    assert j == pytest.approx([0.1, 0.05 + 2 * math.pi - 6.2, -0.25], abs=1e-12)
-    assert reset_jumps(tr, t_from=1.0) == pytest.approx([0.05 + 2 * math.pi - 6.2, -0.25], abs=1e-12)
-    assert reset_jumps(tr, targets_rad=(3.0, 0.3))[[0, 2]] == pytest.approx([0.0, 0.0], abs=1e-12)
+    j = reset_jumps(tr, 3.1, 0.05)
+    assert j["off"]["mean_abs_rad"] == pytest.approx(0.1, abs=1e-12)
+    assert j["mean_abs_rad"] == pytest.approx((0.1 + 0.05 + 2 * math.pi - 6.2 + 0.25) / 3, abs=1e-12)
+    assert reset_jumps(tr, 3.1, 0.05, t_from=1.0)["contact"]["mean_rad"] == pytest.approx(
+        (0.05 + 2 * math.pi - 6.2 - 0.25) / 2, abs=1e-12)
+    assert reset_jumps(tr, 3.0, 0.3)["off"]["mean_abs_rad"] == pytest.approx(0.0, abs=1e-12)
 
 
 def test_kinematics_and_neutrality_terms_by_hand():
