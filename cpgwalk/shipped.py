@@ -183,13 +183,14 @@ KINDS: dict[str, str] = {
     "model": "model configs (cpgwalk simulate NAME, load_config, gym.make(..., config=NAME))",
     "body": "body presets (body: NAME.yaml in a model config)",
     "tune": "tuning configs (cpgwalk tune CONFIG --tune-config NAME)",
+    "pipeline": "tuning pipelines (python -m optimize.pipeline NAME.yaml --out DIR)",
     "other": "other",
 }
 """The kinds of shipped config, with how each is used."""
 
 
 def kind(file: str | os.PathLike) -> str:
-    """What a config file is, from its top-level keys: ``model``, ``body``, ``tune`` or ``other``.
+    """What a config file is, from its top-level keys: ``model``, ``body``, ``tune``, ``pipeline`` or ``other``.
 
     Parameters
     ----------
@@ -209,6 +210,8 @@ def kind(file: str | os.PathLike) -> str:
         return "body"
     if keys & {"space", "objective", "cma", "run"}:
         return "tune"
+    if keys == {"stages"}:
+        return "pipeline"
     return "other"
 
 

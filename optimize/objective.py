@@ -23,8 +23,9 @@ kinematics   ``(e / tol)^2``, e = mean over hip, knee, ankle of the RMS error of
              right leg's mean gait cycle after the transient against Winter App. A
              (:func:`cpgwalk.plots.rms_vs_winter`) [rad]
 reset_       ``(j / tol)^2``, j = mean |phase jump| of the resets after the          [0, cap]
-neutrality   transient (the phase reset to minus the phase just before,
-             wrapped, :func:`cpgwalk.experiments.neutral.reset_jumps`) [rad]; 0 without resets. Neutral resets (App. A.2) give ~0
+neutrality   transient (the phase reset to minus the phase just before, wrapped;
+             :func:`cpgwalk.experiments.neutral.reset_jumps`) [rad]; 0 without
+             resets. Neutral resets (App. A.2) give about 0
 ============ ======================================================================= ===========
 
 With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
@@ -214,8 +215,10 @@ def evaluate(job: EvalJob) -> dict:
 
 def _evaluate_calibrated(job: EvalJob) -> dict:
     """``also_mode: none`` with ``calibrate_resets``: walk without resets, calibrate phi_off / phi_contact from
-    that walk (App. A.2), then walk in the config's mode with the calibrated phases; costs averaged. The
-    calibrated phases are returned in ``measures`` (``phi_off_rad``, ``phi_contact_rad``; NaN if the walk gave
+    that walk (App. A.2), then walk in the config's mode (or every mode of ``objective.calibrated_modes``) with
+    the calibrated phases; the term values of all runs are averaged. The measures are those of the first reset
+    mode, with ``time_walked_s`` the shortest of all runs and ``reset_jump_rad`` the largest mean jump of the
+    reset modes; the calibrated phases are returned as ``phi_off_rad`` / ``phi_contact_rad`` (NaN if the walk gave
     too few steady events, in which case the config's own phases are used)."""
     from .calibrate import calibrated_config, calibration_from
 
@@ -224,35 +227,46 @@ def _evaluate_calibrated(job: EvalJob) -> dict:
     cfg_none = dataclasses.replace(job.config, nervous=dataclasses.replace(
         nv, phase_reset=dataclasses.replace(nv.phase_reset, mode="none")))
     holder: dict = {}
-    second = _evaluate_one(EvalJob(cfg_none, obj, job.tag), keep=holder)
-    if second["status"] == "error":
-        return second
+    free = _evaluate_one(EvalJob(cfg_none, obj, job.tag), keep=holder)
+    if free["status"] == "error":
+        return free
     cal = None
     try:
         cal = calibration_from(holder["traj"], job.config, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
-        cfg = calibrated_config(job.config, cal, job.config.nervous.phase_reset.mode)
     except ConfigError:
-        cfg = job.config
-    first = _evaluate_one(EvalJob(cfg, obj, job.tag))
-    if first["status"] == "error":
-        return first
-    out = _combine(job, first, second)
+        pass
+    runs = []
+    for mode in (obj.calibrated_modes or (nv.phase_reset.mode,)):
+        cfg = calibrated_config(job.config, cal, mode) if cal else dataclasses.replace(
+            job.config, nervous=dataclasses.replace(nv, phase_reset=dataclasses.replace(nv.phase_reset, mode=mode)))
+        r = _evaluate_one(EvalJob(cfg, obj, job.tag))
+        if r["status"] == "error":
+            return r
+        runs.append(r)
+    out = _combine_runs(job, [*runs, free])
+    out["measures"]["reset_jump_rad"] = max(r["measures"]["reset_jump_rad"] for r in runs)
     out["measures"]["phi_off_rad"] = cal.phi_off_rad if cal else math.nan
     out["measures"]["phi_contact_rad"] = cal.phi_contact_rad if cal else math.nan
     return out
 
 
-def _combine(job: EvalJob, first: dict, second: dict) -> dict:
-    """Average the term values of two runs of one candidate (see :func:`evaluate`)."""
+def _combine_runs(job: EvalJob, runs: list[dict]) -> dict:
+    """Average the term values of several runs of one candidate: the status is the first non-walking one, the
+    measures those of the first run with ``time_walked_s`` the shortest."""
     obj = job.objective
-    if second["status"] == "error":
-        return second
-    terms = {k: 0.5 * (first["terms"][k] + second["terms"][k]) for k in first["terms"]}
-    status = first["status"] if first["status"] != "walking" else second["status"]
-    m = dict(first["measures"])
-    m["time_walked_s"] = min(first["measures"]["time_walked_s"], second["measures"]["time_walked_s"])
+    terms = {k: math.fsum(r["terms"][k] for r in runs) / len(runs) for k in runs[0]["terms"]}
+    status = next((r["status"] for r in runs if r["status"] != "walking"), "walking")
+    m = dict(runs[0]["measures"])
+    m["time_walked_s"] = min(r["measures"]["time_walked_s"] for r in runs)
     return {"tag": tuple(job.tag), "cost": total_cost(terms, obj), "status": status, "error": "",
             "terms": terms, "measures": m}
+
+
+def _combine(job: EvalJob, first: dict, second: dict) -> dict:
+    """Average the term values of two runs of one candidate (see :func:`evaluate`)."""
+    if second["status"] == "error":
+        return second
+    return _combine_runs(job, [first, second])
 
 
 def _evaluate_one(job: EvalJob, keep: dict | None = None) -> dict:

@@ -153,6 +153,9 @@ class ObjectiveSettings:
         "with also_mode none (or the config's mode none): run the reset-free walk first, set phi_off / "
         "phi_contact to its App. A.2 calibration (optimize.calibrate), then run the reset mode with them, so "
         "that every candidate is judged with neutral resets")})
+    calibrated_modes: tuple[str, ...] = field(default=(), metadata={"kind": "strlist", "doc": (
+        "with calibrate_resets: the reset modes walked with the calibrated phases (default: the config's mode); "
+        "the costs of the reset-free walk and of every listed mode are averaged")})
     push_seconds: float = _num("s", 0.0, default=0.0, doc="rollout length of push runs; 0: same as seconds")
     pushes: dict[str, Push] = field(default_factory=lambda: {
         "forward_small": Push(force_N=100.0, start_s=4.0, duration_s=0.1),

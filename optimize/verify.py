@@ -9,6 +9,11 @@ and rolls it out for ``--seconds`` in each of ``--modes`` on a process pool. A c
 walks the whole time with mean speed, gait cycle and trunk pitch inside the acceptance box (the tuning issue's
 criteria, below). The table is printed in cost order; ``--write`` saves the first passing candidate (lowest
 tuning cost) as a config, with phase_reset.mode set to the first of ``--modes``.
+
+With ``--calibrate`` (for runs tuned with ``objective.calibrate_resets``, whose reset phases are derived, not
+tuned) each candidate's phi_off / phi_contact are first calibrated at the check's step on its own reset-free
+walk (App. A.2), every mode then walks with them, and a candidate also has to keep the mean |phase jump| of
+every reset mode at or below ``--max-jump`` (0.05 rad, the protocol's neutrality threshold).
 """
 
 from __future__ import annotations
@@ -35,6 +40,7 @@ class Box:
     speed_mps: tuple[float, float] = (1.2, 1.6)
     cycle_s: tuple[float, float] = (0.9, 1.1)
     pitch_max_abs_rad: float = 0.2
+    reset_jump_max_rad: float = float("inf")
 
     def failures(self, s: dict, seconds: float) -> list[str]:
         """What ``s`` (a :func:`cpgwalk.measures.summarize` dict) misses; empty if it passes."""
@@ -48,7 +54,35 @@ class Box:
             out.append(f"cycle {c:.3f} s")
         if not (p <= self.pitch_max_abs_rad):
             out.append(f"|pitch| {p:.3f} rad")
+        j = s.get("reset_jump_rad", 0.0)
+        if not (j <= self.reset_jump_max_rad):
+            out.append(f"reset jump {j:.3f} rad")
         return out
+
+
+def calibrated_job(args: tuple[Config, str, float, float]) -> dict:
+    """Calibrate ``cfg``'s reset phases on its reset-free walk of ``seconds`` (App. A.2), then walk ``seconds``
+    in ``mode`` with them: ``{"summary": ..., "config": calibrated config}`` (summary gains ``reset_jump_rad``,
+    the mean |phase jump| after the 3 s transient)."""
+    from cpgwalk.experiments.neutral import calibration_from, reset_jumps
+    from cpgwalk.measures import summarize
+    from cpgwalk.sim.simulator import Simulator
+
+    cfg, mode, seconds, transient = args
+    free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"})).rollout(seconds)
+    try:
+        cal = calibration_from(free, cfg, transient_s=transient)
+    except ConfigError as exc:
+        return {"summary": {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0,
+                            "error": str(exc)}, "config": cfg}
+    cc = replace(cfg, **{"nervous.phase_reset.phi_off_rad": cal.phi_off_rad,
+                         "nervous.phase_reset.phi_contact_rad": cal.phi_contact_rad,
+                         "nervous.phase_reset.mode": mode})
+    traj = free if mode == "none" else Simulator(cc).rollout(seconds)
+    s = summarize(traj, transient_s=transient)
+    j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=transient)
+    s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
+    return {"summary": s, "config": cc}
 
 
 def candidates(run: Path, top: int) -> list[tuple[int, int, float, Config]]:
@@ -85,6 +119,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--modes", nargs="+", default=["none", "both"], choices=["none", "off", "contact", "both"])
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--write", type=Path, default=None, help="save the first passing candidate here (YAML)")
+    ap.add_argument("--calibrate", action="store_true",
+                    help="calibrate each candidate's reset phases at the check's step first (App. A.2)")
+    ap.add_argument("--max-jump", type=float, default=0.05,
+                    help="with --calibrate: largest mean |phase jump| of a reset mode [rad] (0.05)")
     a = ap.parse_args(argv)
     try:
         cands = candidates(a.run, a.top)
@@ -95,8 +133,18 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, OSError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    res = {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)}
-    box = Box()
+    calibrated: dict = {}
+    if a.calibrate:
+        from cpgwalk.sim.batch import map_jobs
+
+        out = map_jobs(calibrated_job, [(with_mode(j.config, "none", a.dt), j.tag[1], a.seconds, 3.0) for j in jobs],
+                       workers=a.workers, progress=True, desc="calibrate + walk")
+        res = {j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)}
+        calibrated = {j.tag: o["config"] for j, o in zip(jobs, out, strict=True)}
+        box = Box(reset_jump_max_rad=a.max_jump)
+    else:
+        res = {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)}
+        box = Box()
     chosen = None
     print(f"{'gen':>4} {'idx':>3} {'cost':>8}  " + "  ".join(f"{m:>28}" for m in a.modes) + "  verdict")
     for i, (g, k, cost, cfg) in enumerate(cands):
@@ -104,12 +152,13 @@ def main(argv: list[str] | None = None) -> int:
         for m in a.modes:
             s = res[(i, m)]
             cells.append(f"{s['time_walked_s']:5.1f}s {s['mean_speed_mps']:5.3f}m/s {s['gait_cycle_s']:5.3f}s "
-                         f"{s['trunk_pitch_max_abs_rad']:4.2f}")
+                         f"{s['trunk_pitch_max_abs_rad']:4.2f}"
+                         + (f" j{s.get('reset_jump_rad', 0.0):.3f}" if a.calibrate else ""))
             fails += [f"{m}: {f}" for f in box.failures(s, a.seconds)]
         print(f"{g:>4} {k:>3} {cost:8.2f}  " + "  ".join(f"{c:>28}" for c in cells) + "  "
               + ("PASS" if not fails else "; ".join(fails)))
         if not fails and chosen is None:
-            chosen = (g, k, cost, cfg)
+            chosen = (g, k, cost, calibrated.get((i, a.modes[0]), cfg))
     if chosen is None:
         print(f"no candidate passes in all of {a.modes} for {a.seconds:g} s at dt = {a.dt:g} s")
         return 1

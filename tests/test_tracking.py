@@ -90,7 +90,7 @@ def test_tracking_activation_in_stance_holds_the_trunk(tracked):
     e = ang - ref
     f = rate - dref
     e[0] = -(0.05 - cfg.nervous.posture.theta_trunk_ref_rad)
-    f[0] = -(-0.3)
+    f[0] = 0.3  # -(dtheta_trunk) with dtheta_trunk = -0.3 rad/s
     for i, name in enumerate(MUSCLES):
         r = np.array(cfg.body.muscles.get(name).moment_arm_m)
         assert track[i] == pytest.approx(max(0.0, -KP * r @ e - KD * r @ f), rel=1e-9, abs=1e-12), name

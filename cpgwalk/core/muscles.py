@@ -23,8 +23,9 @@ where ``L_ref`` follows from Winter's joint angles ``theta_ref(phi)`` at the leg
 the same constant moment arms, and ``dL_ref/dt`` uses ``dtheta_ref/dphi * omega``. For a leg in stance the hip
 reference is the angle that puts the trunk at its posture reference (Winter's trunk is upright): the hip error
 becomes ``-(theta_trunk - theta_trunk_ref)`` and its rate ``-dtheta_trunk/dt`` (our choice: tracking the relative
-hip angle leaves the whole body free to pitch about the stance foot, and the trunk fell within 0.7 s). With ``kp = kd = 0`` (the
-default) nothing of this is evaluated and ``a_eff = a``.
+hip angle leaves the whole body free to pitch about the stance foot, and the trunk fell within 0.7 s);
+``nervous.tracking.stance: off`` tracks the swing leg only. With ``kp = kd = 0`` (the default) nothing of this
+is evaluated and ``a_eff = a``.
 """
 
 from __future__ import annotations
@@ -35,7 +36,10 @@ import numba as nb
 import numpy as np
 
 from .layout import (
+    D_CONTACT,
+    ND,
     NMUS_LEG,
+    NTRACK,
     P_ANK_HI,
     P_ANK_LC,
     P_ANK_LK,
@@ -50,11 +54,11 @@ from .layout import (
     P_KPE,
     P_L0,
     P_NEUTRAL,
+    P_OMEGA,
     P_PE_EXP,
     P_R,
     P_SERVO_KD,
     P_SERVO_KP,
-    P_OMEGA,
     P_SERVO_REF,
     P_THETA_REF,
     P_TRACK_DREF,
@@ -63,9 +67,6 @@ from .layout import (
     P_TRACK_REF,
     P_TRACK_STANCE,
     P_VMAX,
-    D_CONTACT,
-    ND,
-    NTRACK,
     X_ACT,
     X_PHI,
     X_Q,

@@ -1,0 +1,179 @@
+"""Run a whole tuning pipeline from one stage file, resumably: ``python -m optimize.pipeline STAGES --out DIR``.
+
+A stage file (YAML, e.g. ``configs/pipeline_neutral.yaml``) lists stages that run in order, each a call of an
+existing tool, so the pipeline adds no tuning logic of its own:
+
+============ =================================================================================================
+kind         what the stage runs, and what it hands on (``base: previous`` in the next stage)
+============ =================================================================================================
+tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [--generations G] [--popsize N]
+             [--seed S]``; hands on ``DIR/NAME/best.yaml``
+calibrate    ``cpgwalk calibrate-reset BASE --out DIR/NAME.yaml [--mode M] [--seconds S] [--dt DT]`` (App. A.2)
+verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] --write DIR/NAME.yaml``
+             where RUN is the last tune stage's folder; hands on the first candidate that passes
+finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages: the
+             shipped config, its header listing every stage's command and wall time
+============ =================================================================================================
+
+Every finished stage leaves ``DIR/NAME.done.json`` (command, wall time). Running the same command again skips
+finished stages and continues an interrupted tune stage with ``--resume``, so a pipeline killed at any point
+loses at most the generation in flight. ``DIR/pipeline.json`` records the stage file and the wall time of every
+stage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from cpgwalk.config import ConfigError, atomic_write_text, read_yaml
+
+KINDS = ("tune", "calibrate", "verify", "finalize")
+KEYS = {"tune": {"name", "kind", "base", "set", "tune_config", "generations", "popsize", "seed"},
+        "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
+        "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt"},
+        "finalize": {"name", "kind", "out", "set", "note"}}
+
+
+def load_stages(path: Path) -> list[dict]:
+    """The checked stage list of a stage file (one clear error naming the stage and key)."""
+    data = read_yaml(path)
+    stages = data.get("stages") if isinstance(data, dict) else None
+    if not isinstance(stages, list) or not stages:
+        raise ConfigError(f"{path}: expected a mapping with a non-empty list 'stages'")
+    names = set()
+    for i, st in enumerate(stages):
+        where = f"{path}: stages[{i}]"
+        if not isinstance(st, dict) or st.get("kind") not in KINDS:
+            raise ConfigError(f"{where}.kind = {st.get('kind') if isinstance(st, dict) else st!r}: allowed values "
+                              f"are {', '.join(KINDS)}")
+        unknown = sorted(set(st) - KEYS[st["kind"]])
+        if unknown:
+            raise ConfigError(f"{where}: unknown key(s) {', '.join(unknown)}; valid keys for {st['kind']} are "
+                              f"{', '.join(sorted(KEYS[st['kind']]))}")
+        name = st.get("name")
+        if not isinstance(name, str) or not name or "/" in name or name in names:
+            raise ConfigError(f"{where}.name = {name!r}: expected a unique name without '/'")
+        names.add(name)
+        if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in ("tune", "calibrate"):
+            raise ConfigError(f"{where}.base: the first stage needs a config file, not 'previous'")
+    return stages
+
+
+def _sets(d: dict | None) -> list[str]:
+    out = []
+    for k, v in (d or {}).items():
+        out += ["--set", f"{k}={json.dumps(v) if isinstance(v, (list, dict)) else v}"]
+    return out
+
+
+def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Path],
+                  workers: int | None) -> tuple[list[str], Path]:
+    """(command, the config it hands on) of one stage."""
+    py = [sys.executable, "-m"]
+    kind, name = st["kind"], st["name"]
+    base = str(previous) if st.get("base", "previous") == "previous" else str(st["base"])
+    wk = ["--workers", str(workers)] if workers else []
+    if kind == "tune":
+        run = out / name
+        cmd = py + ["cpgwalk.cli", "tune", base, "--tune-config", str(st["tune_config"]), "--out", str(run)]
+        cmd += _sets(st.get("set")) + wk
+        for key in ("generations", "popsize", "seed"):
+            if key in st:
+                cmd += [f"--{key}", str(st[key])]
+        return cmd, run / "best.yaml"
+    if kind == "calibrate":
+        dest = out / f"{name}.yaml"
+        cmd = py + ["cpgwalk.cli", "calibrate-reset", base, "--out", str(dest)]
+        for key in ("mode", "seconds", "dt"):
+            if key in st:
+                cmd += [f"--{key}", str(st[key])]
+        return cmd, dest
+    if kind == "verify":
+        if not tune_runs:
+            raise ConfigError(f"stage {name}: verify needs a tune stage before it")
+        dest = out / f"{name}.yaml"
+        cmd = py + ["optimize.verify", str(tune_runs[-1]), "--write", str(dest)] + wk
+        for key in ("top", "seconds", "dt"):
+            if key in st:
+                cmd += [f"--{key}", str(st[key])]
+        if st.get("modes"):
+            cmd += ["--modes", *map(str, st["modes"])]
+        if st.get("calibrate"):
+            cmd += ["--calibrate"]
+        return cmd, dest
+    dest = Path(st["out"])
+    cmd = py + ["optimize.finalize", *map(str, tune_runs), "--out", str(dest)]
+    if previous is not None:
+        cmd += ["--config", str(previous)]
+    cmd += _sets(st.get("set"))
+    for n in st.get("note", []) or []:
+        cmd += ["--note", str(n)]
+    return cmd, dest
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m optimize.pipeline", description=__doc__.split("\n\n")[0])
+    ap.add_argument("stages", type=Path, help="stage file (YAML)")
+    ap.add_argument("--out", required=True, type=Path, help="pipeline folder (created; reused to resume)")
+    ap.add_argument("--workers", type=int, default=None, help="worker processes of the tune and verify stages")
+    ap.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
+    a = ap.parse_args(argv)
+    try:
+        stages = load_stages(a.stages)
+        if a.out.exists() and not a.out.is_dir():
+            raise ConfigError(f"--out {a.out}: exists and is not a folder")
+    except (ConfigError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if not a.dry_run:
+        a.out.mkdir(parents=True, exist_ok=True)
+    previous: Path | None = None
+    tune_runs: list[Path] = []
+    record: dict[str, Any] = {"stages_file": str(a.stages), "stages": []}
+    for st in stages:
+        cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)
+        if st["kind"] == "finalize":  # the wall time of every stage goes into the shipped config's header
+            for r in record["stages"]:
+                cmd += ["--note", f"pipeline stage {r['name']} ({r['kind']}): {r['wall_s']:.0f} s wall"]
+            cmd += ["--note", f"pipeline: python -m optimize.pipeline {a.stages} --out {a.out}; "
+                              f"{sum(r['wall_s'] for r in record['stages']) / 60:.1f} min before this stage"]
+        done = a.out / f"{st['name']}.done.json"
+        if st["kind"] == "tune":
+            tune_runs.append(a.out / st["name"])
+        if done.exists():
+            info = json.loads(done.read_text())
+            print(f"[{st['name']}] done earlier ({info['wall_s']:.0f} s)")
+        elif a.dry_run:
+            print(" ".join(cmd))
+            info = {"command": cmd, "wall_s": 0.0}
+        else:
+            if st["kind"] == "tune" and (a.out / st["name"] / "run.json").exists():
+                cmd = [sys.executable, "-m", "cpgwalk.cli", "tune", "--resume", str(a.out / st["name"])]
+            print(f"[{st['name']}] {' '.join(cmd)}", flush=True)
+            t0 = time.perf_counter()
+            rc = subprocess.call(cmd)
+            wall = time.perf_counter() - t0
+            if rc != 0:
+                print(f"error: stage {st['name']} exited with {rc}; fix it and run the same command to continue",
+                      file=sys.stderr)
+                return rc if rc in (1, 2, 130) else 1
+            info = {"command": cmd, "wall_s": wall}
+            atomic_write_text(done, json.dumps(info, indent=1))
+        record["stages"].append({"name": st["name"], "kind": st["kind"], **info})
+        previous = hands_on
+    total = sum(s["wall_s"] for s in record["stages"])
+    record["total_wall_s"] = total
+    if not a.dry_run:
+        atomic_write_text(a.out / "pipeline.json", json.dumps(record, indent=1))
+    print(f"pipeline finished: {len(stages)} stages, {total:.0f} s ({total / 60:.1f} min)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

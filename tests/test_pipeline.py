@@ -1,0 +1,73 @@
+"""The pipeline runner (optimize.pipeline): stage-file checks, the commands it builds, a real two-stage run
+(tune smoke + finalize) and its resume after a finished stage."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from cpgwalk import load_config
+from optimize.pipeline import load_stages
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _write(tmp_path: Path, stages: list) -> Path:
+    p = tmp_path / "stages.yaml"
+    p.write_text(yaml.safe_dump({"stages": stages}))
+    return p
+
+
+@pytest.mark.parametrize("stages, msg", [
+    ([], "non-empty list"),
+    ([{"name": "a", "kind": "bake"}], r"kind = 'bake': allowed values are tune, calibrate, verify, finalize"),
+    ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),
+    ([{"name": "a", "kind": "tune", "tune_config": "t"}], "first stage needs a config file"),
+    ([{"name": "a/b", "kind": "finalize", "out": "x"}], "unique name"),
+])
+def test_bad_stage_files_are_refused_with_the_stage_and_key(tmp_path, stages, msg):
+    from cpgwalk.config import ConfigError
+
+    with pytest.raises(ConfigError, match=msg):
+        load_stages(_write(tmp_path, stages))
+
+
+def test_shipped_stage_file_is_valid_and_chains_the_stages(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(ROOT / "configs" / "pipeline_neutral.yaml"),
+                        "--out", str(tmp_path / "p"), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert "tune configs/tuned_stiff.yaml" in lines[0]
+    assert f"tune {tmp_path / 'p' / 'human' / 'best.yaml'}" in lines[1]  # base: previous
+    assert "optimize.verify" in lines[2] and str(tmp_path / "p" / "neutral") in lines[2] and "--calibrate" in lines[2]
+    assert f"--config {tmp_path / 'p' / 'verify.yaml'}" in lines[3]
+    assert not (tmp_path / "p").exists()  # a dry run writes nothing
+
+
+def test_two_stage_pipeline_runs_records_wall_times_and_resumes(tmp_path):
+    out_cfg = tmp_path / "final.yaml"
+    stages = _write(tmp_path, [
+        {"name": "smoke", "kind": "tune", "base": str(ROOT / "configs" / "paper.yaml"),
+         "tune_config": str(ROOT / "configs" / "tune_smoke.yaml"), "generations": 1, "popsize": 2, "seed": 3,
+         "set": {"nervous.phase_reset.mode": "none"}},
+        {"name": "ship", "kind": "finalize", "out": str(out_cfg)}])
+    cmd = [sys.executable, "-m", "optimize.pipeline", str(stages), "--out", str(tmp_path / "p"), "--workers", "1"]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    rec = json.loads((tmp_path / "p" / "pipeline.json").read_text())
+    assert [s["name"] for s in rec["stages"]] == ["smoke", "ship"]
+    assert all(s["wall_s"] > 0 for s in rec["stages"])
+    head = out_cfg.read_text()
+    assert "pipeline stage smoke (tune):" in head and "optimize.pipeline" in head
+    cfg = load_config(out_cfg)
+    assert cfg.integrator.dt_s == 1e-4
+    best = load_config(tmp_path / "p" / "smoke" / "best.yaml")
+    assert cfg.nervous.weights == best.nervous.weights
+    # run again: both stages are skipped, nothing is recomputed
+    r2 = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert r2.returncode == 0 and r2.stdout.count("done earlier") == 2, r2.stdout
