@@ -121,6 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--write", type=Path, default=None, help="save the first passing candidate here (YAML)")
     ap.add_argument("--calibrate", action="store_true",
                     help="calibrate each candidate's reset phases at the check's step first (App. A.2)")
+    ap.add_argument("--speed", type=float, nargs=2, default=(1.2, 1.6), metavar=("LO", "HI"),
+                    help="accepted mean speed [m/s] (1.2 1.6)")
     ap.add_argument("--max-jump", type=float, default=0.05,
                     help="with --calibrate: largest mean |phase jump| of a reset mode [rad] (0.05)")
     a = ap.parse_args(argv)
@@ -141,10 +143,10 @@ def main(argv: list[str] | None = None) -> int:
                        workers=a.workers, progress=True, desc="calibrate + walk")
         res = {j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)}
         calibrated = {j.tag: o["config"] for j, o in zip(jobs, out, strict=True)}
-        box = Box(reset_jump_max_rad=a.max_jump)
+        box = Box(speed_mps=tuple(a.speed), reset_jump_max_rad=a.max_jump)
     else:
         res = {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)}
-        box = Box()
+        box = Box(speed_mps=tuple(a.speed))
     chosen = None
     print(f"{'gen':>4} {'idx':>3} {'cost':>8}  " + "  ".join(f"{m:>28}" for m in a.modes) + "  verdict")
     for i, (g, k, cost, cfg) in enumerate(cands):
