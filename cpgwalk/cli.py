@@ -114,6 +114,9 @@ def _add_simulate(sub) -> None:
                    help="also save the final simulator state (.npz; usable as scenario.initial_state)")
     p.add_argument("--view", action="store_true",
                    help="also write the interactive viewer page viewer.html (see `cpgwalk view`)")
+    p.add_argument("--fast", action="store_true",
+                   help="integrate at integrator.fast_dt_s (default 0.5 ms, from bench/fidelity.py) instead of "
+                        "integrator.dt_s; recorded in summary.json")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary on stdout")
     p.set_defaults(func=cmd_simulate)
 
@@ -137,6 +140,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.seconds is not None and args.seconds <= 0:
         return _error(f"--seconds = {args.seconds}: must be > 0")
     try:
+        if getattr(args, "fast", False):
+            from .fast import fast_overrides
+
+            overrides = fast_overrides(args.config, overrides)
         cfg = load_config(args.config, overrides)
         sim = Simulator(cfg)
     except ConfigError as exc:
@@ -178,6 +185,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         "overrides": overrides,
         "phase_reset": mode,
         "dt_s": cfg.integrator.dt_s,
+        "integration": _fast_info(cfg, getattr(args, "fast", False)),
         "record_dt_s": cfg.integrator.record_dt_s,
         "seconds_requested": seconds,
         "transient_s": args.transient,
@@ -213,6 +221,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if not args.quiet:
         _print_summary(summary, out)
     return rc
+
+
+def _fast_info(cfg, fast: bool) -> dict:
+    from .fast import fast_info
+
+    return fast_info(cfg, fast)
 
 
 def _print_summary(s: dict, out: Path) -> None:

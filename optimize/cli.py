@@ -56,6 +56,11 @@ def add_tune_arguments(p: argparse.ArgumentParser) -> None:
                                                           "of the local pool")
     p.add_argument("--dt", type=float, help="integration step for tuning [s] (coarse tuning; delays must stay "
                                             "whole numbers of steps)")
+    p.add_argument("--fast", action="store_true",
+                   help="search at integrator.fast_dt_s (bench/fidelity.py's choice), then re-evaluate the "
+                        "--confirm-top best candidates at 0.1 ms and write best.yaml at 0.1 ms (confirm.csv)")
+    p.add_argument("--confirm-top", type=_positive_int, default=8, metavar="K",
+                   help="candidates re-evaluated at 0.1 ms after a --fast search (default 8)")
     p.add_argument("--stop-after", type=_positive_int, metavar="K",
                    help="stop after K generations in this session (resume later)")
     p.add_argument("--quiet", action="store_true", help="no per-generation progress lines")
@@ -117,7 +122,8 @@ def run_tune(args: argparse.Namespace) -> int:
                           tune_overrides=parse_set(args.tune_set), generations=args.generations,
                           popsize=args.popsize, seed=args.seed, dt=args.dt,
                           config_overrides=parse_set(getattr(args, "config_set", None)), resume=bool(args.resume),
-                          stop_after=args.stop_after, quiet=args.quiet,
+                          stop_after=args.stop_after, quiet=args.quiet, fast=bool(getattr(args, "fast", False)),
+                          confirm_top=getattr(args, "confirm_top", 8),
                           command=_command(getattr(args, "prog_name", "cpgwalk tune"), args))
         tuner = setup(req)
         with open_pool(args.workers, args.scheduler, tuner.settings.run.retries) as pool:

@@ -42,7 +42,10 @@ CHECKPOINT_FORMAT = 1
 
 def config_hash(cfg: Config) -> str:
     """SHA-256 of the resolved config (every value, body inline; comments and key order do not matter)."""
-    return hashlib.sha256(json.dumps(to_dict(cfg), sort_keys=True, default=repr).encode()).hexdigest()
+    from cpgwalk.experiments.cache import without_fast_step  # integrator.fast_dt_s changes no evaluation
+
+    return hashlib.sha256(json.dumps(without_fast_step(to_dict(cfg)), sort_keys=True,
+                                     default=repr).encode()).hexdigest()
 
 
 def config_diff(a: Any, b: Any, prefix: str = "", limit: int = 8) -> list[str]:

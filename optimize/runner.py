@@ -126,6 +126,8 @@ class TuneRequest:
     stop_after: int | None = None
     quiet: bool = False
     command: list[str] = field(default_factory=list)
+    fast: bool = False  # search at integrator.fast_dt_s, then confirm the best candidates at 0.1 ms
+    confirm_top: int = 8  # candidates re-evaluated at 0.1 ms after a --fast search
 
 
 class Tuner:
@@ -215,6 +217,13 @@ class Tuner:
         finally:
             self._plot(st, final=True)
             self._set_status(status, pool.description)
+        if self.meta.get("fast") and st["generation"] > 0:
+            from .verify import confirm_fast
+
+            say(f"tune {self.folder.path}: confirming the {self.request.confirm_top} best candidates at the "
+                f"reference step ...")
+            conf = confirm_fast(self, pool, eval_fn, self.request.confirm_top)
+            say(f"tune {self.folder.path}: {conf['summary']}")
         best = st["best"] or {}
         say(f"tune {self.folder.path}: {status} at generation {st['generation']}; best cost "
             f"{best.get('cost', math.nan):.6g} (generation {best.get('generation')}, index {best.get('index')})")
@@ -365,10 +374,21 @@ def setup(req: TuneRequest) -> Tuner:
         overrides = req.tune_overrides
     settings = load_settings(tune_path, overrides)
     check_objective(settings.objective)
+    fast = bool(req.fast or (req.resume and meta.get("fast")))
+    if fast and req.dt is not None:
+        raise ConfigError(f"--fast and --dt {req.dt:g} exclude each other (--fast searches at the config's "
+                          f"integrator.fast_dt_s)")
     dt = req.dt if req.dt is not None else (meta.get("dt_s") if req.resume else None)
     if dt is None and settings.run.dt_s > 0:
         dt = settings.run.dt_s
     cfg_over = dict(req.config_overrides or (meta.get("config_overrides", {}) if req.resume else {}))
+    if fast:
+        from cpgwalk.fast import fast_overrides
+
+        cfg_over = fast_overrides(config_path, cfg_over)  # integrator.dt_s = fast_dt_s, checked
+        dt = cfg_over["integrator.dt_s"]
+    if req.confirm_top < 1:
+        raise ConfigError(f"--confirm-top {req.confirm_top}: must be >= 1")
     if dt:
         cfg_over["integrator.dt_s"] = float(dt)
     base = load_config(config_path, overrides=cfg_over or None)
@@ -400,6 +420,11 @@ def setup(req: TuneRequest) -> Tuner:
                 "dt_s": base.integrator.dt_s, "seed": int(seed), "popsize": int(popsize), "n_params": space.n,
                 "parameters": space.names, "config_hash": c_hash, "tune_hash": t_hash, "versions": _versions(),
                 "status": "created", "sessions": [session]}
+        if fast:
+            from cpgwalk.fast import fast_info
+
+            meta["fast"] = True
+            meta["integration"] = fast_info(base, True)
         dump_config(base, folder.config, f"cpgwalk tune: resolved base config of run {folder.path}\n"
                                          f"from {config_path} (integrator.dt_s = {base.integrator.dt_s})")
         atomic_write_text(folder.tune, settings_to_yaml(settings))

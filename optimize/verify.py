@@ -51,13 +51,15 @@ class Box:
         return out
 
 
-def candidates(run: Path, top: int) -> list[tuple[int, int, float, Config]]:
-    """The ``top`` lowest-cost walking evaluations of ``run`` as (generation, index, cost, config)."""
+def candidates(run: Path, top: int, walking_only: bool = True) -> list[tuple[int, int, float, Config]]:
+    """The ``top`` lowest-cost evaluations of ``run`` (walking ones only unless ``walking_only`` is False) as
+    (generation, index, cost, config); duplicates of the same parameter values are skipped."""
     base = load_config(run / "config.yaml")
     settings = load_settings(run / "tune.yaml")
     space = ParamSpace.from_settings(settings.space, base)
     with open(run / "evals.csv", newline="") as fh:
-        rows = [r for r in csv.DictReader(fh) if r["status"] == "walking" and r["failed"] == "0"]
+        rows = [r for r in csv.DictReader(fh) if (r["status"] == "walking" or not walking_only)
+                and r["failed"] == "0"]
     rows.sort(key=lambda r: (float(r["cost"]), int(r["generation"]), int(r["index"])))
     out, seen = [], set()
     for r in rows:
@@ -70,6 +72,108 @@ def candidates(run: Path, top: int) -> list[tuple[int, int, float, Config]]:
         if len(out) == top:
             break
     return out
+
+
+CONFIRM_COLUMNS = ["rank_fast", "generation", "index", "cost_fast", "status_fast", "cost_reference",
+                   "status_reference", "rank_reference", "time_walked_s", "speed_mps", "gait_cycle_s",
+                   "pitch_rms_rad", "dt_fast_s", "dt_reference_s"]
+"""Columns of ``confirm.csv`` (the 0.1 ms confirmation of a ``cpgwalk tune --fast`` run)."""
+
+
+def confirm_fast(tuner, pool, eval_fn, top: int = 8) -> dict:
+    """The automatic confirmation of a ``cpgwalk tune --fast`` run at the reference step (0.1 ms).
+
+    The ``top`` lowest-cost evaluations of the search (at ``integrator.fast_dt_s``) are evaluated again, with the
+    same objective, at :data:`cpgwalk.fast.REFERENCE_DT_S`. Both costs are recorded (``confirm.csv``, one row per
+    candidate, and ``run.json["confirmation"]``); the candidate with the lowest cost at the reference step is
+    written as ``best.yaml`` at the reference step (``best.json`` gets the confirmation), and the search's own
+    best is kept as ``best_fast.yaml`` at the fast step.
+
+    Parameters
+    ----------
+    tuner : :class:`optimize.runner.Tuner` of the finished search
+    pool : the :class:`optimize.executors.EvalPool` it ran on
+    eval_fn : the evaluation function (``optimize.objective.evaluate``)
+    top : number of candidates to re-evaluate
+
+    Returns
+    -------
+    dict
+        The confirmation record (also in ``run.json``), with a one-line ``summary``.
+    """
+    import json
+    import shutil
+
+    from cpgwalk.config import atomic_write_text, json_safe
+    from cpgwalk.fast import REFERENCE_DT_S
+
+    from .objective import EvalJob
+
+    folder = tuner.folder
+    cands = candidates(folder.path, top, walking_only=False)
+    dt_fast = tuner.base.integrator.dt_s
+    obj = tuner.settings.objective
+    jobs = [EvalJob(replace(cfg, **{"integrator.dt_s": REFERENCE_DT_S}), obj, (g, k)) for g, k, _, cfg in cands]
+    outs = pool.map(eval_fn, jobs) if jobs else []
+    fast_status = {}
+    with open(folder.evals, newline="") as fh:
+        for r in csv.DictReader(fh):
+            fast_status[(int(r["generation"]), int(r["index"]))] = r["status"]
+    rows = []
+    for rank, ((g, k, cost, _), o) in enumerate(zip(cands, outs, strict=True)):
+        v = o.value or {"cost": float("inf"), "status": "failed", "measures": {}}
+        m = v.get("measures", {})
+        rows.append({"rank_fast": rank, "generation": g, "index": k, "cost_fast": cost,
+                     "status_fast": fast_status.get((g, k), ""), "cost_reference": float(v["cost"]),
+                     "status_reference": v["status"], "time_walked_s": m.get("time_walked_s"),
+                     "speed_mps": m.get("speed_mps"), "gait_cycle_s": m.get("gait_cycle_s"),
+                     "pitch_rms_rad": m.get("pitch_rms_rad"), "dt_fast_s": dt_fast,
+                     "dt_reference_s": REFERENCE_DT_S})
+    order = sorted(range(len(rows)), key=lambda i: (rows[i]["cost_reference"], i))
+    for r_ref, i in enumerate(order):
+        rows[i]["rank_reference"] = r_ref
+    folder.write_table(folder.path / "confirm.csv", CONFIRM_COLUMNS, rows)
+    rec: dict = {"reference_dt_s": REFERENCE_DT_S, "dt_fast_s": dt_fast, "top": top, "n": len(rows),
+                 "candidates": rows}
+    if rows:
+        i = order[0]
+        best, (g, k, _, cfg) = rows[i], cands[i]
+        rel = abs(best["cost_reference"] - best["cost_fast"]) / max(abs(best["cost_fast"]), 1e-12)
+        rec.update(chosen={"generation": g, "index": k, "rank_fast": i, "cost_fast": best["cost_fast"],
+                           "cost_reference": best["cost_reference"], "status_reference": best["status_reference"],
+                           "rel_cost_change": rel},
+                   fast_best_is_reference_best=i == 0,
+                   summary=(f"confirmed at {REFERENCE_DT_S:g} s: candidate {g}/{k} (rank {i} of the search at "
+                            f"{dt_fast:g} s) has the lowest cost, {best['cost_reference']:.6g} at the reference "
+                            f"step vs {best['cost_fast']:.6g} at the fast step ({best['status_reference']}); "
+                            f"best.yaml is written at {REFERENCE_DT_S:g} s"))
+        if folder.best_yaml.exists():
+            shutil.copyfile(folder.best_yaml, folder.path / "best_fast.yaml")
+        ref_cfg = replace(cfg, **{"integrator.dt_s": REFERENCE_DT_S})
+        import dataclasses
+
+        ref_cfg = dataclasses.replace(ref_cfg, name=f"{tuner.base.name}_tuned")
+        dump_config(ref_cfg, folder.best_yaml, header="\n".join([
+            f"cpgwalk tune --fast: best parameters of run {folder.path}, confirmed at the reference step",
+            f"command: {' '.join(tuner.request.command) or '(python API)'}",
+            f"searched at dt = {dt_fast:g} s (integrator.fast_dt_s); the {len(rows)} lowest-cost candidates "
+            f"re-evaluated at dt = {REFERENCE_DT_S:g} s (confirm.csv)",
+            f"chosen: generation {g}, evaluation {k} (rank {i} at the fast step): cost {best['cost_reference']:.6g} "
+            f"at {REFERENCE_DT_S:g} s, {best['cost_fast']:.6g} at {dt_fast:g} s ({best['status_reference']})",
+            "the search's own best at the fast step: best_fast.yaml"]))
+        info = {}
+        if folder.best_json.exists():
+            try:
+                info = json.loads(folder.best_json.read_text())
+            except json.JSONDecodeError:
+                info = {}
+        info["confirmation"] = rec
+        atomic_write_text(folder.best_json, json.dumps(json_safe(info), indent=2) + "\n")
+    else:
+        rec["summary"] = "nothing to confirm (no finished evaluation)"
+    tuner.meta["confirmation"] = json_safe({k: v for k, v in rec.items() if k != "candidates"})
+    folder.write_meta(tuner.meta)
+    return rec
 
 
 def with_mode(cfg: Config, mode: str, dt: float) -> Config:

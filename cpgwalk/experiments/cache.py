@@ -77,8 +77,18 @@ def code_digest() -> str:
     return h.hexdigest()[:16]
 
 
+def without_fast_step(d: dict) -> dict:
+    """``d`` (a config as a plain dict) without ``integrator.fast_dt_s``: that value only says which step
+    ``--fast`` would choose and changes no result, so keys and hashes made before it existed stay valid."""
+    integ = d.get("integrator") if isinstance(d, dict) else None
+    if not isinstance(integ, dict) or "fast_dt_s" not in integ:
+        return d
+    return {**d, "integrator": {k: v for k, v in integ.items() if k != "fast_dt_s"}}
+
+
 def cell_key(kind: str, physics: dict, protocol: dict, spec: dict) -> str:
     """The cache key of one cell (see the module docstring)."""
+    physics = without_fast_step(physics)
     payload = {"kind": kind, "physics": physics, "protocol": protocol, "spec": spec, "code": code_digest()}
     return hashlib.sha256(canonical_json(payload).encode()).hexdigest()
 

@@ -121,6 +121,11 @@ def register(subparsers) -> None:
                    help="config override for every CONFIG (e.g. --set integrator.dt_s=5e-4); repeatable")
     p.add_argument("--max-cells", type=int, default=None, metavar="N",
                    help="compute at most N new cells, then stop (re-run to continue)")
+    p.add_argument("--fast", action="store_true",
+                   help="run at integrator.fast_dt_s (bench/fidelity.py's choice), then re-run the headline Fig. 7 "
+                        "cells and threshold brackets at 0.1 ms (DIR/confirm/, recorded in run.json and the report)")
+    p.add_argument("--confirm-cells", type=int, default=20, metavar="N",
+                   help="Fig. 7 cells per config and mode confirmed at 0.1 ms after --fast (default 20)")
     p.add_argument("--no-figures", action="store_true", help="write the tables only")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=cmd_robustness)
@@ -139,7 +144,11 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     from .spec import SpecError
 
     try:
-        overrides = parse_set(args.overrides)
+        overrides = user_overrides = parse_set(args.overrides)
+        if getattr(args, "fast", False):
+            overrides = _fast(args.configs, overrides)
+            if args.confirm_cells < 1:
+                raise SpecError(f"--confirm-cells {args.confirm_cells}: must be >= 1")
         name = resolve_experiment(args.experiment)
         settings = Settings(modes=args.modes, grid=args.grid, kphi_grid=args.kphi_grid, kphi_values=args.kphi_values,
                             kphi=args.kphi, reset_phases=args.reset_phases, calibrate_s=args.calibrate_seconds,
@@ -167,12 +176,51 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         print("cpgwalk robustness: interrupted; finished cells are kept in "
               f"{args.out / 'cells.jsonl'} (run the same command to continue)", file=sys.stderr)
         return 130
+    if getattr(args, "fast", False) and name != "report":
+        res["report"] = _confirm(args, name, settings, user_overrides, res.get("report"))
+    elif name != "report":
+        from ..config import load_config
+        from ..fast import fast_info
+        from .confirm import record
+
+        record(args.out, fast_info(load_config(args.configs[0], overrides), False), None)
     st = res.get("stats") or {}
     if not args.quiet:
         print(f"robustness {name}: {st.get('computed', 0)} cells computed, {st.get('cached', 0)} reused, "
               f"{st.get('pending', 0)} pending -> {args.out}"
               + (f" (report: {res['report']})" if res.get("report") else ""))
     return EXIT_PENDING if st.get("pending") else EXIT_OK
+
+
+def _fast(configs, overrides: dict) -> dict:
+    """The overrides at the configs' common ``integrator.fast_dt_s`` (see :mod:`cpgwalk.fast`)."""
+    from ..config import ConfigError
+    from ..fast import fast_overrides
+
+    found = {str(c): fast_overrides(c, overrides) for c in configs}
+    steps = {o["integrator.dt_s"] for o in found.values()}
+    if len(steps) > 1:
+        raise ConfigError(f"--fast: the configs have different integrator.fast_dt_s ({', '.join(map(str, steps))}); "
+                          f"give one with --set integrator.fast_dt_s=...")
+    return next(iter(found.values())) if found else dict(overrides)
+
+
+def _confirm(args, name: str, settings, user_overrides: dict, report: str | None) -> str | None:
+    """After a --fast run: the 0.1 ms confirmation (:mod:`.confirm`), recorded in run.json and the report."""
+    from ..config import load_config
+    from ..fast import fast_info
+    from .confirm import confirm_reference, record
+
+    log = (lambda m: None) if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
+    log("== 0.1 ms confirmation of the --fast run")
+    conf = confirm_reference(args.out, args.configs, name, settings, user_overrides, args.confirm_cells, log)
+    log(f"confirmation: {conf['summary']}")
+    record(args.out, fast_info(load_config(args.configs[0], settings.overrides), True), conf)
+    if report or (args.out / "report.md").exists():
+        from .report import build_report
+
+        return str(build_report(args.out))
+    return report
 
 
 def _argv(args: argparse.Namespace) -> list[str]:
@@ -187,4 +235,6 @@ def _argv(args: argparse.Namespace) -> list[str]:
             out += [flag, str(val)]
     for o in args.overrides:
         out += ["--set", o]
+    if getattr(args, "fast", False):
+        out += ["--fast", "--confirm-cells", str(args.confirm_cells)]
     return out

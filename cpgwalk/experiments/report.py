@@ -223,6 +223,19 @@ def _img(folder: str, names: Sequence[str] | None) -> list[str]:
     return [f"![{n}]({folder}/{n})" for n in (names or [])]
 
 
+def _integration_lines(run: dict) -> list[str]:
+    """The integration step of the run and, after ``--fast``, its 0.1 ms confirmation (issue 9)."""
+    info = run.get("integration") or {}
+    if not info.get("fast"):
+        return []
+    out = [f"Integration: **--fast**, dt = {info.get('dt_s')} s (integrator.fast_dt_s, from {info.get('source')}); "
+           f"the paper's step is {info.get('reference_dt_s')} s."]
+    c = run.get("confirmation")
+    if c:
+        out.append(f"Confirmation at {c.get('reference_dt_s')} s (`confirm/`): {c.get('summary')}.")
+    return out
+
+
 def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
     """Write ``<out>/report.md`` from the experiment summaries in ``out``; returns its path."""
     out = Path(out)
@@ -263,6 +276,7 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
             L.append(f"Cells this run: {st.get('computed', 0)} computed, {st.get('cached', 0)} reused from the "
                      f"cache, {st.get('pending', 0)} not run (cell budget). "
                      f"Wall time {_f(run.get('wall_s'), '.1f')} s.")
+        L += _integration_lines(run)
         L.append("")
 
     # ---------------------------------------------------------------- honest status
