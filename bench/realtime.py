@@ -8,7 +8,14 @@ Prints, and writes to ``--json FILE``:
   ``cores`` workers (total simulated seconds / wall seconds, median of repeats), and ``batch_speedup``, the
   median over repeats of aggregate / single, where each repeat times one single-core rollout and one batch back
   to back (the machine's speed drifts, so only side-by-side ratios are comparable);
+* ``rtf_fast`` and ``fast_dt_s``: the single-core factor at the fast step (``integrator.fast_dt_s`` of the config,
+  ``--fast``; chosen by ``bench/fidelity.py``), timed in the same repeats right beside ``rtf_single_core``, and
+  ``fast_speedup``, the median of the per-repeat ratios rtf_fast / rtf_single_core;
 * ``cores``: the workers used;
+* ``overhead_*``: what a batch pays besides simulating (issue 9): ``overhead_config_load_ms`` (YAML load and
+  validation of a config), ``overhead_job_unpickle_ms`` (a pickled :class:`~cpgwalk.sim.batch.RolloutJob`),
+  ``overhead_fresh_pool_s`` / ``overhead_shared_pool_s`` (wall time of a batch of ``cores`` 0.5 s rollouts
+  through :func:`~cpgwalk.sim.batch.rollout_batch` on a fresh pool, and again on the reused pool);
 * ``rtf_dt_0p5ms``, ``rtf_dt_1ms`` and ``..._max_dev_rad``: the same single-core factor at dt = 0.5 ms and 1 ms,
   and the largest joint-angle deviation from the 0.1 ms reference over the run (rad).
 
@@ -82,21 +89,58 @@ def _batch_once(ex: ProcessPoolExecutor, path: str, seconds: float, workers: int
     return sum(r[0] for r in results) / wall
 
 
-def single_and_batch(path: str, seconds: float, repeats: int, workers: int) -> tuple[float, float, float]:
-    """(single-core factor, batch aggregate factor, batch speed-up), each the median over ``repeats``.
+def single_and_batch(path: str, seconds: float, repeats: int, workers: int, fast_dt: float
+                     ) -> tuple[float, float, float, float, float]:
+    """(single-core factor, batch aggregate factor, batch speed-up, fast-step factor, fast speed-up), each the
+    median over ``repeats``.
 
-    Each repeat measures one single-core rollout and then one batch right after it, so the speed-up is the median
-    of ratios taken side by side (this machine's speed drifts by tens of percent from minute to minute).
+    Each repeat measures one single-core rollout at 0.1 ms, one at the fast step and then one batch right after
+    them, so the speed-ups are medians of ratios taken side by side (this machine's speed drifts by tens of
+    percent from minute to minute).
     """
-    singles, batches, ratios = [], [], []
+    singles, batches, ratios, fasts, fratios = [], [], [], [], []
+    _timed_rollout((path, 0.01, {"integrator.dt_s": fast_dt}))
     with ProcessPoolExecutor(max_workers=workers) as ex:
         list(ex.map(_warm, [path] * workers))  # import + load the compiled cache in every worker first
         for _ in range(repeats):
             simulated, wall = _timed_rollout((path, seconds, {"integrator.dt_s": 1e-4}))
             singles.append(simulated / wall)
+            simulated, wall = _timed_rollout((path, seconds, {"integrator.dt_s": fast_dt}))
+            fasts.append(simulated / wall)
+            fratios.append(fasts[-1] / singles[-1])
             batches.append(_batch_once(ex, path, seconds, workers))
             ratios.append(batches[-1] / singles[-1])
-    return statistics.median(singles), statistics.median(batches), statistics.median(ratios)
+    return (statistics.median(singles), statistics.median(batches), statistics.median(ratios),
+            statistics.median(fasts), statistics.median(fratios))
+
+
+def overheads(path: str, workers: int) -> dict[str, float]:
+    """Per-job costs of a batch besides simulating (see the module docstring)."""
+    import pickle
+
+    from cpgwalk.sim.batch import RolloutJob, rollout_batch, shutdown_pools
+
+    t0 = time.perf_counter()
+    for _ in range(5):
+        cfg = load_config(path)
+    load_ms = (time.perf_counter() - t0) / 5 * 1e3
+    blob = pickle.dumps(RolloutJob(cfg, 0.5))
+    t0 = time.perf_counter()
+    for _ in range(5):
+        pickle.loads(blob)
+    unpickle_ms = (time.perf_counter() - t0) / 5 * 1e3
+    jobs = [RolloutJob(cfg, 0.5)] * workers
+    shutdown_pools()
+    t0 = time.perf_counter()
+    rollout_batch(jobs, workers=workers)
+    fresh = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    rollout_batch(jobs, workers=workers)
+    shared = time.perf_counter() - t0
+    shutdown_pools()
+    return {"overhead_config_load_ms": load_ms, "overhead_job_unpickle_ms": unpickle_ms,
+            "overhead_job_pickle_kB": len(blob) / 1e3, "overhead_fresh_pool_s": fresh,
+            "overhead_shared_pool_s": shared}
 
 
 def max_deviation(path: str, seconds: float, dt: float, ref_q: np.ndarray, ref_t: np.ndarray) -> float:
@@ -125,8 +169,12 @@ def main(argv: list[str] | None = None) -> dict:
                  "simulated_s_no_fall_run": ref.end_time,
                  "status_reference": ref_with_fall["status"],
                  "time_walked_reference_s": ref_with_fall["time_walked_s"]}
-    single, agg, speedup = single_and_batch(a.config, a.seconds, a.repeats, a.workers)
+    fast_dt = cfg.integrator.fast_dt_s
+    single, agg, speedup, fast, fast_speedup = single_and_batch(a.config, a.seconds, a.repeats, a.workers, fast_dt)
     out["rtf_single_core"] = single
+    out["rtf_fast"] = fast
+    out["fast_dt_s"] = fast_dt
+    out["fast_speedup"] = fast_speedup
     out["cores"] = a.workers
     out["rtf_batch_aggregate"] = agg
     out["batch_speedup"] = speedup
@@ -134,6 +182,8 @@ def main(argv: list[str] | None = None) -> dict:
         _timed_rollout((a.config, 0.01, {"integrator.dt_s": dt}))
         out[key] = single_core(a.config, a.seconds, a.repeats, {"integrator.dt_s": dt})
         out[key + "_max_dev_rad"] = max_deviation(a.config, a.seconds, dt, ref.q, ref.t)
+    if a.workers > 1:
+        out.update(overheads(a.config, a.workers))
     out["cpu_count"] = os.cpu_count()
     for k, v in out.items():
         print(f"{k:>28}: {v:.4g}" if isinstance(v, float) else f"{k:>28}: {v}")
