@@ -115,7 +115,7 @@ def _add_simulate(sub) -> None:
     p.add_argument("--view", action="store_true",
                    help="also write the interactive viewer page viewer.html (see `cpgwalk view`)")
     p.add_argument("--fast", action="store_true",
-                   help="integrate at integrator.fast_dt_s (default 0.5 ms, from bench/fidelity.py) instead of "
+                   help="integrate at integrator.fast_dt_s (default 0.25 ms, from bench/fidelity.py) instead of "
                         "integrator.dt_s; recorded in summary.json")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary on stdout")
     p.set_defaults(func=cmd_simulate)

@@ -1,11 +1,13 @@
 """The fast integration mode (``--fast``, issue 9): integrate at ``integrator.fast_dt_s`` instead of ``dt_s``.
 
-``integrator.fast_dt_s`` (default 0.5 ms) is our choice, taken from the fidelity study ``bench/fidelity.py``
-(committed output ``docs/fidelity/fidelity.json`` and ``.png``): the largest step whose Fig. 7 push outcomes agree
-with the paper's 0.1 ms in >= 97 % of the cells and whose gait measures (speed, cycle, stance, RMS vs Winter)
-lie within 1 %. ``cpgwalk simulate --fast`` simply runs at that step; ``cpgwalk tune --fast`` searches at it and
-re-evaluates its best candidates at 0.1 ms; ``cpgwalk robustness --fast`` runs the suite at it and re-runs the
-headline cells and thresholds at 0.1 ms. Every output records :func:`fast_info`.
+``integrator.fast_dt_s`` (default 0.25 ms) is our choice, taken from the fidelity study ``bench/fidelity.py``
+(committed output ``docs/fidelity/fidelity.json`` and ``.png``): the largest step whose Fig. 7 push cells agree
+with the paper's 0.1 ms in >= 97 % of the cells (walked or not: 98.7 % of 150 cells at 0.25 ms; the full
+outcome class, which also separates early from late falls, agrees in 94.7 %, and no step above 0.1 ms reaches
+97 % on that reading) and whose gait measures (speed, cycle, stance, RMS vs Winter) lie within 1 % (0.08 %).
+``cpgwalk simulate --fast`` simply runs at that step; ``cpgwalk tune --fast`` searches at it and re-evaluates
+its best candidates at 0.1 ms; ``cpgwalk robustness --fast`` runs the suite at it and re-runs the headline
+cells and thresholds at 0.1 ms. Every output records :func:`fast_info`.
 """
 
 from __future__ import annotations

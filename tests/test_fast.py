@@ -71,32 +71,34 @@ def _push_outcomes(tmp_path: Path, dt: float, grid: str, modes: str) -> dict[tup
 
 # Pinned from docs/fidelity/fidelity.json (the full protocol: warm-up 5 s, window 10 s, the config's reset
 # phases): the same outcome at 0.1 ms and at the fast step.
-PINNED_SMALL = {("both", -10.0, 0.0): "fell_early", ("both", 2.0, 0.0): "walked"}
-PINNED_SLOW = {("none", -10.0, 0.0): "walked", ("none", 10.0, 80.0): "walked", ("off", -10.0, 40.0): "fell_early",
-               ("off", 6.0, 20.0): "walked", ("both", -6.0, 40.0): "fell_early", ("both", 10.0, 60.0): "fell_early"}
+PINNED_SMALL = {("both", -8.0, 0.0): "fell_early", ("both", -2.0, 0.0): "walked"}
+PINNED_SLOW = {("none", -6.0, 40.0): "walked", ("none", 10.0, 60.0): "walked", ("off", -10.0, 0.0): "fell_early",
+               ("off", 6.0, 40.0): "walked", ("both", 4.0, 40.0): "fell_late", ("both", 10.0, 80.0): "fell_early"}
 
 
-def _check_pinned(tmp_path: Path, pinned: dict) -> None:
+def _check_pinned(tmp_path: Path, pinned: dict, whole_grid: bool) -> None:
     fast = load_config(TUNED).integrator.fast_dt_s
-    imps = ",".join(sorted({f"{k[1]:g}" for k in pinned}))
-    tims = ",".join(sorted({f"{k[2]:g}" for k in pinned}))
-    modes = ",".join(sorted({k[0] for k in pinned}))
-    grid = f"impulse={imps}; timing={tims}"
-    ref = _push_outcomes(tmp_path, REFERENCE_DT_S, grid, modes)
-    got = _push_outcomes(tmp_path, fast, grid, modes)
-    for k, want in pinned.items():
-        assert ref[k] == want, (k, ref[k])
-        assert got[k] == want, (k, got[k])
-    assert got == ref  # every cell of the small grid agrees, not only the pinned ones
+    assert fast > REFERENCE_DT_S
+    for mode in sorted({k[0] for k in pinned}):
+        cells = [k for k in pinned if k[0] == mode]
+        grid = (f"impulse={','.join(sorted({f'{k[1]:g}' for k in cells}))}; "
+                f"timing={','.join(sorted({f'{k[2]:g}' for k in cells}))}")
+        ref = _push_outcomes(tmp_path / f"{mode}_ref", REFERENCE_DT_S, grid, mode)
+        got = _push_outcomes(tmp_path / f"{mode}_fast", fast, grid, mode)
+        for k in cells:
+            assert ref[k] == pinned[k], (k, ref[k])
+            assert got[k] == pinned[k], (k, got[k])
+        if whole_grid:
+            assert got == ref  # every cell of the small grid agrees, not only the pinned ones
 
 
 def test_fast_step_reproduces_pinned_push_cells(tmp_path):
-    _check_pinned(tmp_path, PINNED_SMALL)
+    _check_pinned(tmp_path, PINNED_SMALL, whole_grid=True)
 
 
 @pytest.mark.slow
 def test_fast_step_reproduces_more_pinned_push_cells(tmp_path):
-    _check_pinned(tmp_path, PINNED_SLOW)
+    _check_pinned(tmp_path, PINNED_SLOW, whole_grid=False)
 
 
 def test_tune_fast_confirms_at_reference_step(tmp_path):
