@@ -7,7 +7,11 @@ Subcommands
     Run one rollout and write into DIR (default ``runs/<config name>-<reset mode>``): ``trajectory.npz``,
     ``summary.json``, ``config.resolved.yaml`` and the Fig. 5 PNGs (:func:`cpgwalk.plots.fig5`). Every file is
     written atomically. A bad config or ``--set`` prints one line (the :class:`~cpgwalk.config.ConfigError`
-    message) to stderr and exits with code 2 before anything is written. CONFIG is a file or the name of a
+    message) to stderr and exits with code 2 before anything is written; so does a saved initial state that is
+    unreadable or malformed, an output folder or ``--save-state`` path that cannot be written, and a ``--seconds``
+    shorter than one integration step or longer than the recorder holds (:mod:`cpgwalk.validate`). The files
+    are collected in a hidden staging folder and moved into DIR at the end, ``summary.json`` last, so a failed
+    or interrupted run leaves no partial run folder. CONFIG is a file or the name of a
     shipped config (``tuned``, ``paper``; see ``cpgwalk configs``). ``--view`` also writes the interactive
     viewer page ``viewer.html`` (:mod:`cpgwalk.viewer`) beside the PNGs.
 
@@ -25,6 +29,8 @@ Other packages add subcommands: each module in :data:`PLUGINS` that can be impor
 ``register(subparsers)`` is called with the argparse subparsers object. A plugin adds its parser with
 ``subparsers.add_parser(...)`` and sets ``set_defaults(func=handler)``; ``handler(args)`` returns the exit code
 (``None`` means 0). A plugin module that does not exist is skipped silently; any other import error propagates.
+
+Ctrl-C in any command prints one line and returns 130 (a command that can be resumed says how).
 
 ``main(argv)`` returns the exit code instead of raising :class:`SystemExit` (also for argparse errors), so it
 can be called in-process.
@@ -48,6 +54,7 @@ PLUGINS: tuple[str, ...] = ("optimize.cli", "cpgwalk.experiments.cli")
 EXIT_OK = 0
 EXIT_FAILED = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
 
 SUMMARY_KEYS = ("status", "time_walked_s", "distance_m", "mean_speed_mps", "gait_cycle_s", "gait_cycle_std_s",
                 "stance_fraction")
@@ -119,10 +126,19 @@ def _add_simulate(sub) -> None:
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
+    """``cpgwalk simulate``: check every input, run, then write the outputs; returns the exit code.
+
+    Every input (config, overrides, saved initial state, ``--seconds`` against the recorder's limit, the output
+    folder and ``--save-state``) is checked before the rollout starts; a bad one prints one line and returns 2
+    with nothing written. The outputs are written into a hidden staging folder inside the output folder and
+    moved into place at the end, ``summary.json`` last: an interrupted or failed write leaves no partial run.
+    """
     from . import __version__, shipped
-    from .config import ConfigError, atomic_write_text, dump_config, json_safe, load_config
+    from .config import ConfigError, dump_config, json_safe, load_config
+    from .core import layout as L
     from .measures import summarize
     from .sim.simulator import Simulator
+    from .validate import check_out_dir, check_out_file, check_record_size, check_seconds, one_line
 
     # ---- everything that can be wrong with the input is checked before anything is written
     try:
@@ -138,31 +154,38 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         return _error(f"--seconds = {args.seconds}: must be > 0")
     try:
         cfg = load_config(args.config, overrides)
-        sim = Simulator(cfg)
     except ConfigError as exc:
-        return _error(shipped.wrong_kind_message(args.config, "model") or str(exc))
-    except (FileNotFoundError, ValueError) as exc:  # e.g. a saved initial state that cannot be read
-        return _error(str(exc))
-
+        return _error(shipped.wrong_kind_message(args.config, "model") or one_line(exc))
     mode = cfg.nervous.phase_reset.mode
     out = args.out if args.out is not None else Path("runs") / f"{cfg.name}-{mode}"
     seconds = cfg.scenario.duration_s if args.seconds is None else float(args.seconds)
+    try:
+        check_out_dir(out, "--out")
+        if args.save_state is not None:
+            check_out_file(args.save_state, "--save-state")
+        if args.seconds is not None:
+            check_seconds(seconds, cfg.integrator.dt_s, "--seconds")
+        record_every = max(1, int(round(cfg.integrator.record_dt_s / cfg.integrator.dt_s)))
+        check_record_size(seconds, cfg.integrator.dt_s, record_every, L.NREC,
+                          "--seconds" if args.seconds is not None else "scenario.duration_s")
+        sim = Simulator(cfg)  # reads and checks a saved scenario.initial_state
+    except (ConfigError, FileNotFoundError, ValueError) as exc:
+        return _error(one_line(exc))
 
-    # ---- run
+    # ---- run (Ctrl-C here: nothing has been written)
     t_wall = time.perf_counter()
     traj = sim.rollout(seconds, progress=not args.quiet)
     wall = time.perf_counter() - t_wall
     sim_s = traj.end_time - traj.start_time
+    state = sim.get_state() if args.save_state is not None else None
+    if state is not None:
+        try:
+            state.check(f"--save-state {args.save_state}")
+        except ValueError as exc:
+            print(f"cpgwalk: warning: final state not saved: {one_line(exc)}", file=sys.stderr)
+            state = None
 
-    # ---- outputs
-    out.mkdir(parents=True, exist_ok=True)
-    traj.save(out / "trajectory.npz")
-    dump_config(cfg, out / "config.resolved.yaml",
-                header=f"cpgwalk {__version__}: resolved config of {args.config}"
-                       + (f"\noverrides: {json.dumps(json_safe(overrides), default=str)}" if overrides else ""))
-    if args.save_state is not None:
-        sim.get_state().save(args.save_state)
-
+    # ---- outputs: staged, then moved into place (summary.json last)
     from .plots import gait_cycles, mean_joint_cycle, rms_vs_winter
 
     cyc = gait_cycles(traj, args.transient, 0)
@@ -186,33 +209,128 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         "cpgwalk_version": __version__,
     })
 
-    rc = EXIT_OK
-    plots: list[str] = []
-    if not args.no_plots:
-        from .plots import fig5
+    rc = EXIT_OK if args.save_state is None or state is not None else EXIT_FAILED
+    try:
+        with _Staging(out) as stage:
+            traj.save(stage.path / "trajectory.npz")
+            dump_config(cfg, stage.path / "config.resolved.yaml",
+                        header=f"cpgwalk {__version__}: resolved config of {args.config}"
+                               + (f"\noverrides: {json.dumps(json_safe(overrides), default=str)}"
+                                  if overrides else ""))
+            plots: list[str] = []
+            if not args.no_plots:
+                from .plots import fig5
 
-        try:
-            plots = [p.name for p in fig5(traj, sim.P, out, transient_s=args.transient)]
-        except Exception as exc:  # the run's data are still written; the failure is reported, not hidden
-            print(f"cpgwalk: warning: plotting failed: {type(exc).__name__}: {exc}", file=sys.stderr)
-            summary["plot_error"] = f"{type(exc).__name__}: {exc}"
-            rc = EXIT_FAILED
-    summary["plots"] = plots
-    if args.view:
-        from .viewer import VIEW_FILE, Run, write_view
+                try:
+                    plots = [p.name for p in fig5(traj, sim.P, stage.path, transient_s=args.transient)]
+                except Exception as exc:  # the run's data are still written; the failure is reported, not hidden
+                    print(f"cpgwalk: warning: plotting failed: {type(exc).__name__}: {one_line(exc)}",
+                          file=sys.stderr)
+                    summary["plot_error"] = f"{type(exc).__name__}: {exc}"
+                    rc = EXIT_FAILED
+            summary["plots"] = plots
+            if args.view:
+                from .viewer import VIEW_FILE, Run, write_view
 
-        try:
-            write_view(Run(traj, sim.P, cfg, json_safe(summary), str(out)), out / VIEW_FILE)
-            summary["viewer"] = VIEW_FILE
-        except Exception as exc:  # as for the plots: the data are written, the failure is reported
-            print(f"cpgwalk: warning: viewer page failed: {type(exc).__name__}: {exc}", file=sys.stderr)
-            summary["viewer_error"] = f"{type(exc).__name__}: {exc}"
-            rc = EXIT_FAILED
-    atomic_write_text(out / "summary.json", json.dumps(json_safe(summary), indent=2, default=str) + "\n")
+                try:
+                    write_view(Run(traj, sim.P, cfg, json_safe(summary), str(out)), stage.path / VIEW_FILE)
+                    summary["viewer"] = VIEW_FILE
+                except Exception as exc:  # as for the plots: the data are written, the failure is reported
+                    print(f"cpgwalk: warning: viewer page failed: {type(exc).__name__}: {one_line(exc)}",
+                          file=sys.stderr)
+                    summary["viewer_error"] = f"{type(exc).__name__}: {exc}"
+                    rc = EXIT_FAILED
+            (stage.path / "summary.json").write_text(json.dumps(json_safe(summary), indent=2, default=str) + "\n")
+            stage.commit(state, args.save_state)
+    except OSError as exc:
+        return _error(f"writing the outputs to {out} failed, nothing kept: {type(exc).__name__}: {one_line(exc)}")
 
     if not args.quiet:
         _print_summary(summary, out)
     return rc
+
+
+class _Staging:
+    """A hidden folder inside ``out`` that collects a run's files; :meth:`commit` moves them into ``out``.
+
+    On leaving the ``with`` block without a commit (an error, Ctrl-C) the staging folder is removed, and so is
+    ``out`` if this run created it and it is empty: nothing partial is left. The moves of :meth:`commit` run
+    with Ctrl-C deferred, ``summary.json`` last (it marks a complete run folder).
+    """
+
+    LAST = "summary.json"
+
+    def __init__(self, out: Path):
+        self.out = Path(out)
+        self.created: list[Path] = []
+        self.path: Path = self.out
+        self.done = False
+
+    def __enter__(self) -> "_Staging":
+        import tempfile
+
+        missing = []
+        p = self.out.absolute()
+        while not p.exists():
+            missing.append(p)
+            p = p.parent
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.created = missing  # innermost first
+        self.path = Path(tempfile.mkdtemp(dir=self.out, prefix=".partial-"))
+        return self
+
+    def commit(self, state: Any = None, state_path: Path | None = None) -> None:
+        """Move every staged file into ``out`` (and save ``state`` to ``state_path``), Ctrl-C deferred."""
+        with _defer_sigint():
+            if state is not None and state_path is not None:
+                state.save(state_path)
+            names = sorted((f.name for f in self.path.iterdir()), key=lambda n: n == self.LAST)
+            if self.LAST not in names:
+                raise OSError(f"{self.LAST} was not written")
+            old = self.out / self.LAST
+            if old.exists():  # the folder's previous run is no longer complete from here on
+                old.unlink()
+            for name in names:
+                (self.path / name).replace(self.out / name)
+            self.path.rmdir()
+            self.done = True
+
+    def __exit__(self, *exc: Any) -> None:
+        import shutil
+
+        if self.path != self.out and self.path.exists():
+            shutil.rmtree(self.path, ignore_errors=True)
+        if not self.done:
+            for d in self.created:  # innermost first; only folders this run made, only if empty
+                try:
+                    d.rmdir()
+                except OSError:
+                    break
+
+
+class _defer_sigint:
+    """Context manager: a Ctrl-C inside the block is raised as :class:`KeyboardInterrupt` when it ends."""
+
+    def __enter__(self) -> "_defer_sigint":
+        import signal
+        import threading
+
+        self.got = False
+        self.old = None
+        if threading.current_thread() is threading.main_thread():
+            self.old = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def _handler(self, *_: Any) -> None:
+        self.got = True
+
+    def __exit__(self, *exc: Any) -> None:
+        import signal
+
+        if self.old is not None:
+            signal.signal(signal.SIGINT, self.old)
+        if self.got and exc[0] is None:
+            raise KeyboardInterrupt
 
 
 def _print_summary(s: dict, out: Path) -> None:
@@ -287,12 +405,13 @@ def cmd_view(args: argparse.Namespace) -> int:
         return _error(f"--max-frames = {args.max_frames}: must be at least 2")
     if not (math.isfinite(args.max_rate) and args.max_rate > 0):
         return _error(f"--max-rate = {args.max_rate}: must be a finite number > 0")
+    from .validate import InputError, check_out_file
+
     out = args.out if args.out is not None else args.run_dir / VIEW_FILE
-    if out.is_dir():
-        return _error(f"--out {out}: is a folder; give the path of the HTML file to write")
     try:
         run = load_run(args.run_dir)
-    except ViewerError as exc:
+        check_out_file(out, "--out")
+    except (ViewerError, InputError) as exc:
         return _error(str(exc))
     path = write_view(run, out, args.max_rate, args.max_frames)
     print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB, {len(run.traj.t)} samples)")
@@ -341,7 +460,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # argparse usage errors (2), --help / --version (0)
         return int(exc.code) if isinstance(exc.code, int) else (0 if exc.code is None else EXIT_USAGE)
-    rc = args.func(args)
+    try:
+        rc = args.func(args)
+    except KeyboardInterrupt:  # a handler that knows how to resume prints its own line and returns 130
+        print(f"cpgwalk {args.command}: interrupted; nothing partial was written", file=sys.stderr)
+        return EXIT_INTERRUPTED
     return EXIT_OK if rc is None else int(rc)
 
 

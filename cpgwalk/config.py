@@ -537,19 +537,34 @@ _Loader.add_implicit_resolver(
 
 
 def read_yaml(path: str | os.PathLike) -> dict:
-    """Read one YAML mapping: an existing file, else a shipped config name (:func:`cpgwalk.shipped.resolve`)."""
+    """Read one YAML mapping: an existing file, else a shipped config name (:func:`cpgwalk.shipped.resolve`).
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file: not found, a folder, unreadable, not text, not valid YAML, not a mapping.
+    """
     from . import shipped
 
+    if Path(path).is_dir():
+        raise ConfigError(f"{path}: is a folder, not a config file")
     path = shipped.resolve(path)
     try:
-        with open(path) as fh:
+        with open(path, encoding="utf-8") as fh:
             data = yaml.load(fh, Loader=_Loader)
     except FileNotFoundError:
         raise ConfigError(f"config file not found: {path}") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path}: is a folder, not a config file") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not a text (UTF-8) file, not valid YAML (byte {exc.start})") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot be read ({exc.strerror or type(exc).__name__})") from None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: not valid YAML: {exc}") from None
+        msg = " ".join(str(exc).split())
+        raise ConfigError(f"{path}: not valid YAML: {msg[:300]}") from None
     if not isinstance(data, dict):
-        raise ConfigError(f"{path}: top level must be a mapping")
+        raise ConfigError(f"{path}: top level must be a mapping" + (" (the file is empty)" if data is None else ""))
     return data
 
 
@@ -618,9 +633,19 @@ def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None)
         data = copy.deepcopy(source)
         base = base_dir or Path.cwd()
     else:
+        if Path(source).is_dir():
+            raise ConfigError(f"{source}: is a folder, not a config file")
         path = shipped.resolve(source)
         data = read_yaml(path)
         base = path.parent
+    _inline_body(data, base, "the config mapping" if isinstance(source, dict) else str(source))
+    return data
+
+
+def _inline_body(data: dict, base: Path, src: str) -> None:
+    """Replace a ``body:`` preset path in ``data`` by the preset's mapping (relative to ``base``, else shipped)."""
+    from . import shipped
+
     body = data.get("body")
     if isinstance(body, str):
         # relative to the including file first, then a shipped preset name (``body/winter_h0918``)
@@ -628,12 +653,10 @@ def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None)
         if not bpath.is_file():
             hit = shipped.find(body)
             if hit is None:
-                src = "the config mapping" if isinstance(source, dict) else str(source)
                 raise ConfigError(shipped.not_found_message(body, "body preset", f"in {src}; not at {bpath}",
                                                             prefix="body/"))
             bpath = hit
         data["body"] = read_yaml(bpath)
-    return data
 
 
 def config_from_dict(data: dict) -> Config:
@@ -663,6 +686,8 @@ def load_config(source: str | os.PathLike | dict, overrides: dict[str, Any] | No
     data = resolve_dict(source, base_dir)
     for k, v in (overrides or {}).items():
         _set_dotted(data, k, v)
+        if k == "body":  # ``--set body=preset.yaml``: a path given here is relative to the working directory
+            _inline_body(data, base_dir or Path.cwd(), f"override body={v!r}")
     return config_from_dict(data)
 
 

@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from cpgwalk.config import ConfigError
+from cpgwalk.config import ConfigError, json_safe
 
 TUNE_HELP = "tune the nervous-system parameters with CMA-ES (resumable, parallel)"
 CALIBRATE_HELP = "set phi_off and phi_contact from a walk without phase reset (paper App. A.2)"
@@ -101,57 +101,145 @@ def _command(prog: str, args: argparse.Namespace) -> list[str]:
     return out
 
 
+def _remove_new_run(folder: Path, existed: bool) -> None:
+    """Remove what a new run wrote into ``folder`` before its first checkpoint (the run cannot be resumed)."""
+    from .records import RunFolder
+
+    f = RunFolder(folder)
+    if f.checkpoint.exists():
+        return  # resumable: kept
+    for p in (f.run_json, f.config, f.tune, f.space, f.log, f.evals, f.best_yaml, f.best_json, f.plot):
+        try:
+            p.unlink()
+        except OSError:
+            pass
+    if not existed:
+        try:
+            folder.rmdir()
+        except OSError:
+            pass
+
+
 def run_tune(args: argparse.Namespace) -> int:
-    """Handler of ``tune``: set up (or resume) the run, open the pool, run; 0 on success, 2 on a config error."""
+    """Handler of ``tune``: check, set up (or resume) the run, open the pool, run.
+
+    Returns 0 on success, 2 on bad input (one line on stderr; a new run leaves no folder behind), 130 on Ctrl-C
+    (with the command that resumes). A new run that fails before its first checkpoint (e.g. an unreachable
+    ``--scheduler``) removes the files it wrote.
+    """
     from cpgwalk.cli import UsageError, parse_set
+    from cpgwalk.validate import InputError, check_number, check_scheduler, one_line
 
     from .executors import open_pool
     from .runner import TuneError, TuneRequest, setup
 
+    def fail(msg: str) -> int:
+        print(f"cpgwalk tune: error: {msg}", file=sys.stderr)
+        return 2
+
+    out = Path(args.resume or args.out) if (args.resume or args.out) else None
+    existed = out is not None and out.exists()
+    new_run = not args.resume
     try:
-        if not args.out and not args.resume:
+        if out is None:
             raise ConfigError("give --out RUN_DIR for a new run or --resume RUN_DIR")
         if args.out and args.resume and Path(args.out).resolve() != Path(args.resume).resolve():
             raise ConfigError(f"--out {args.out} and --resume {args.resume} name different folders")
-        req = TuneRequest(out=Path(args.resume or args.out), config=args.config, tune_config=args.tune_config,
+        if args.dt is not None:
+            check_number(args.dt, "--dt", lo=0.0, lo_open=True)
+        if args.scheduler:
+            check_scheduler(args.scheduler)
+        req = TuneRequest(out=out, config=args.config, tune_config=args.tune_config,
                           tune_overrides=parse_set(args.tune_set), generations=args.generations,
                           popsize=args.popsize, seed=args.seed, dt=args.dt,
                           config_overrides=parse_set(getattr(args, "config_set", None)), resume=bool(args.resume),
                           stop_after=args.stop_after, quiet=args.quiet,
                           command=_command(getattr(args, "prog_name", "cpgwalk tune"), args))
         tuner = setup(req)
-        with open_pool(args.workers, args.scheduler, tuner.settings.run.retries) as pool:
+    except KeyboardInterrupt:
+        if new_run and out is not None:
+            _remove_new_run(out, existed)
+        print("cpgwalk tune: interrupted during set-up; nothing was started", file=sys.stderr)
+        return 130
+    except (ConfigError, TuneError, UsageError, InputError) as exc:
+        return fail(one_line(exc))
+    except (OSError, ValueError) as exc:  # e.g. a file that cannot be read
+        return fail(f"{type(exc).__name__}: {one_line(exc)}")
+    try:
+        try:
+            pool = open_pool(args.workers, args.scheduler, tuner.settings.run.retries)
+        except Exception as exc:
+            if new_run:
+                _remove_new_run(out, existed)
+            where = f"--scheduler {args.scheduler}" if args.scheduler else "the worker pool"
+            return fail(f"{where}: cannot start ({type(exc).__name__}: {one_line(exc)})"
+                        + ("; no run folder was left" if new_run else ""))
+        with pool:
             tuner.run(pool)
+    except KeyboardInterrupt:
+        if new_run:
+            _remove_new_run(out, existed)
+        if tuner.folder.checkpoint.exists():
+            print(f"cpgwalk tune: interrupted; resume with cpgwalk tune --resume {out}", file=sys.stderr)
+        else:
+            print("cpgwalk tune: interrupted before the first checkpoint; nothing kept", file=sys.stderr)
+        return 130
     except (ConfigError, TuneError, UsageError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+        return fail(one_line(exc))
     return 0
 
 
 def run_calibrate(args: argparse.Namespace) -> int:
-    """Handler of ``calibrate-reset``."""
+    """Handler of ``calibrate-reset``: every input is checked before the walk; 2 (one line) on bad input."""
     from cpgwalk.config import atomic_write_text, dump_config, load_config
+    from cpgwalk.core import layout as L
+    from cpgwalk.validate import (
+        InputError,
+        check_number,
+        check_out_file,
+        check_record_size,
+        check_seconds,
+        one_line,
+    )
 
     from .calibrate import LEGS, calibrate_reset, calibrated_config
 
+    def fail(msg: str) -> int:
+        print(f"cpgwalk calibrate-reset: error: {msg}", file=sys.stderr)
+        return 2
+
     try:
-        cfg = load_config(args.config, overrides={"integrator.dt_s": args.dt} if args.dt else None)
+        if args.dt is not None:
+            check_number(args.dt, "--dt", lo=0.0, lo_open=True)
+        check_number(args.seconds, "--seconds", lo=0.0, lo_open=True)
+        check_number(args.transient, "--transient", lo=0.0)
+        check_number(args.fall_margin, "--fall-margin", lo=0.0)
+        check_out_file(args.out, "--out")
+        if args.report:
+            check_out_file(args.report, "--report")
+            if Path(args.report).absolute() == Path(args.out).absolute():
+                raise InputError(f"--report {args.report}: the same file as --out")
+        cfg = load_config(args.config, overrides={"integrator.dt_s": args.dt} if args.dt is not None else None)
+        check_seconds(args.seconds, cfg.integrator.dt_s, "--seconds")
+        check_record_size(args.seconds, cfg.integrator.dt_s,
+                          max(1, int(round(cfg.integrator.record_dt_s / cfg.integrator.dt_s))), L.NREC, "--seconds")
         cal = calibrate_reset(cfg, args.seconds, transient_s=args.transient, fall_margin_s=args.fall_margin,
                               min_events=args.min_events)
         out_cfg = calibrated_config(cfg, cal, args.mode)
-    except ConfigError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    except (ConfigError, InputError, FileNotFoundError) as exc:
+        return fail(one_line(exc))
+    except ValueError as exc:
+        return fail(one_line(exc))
     report = cal.report()
     cmd = " ".join(_command(getattr(args, "prog_name", "cpgwalk calibrate-reset"), args))
     dump_config(out_cfg, args.out, f"cpgwalk calibrate-reset (paper App. A.2) of {args.config}\ncommand: {cmd}\n"
                                    + report + f"\nphase_reset.mode: {out_cfg.nervous.phase_reset.mode}")
     if args.report:
-        atomic_write_text(args.report, json.dumps({
+        atomic_write_text(args.report, json.dumps(json_safe({
             "config": args.config, "phi_off_rad": cal.phi_off_rad, "phi_contact_rad": cal.phi_contact_rad,
             "stats": cal.stats, "status": cal.status, "end_time_s": cal.end_time_s,
             "window_s": list(cal.window_s),
-            "events": [{"kind": k, "leg": LEGS[leg], "t_s": t, "phase_rad": ph} for k, leg, t, ph in cal.events]},
+            "events": [{"kind": k, "leg": LEGS[leg], "t_s": t, "phase_rad": ph} for k, leg, t, ph in cal.events]}),
             indent=2) + "\n")
     print(report)
     print(f"wrote {args.out} (phase_reset.mode {out_cfg.nervous.phase_reset.mode})")

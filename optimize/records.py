@@ -38,6 +38,13 @@ from typing import Any, Iterable
 from cpgwalk.config import Config, ConfigError, atomic_write_bytes, atomic_write_text, dump_config, json_safe, to_dict
 
 CHECKPOINT_FORMAT = 1
+META_KEYS = ("config_path", "seed", "popsize", "config_hash", "tune_hash", "sessions")
+"""Keys of ``run.json`` that ``--resume`` reads."""
+
+
+def _short(v: Any) -> str:
+    r = repr(v)
+    return r if len(r) <= 60 else r[:57] + "..."
 
 
 def config_hash(cfg: Config) -> str:
@@ -126,22 +133,80 @@ class RunFolder:
         atomic_write_text(self.run_json, json.dumps(meta, indent=2, default=str) + "\n")
 
     def read_meta(self) -> dict:
-        if not self.run_json.exists():
+        """``run.json``, checked: a readable JSON object with the keys a resume needs.
+
+        Raises
+        ------
+        ConfigError
+            One line naming the folder or file: no run there, not a folder, unreadable, not JSON, keys missing.
+        """
+        if not self.path.exists():
+            raise ConfigError(f"--resume {self.path}: no such folder")
+        if not self.path.is_dir():
+            raise ConfigError(f"--resume {self.path}: is a file, not a run folder")
+        if not self.run_json.is_file():
             raise ConfigError(f"--resume {self.path}: no run there (run.json missing)")
-        return json.loads(self.run_json.read_text())
+        try:
+            meta = json.loads(self.run_json.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, ValueError) as exc:
+            raise ConfigError(f"{self.run_json}: not readable as JSON ({type(exc).__name__}: "
+                              f"{' '.join(str(exc).split())[:200]})") from None
+        if not isinstance(meta, dict):
+            raise ConfigError(f"{self.run_json}: expected a JSON object, got {type(meta).__name__}")
+        missing = [k for k in META_KEYS if k not in meta]
+        if missing:
+            raise ConfigError(f"{self.run_json}: not a run record of cpgwalk tune (missing {', '.join(missing)})")
+        if not isinstance(meta["sessions"], list) or not meta["sessions"] \
+                or not all(isinstance(x, dict) for x in meta["sessions"]):
+            raise ConfigError(f"{self.run_json}: sessions must be a non-empty list of session records")
+        for k in ("seed", "popsize"):
+            if isinstance(meta[k], bool) or not isinstance(meta[k], int) or meta[k] < 0:
+                raise ConfigError(f"{self.run_json}: {k} = {meta[k]!r}, expected an integer >= 0")
+        return meta
 
     # ------------------------------------------------------------------ checkpoint
     def save_checkpoint(self, state: dict) -> None:
         atomic_write_bytes(self.checkpoint, pickle.dumps({"format": CHECKPOINT_FORMAT, **state}))
 
     def load_checkpoint(self) -> dict:
-        if not self.checkpoint.exists():
-            raise ConfigError(f"--resume {self.path}: checkpoint.pkl missing")
-        with open(self.checkpoint, "rb") as fh:
-            state = pickle.load(fh)
+        """The checkpoint, checked (format, the fields a resume needs, their types); the ES stays pickled.
+
+        Raises
+        ------
+        ConfigError
+            One line naming the file: missing (the run folder is then refused, never restarted over), empty,
+            truncated, not a checkpoint, another format, or a field of the wrong type.
+        """
+        f = self.checkpoint
+        if not f.is_file():
+            raise ConfigError(f"--resume {self.path}: checkpoint.pkl missing, so the run cannot be continued "
+                              f"(it is not restarted over); start a new run with another --out")
+        try:
+            data = f.read_bytes()
+            if not data:
+                raise ConfigError(f"{f}: empty file, not a checkpoint")
+            state = pickle.loads(data)
+        except ConfigError:
+            raise
+        except Exception as exc:  # UnpicklingError, EOFError, ValueError, ImportError, ...: a broken file
+            raise ConfigError(f"{f}: not a readable checkpoint ({type(exc).__name__}: "
+                              f"{' '.join(str(exc).split())[:200] or 'truncated?'})") from None
+        if not isinstance(state, dict):
+            raise ConfigError(f"{f}: not a checkpoint (a {type(state).__name__}, expected a mapping)")
         if state.get("format") != CHECKPOINT_FORMAT:
-            raise ConfigError(f"{self.checkpoint}: checkpoint format {state.get('format')} "
+            raise ConfigError(f"{f}: checkpoint format {state.get('format')} "
                               f"(this version reads {CHECKPOINT_FORMAT})")
+        for key, types, what in (("generation", int, "an integer >= 0"), ("evaluations", int, "an integer >= 0"),
+                                 ("es", bytes, "the pickled CMA-ES"), ("log", list, "a list of rows"),
+                                 ("elapsed_s", (int, float), "a number"), ("stop", str, "a string")):
+            v = state.get(key, None)
+            if key not in state or isinstance(v, bool) or not isinstance(v, types) \
+                    or (types is int and v < 0):
+                raise ConfigError(f"{f}: field {key} = {_short(v)}, expected {what}")
+        if len(state["log"]) != state["generation"]:
+            raise ConfigError(f"{f}: {len(state['log'])} log rows for generation {state['generation']}")
+        if state.get("best") is not None and not isinstance(state["best"], dict):
+            raise ConfigError(f"{f}: field best = {_short(state['best'])}, expected a mapping or None")
         return state
 
     # ------------------------------------------------------------------ tables

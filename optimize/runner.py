@@ -162,13 +162,7 @@ class Tuner:
                                      "tune_hash": self.meta["tune_hash"]})
 
     def _load(self) -> dict:
-        import pickle
-
-        st = self.folder.load_checkpoint()
-        if st.get("config_hash") != self.meta["config_hash"] or st.get("tune_hash") != self.meta["tune_hash"]:
-            raise ConfigError(f"{self.folder.checkpoint}: belongs to another config or tuning config than run.json")
-        st["es"] = pickle.loads(st["es"])
-        return st
+        return read_checkpoint(self.folder, self.meta)
 
     # ------------------------------------------------------------------ the loop
     def run(self, pool: EvalPool, eval_fn: Callable[[EvalJob], dict] = evaluate) -> dict:
@@ -326,6 +320,40 @@ class Tuner:
 
 
 # ----------------------------------------------------------------------------------------------- setup
+def read_checkpoint(folder: RunFolder, meta: dict) -> dict:
+    """The run's checkpoint with the CMA-ES unpickled, checked against ``run.json``.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file: missing, empty, truncated, another format, a field of the wrong type, an ES
+        that cannot be unpickled, or hashes that differ from ``run.json``'s.
+    """
+    import pickle
+
+    st = folder.load_checkpoint()
+    if st.get("config_hash") != meta["config_hash"] or st.get("tune_hash") != meta["tune_hash"]:
+        raise ConfigError(f"{folder.checkpoint}: belongs to another config or tuning config than run.json")
+    try:
+        es = pickle.loads(st["es"])
+    except Exception as exc:  # a damaged pickle inside a readable checkpoint
+        raise ConfigError(f"{folder.checkpoint}: field es is not a readable CMA-ES ({type(exc).__name__}: "
+                          f"{' '.join(str(exc).split())[:200]})") from None
+    if not (hasattr(es, "ask") and hasattr(es, "tell")):
+        raise ConfigError(f"{folder.checkpoint}: field es is a {type(es).__name__}, not a CMA-ES")
+    st["es"] = es
+    return st
+
+
+def resumed_target(meta: dict) -> int | None:
+    """The run's own target: the generations recorded by its last session that recorded one (None if none)."""
+    for sess in reversed(meta.get("sessions") or []):
+        g = sess.get("generations_target") if isinstance(sess, dict) else None
+        if isinstance(g, int) and not isinstance(g, bool) and g >= 1:
+            return g
+    return None
+
+
 def _tune_hash(settings: TuneSettings, space: ParamSpace) -> str:
     blob = json.dumps({"settings": settings_hash(settings), "space": space.table()}, sort_keys=True, default=repr)
     return hashlib.sha256(blob.encode()).hexdigest()
@@ -349,11 +377,17 @@ def setup(req: TuneRequest) -> Tuner:
         Bad config, tuning config, parameter name or bound; an existing run without ``--resume``; on resume, a
         config or tuning config that differs from the run's (the message lists the differences).
     """
+    from cpgwalk.validate import check_out_dir
+
     folder = RunFolder(req.out)
     meta: dict = folder.read_meta() if req.resume else {}
-    if not req.resume and folder.holds_run():
-        raise ConfigError(f"--out {folder.path}: already holds a run; continue it with --resume {folder.path} "
-                          f"or choose another folder")
+    if req.resume:
+        done = read_checkpoint(folder, meta)["generation"]  # a folder without a readable checkpoint is refused
+    else:
+        check_out_dir(folder.path, "--out")
+        if folder.holds_run() or folder.checkpoint.exists():
+            raise ConfigError(f"--out {folder.path}: already holds a run; continue it with --resume {folder.path} "
+                              f"or choose another folder")
     config_path = req.config or meta.get("config_path")
     if not config_path:
         raise ConfigError("a CONFIG file is needed (e.g. configs/paper.yaml)")
@@ -369,12 +403,22 @@ def setup(req: TuneRequest) -> Tuner:
     if dt is None and settings.run.dt_s > 0:
         dt = settings.run.dt_s
     cfg_over = dict(req.config_overrides or (meta.get("config_overrides", {}) if req.resume else {}))
-    if dt:
+    if dt is not None:
+        if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (math.isfinite(dt) and dt > 0):
+            raise ConfigError(f"--dt {dt}: must be a finite step > 0 [s]")
         cfg_over["integrator.dt_s"] = float(dt)
     base = load_config(config_path, overrides=cfg_over or None)
     space = ParamSpace.from_settings(settings.space, base)
     c_hash, t_hash = config_hash(base), _tune_hash(settings, space)
-    generations = req.generations if req.generations is not None else settings.run.generations
+    if req.generations is not None:
+        generations = req.generations
+    elif req.resume:  # the run's own target, not the tuning config's default
+        generations = resumed_target(meta) or settings.run.generations
+    else:
+        generations = settings.run.generations
+    if req.resume and not req.quiet and req.generations is not None and generations < done:
+        print(f"warning: --resume {folder.path}: --generations {generations} is below the {done} generations "
+              f"done; nothing to run", file=sys.stderr)
     session = {"command": req.command, "cwd": os.getcwd(), "started": _now(), "git": git_revision(),
                "host": platform.node(), "generations_target": None}
     if req.resume:

@@ -118,8 +118,8 @@ class CPGWalkEnv(gym.Env):
 
     ## Action Space
     A `Box(-1, 1, (n,), float32)`, the concatenation of the segments named in `action_mode`, always in the
-    order weights, posture_gains, residual. Actions are clipped into [-1, 1]; a non-finite action raises
-    `ValueError`. Each value is held over the control period. The simulator recomputes the muscle command at the
+    order weights, posture_gains, residual. Actions are clipped into [-1, 1]; a non-finite action (NaN, +inf or
+    -inf anywhere) raises `ValueError` before the simulator is touched. Each value is held over the control period. The simulator recomputes the muscle command at the
     start of every call, so a residual or weight change acts from the first integration step of the control
     period, and a posture-parameter change reaches $Pos_m$ after the posture delay (eq. 10).
 
@@ -439,6 +439,9 @@ class CPGWalkEnv(gym.Env):
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"got {render_mode!r}")
         self.render_mode = render_mode
+        for name, val in (("width", width), ("height", height)):
+            if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 1:
+                raise ValueError(f"{name} must be an integer >= 1 [pixels], got {val!r}")
         self.width, self.height = int(width), int(height)
         self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.dt))}
         self._fig = None
@@ -518,9 +521,13 @@ class CPGWalkEnv(gym.Env):
             action = np.asarray(action, dtype=np.float64)
             if action.shape != self._act_shape:
                 raise ValueError(f"action must have shape {self._act_shape}, got {action.shape}")
-        # clip into [-1, 1]; a NaN passes through and is rejected by the simulator's setters
+        # clip into [-1, 1]; a non-finite value (NaN or +-inf) is refused before anything changes
         a = self._a
         a[:] = action  # float64 copy; clipping in one dtype is faster than a mixed-dtype ufunc
+        if not np.isfinite(a).all():
+            bad = np.flatnonzero(~np.isfinite(a))
+            raise ValueError(f"action holds non-finite value(s) at index {bad.tolist()[:5]} "
+                             f"(e.g. {a[bad[0]]}); actions must be finite")
         np.minimum(np.maximum(a, -1.0, out=a), 1.0, out=a)
         sim = self.sim
         D = self._D

@@ -135,12 +135,24 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     """Handler of ``cpgwalk robustness`` (returns the exit code)."""
     from ..cli import UsageError, parse_set
     from ..config import ConfigError
+    from ..validate import InputError, check_number, check_out_dir, check_scheduler
     from .run import Settings, load_entries, resolve_experiment, run_experiments
     from .spec import SpecError
 
     try:
         overrides = parse_set(args.overrides)
         name = resolve_experiment(args.experiment)
+        for flag, val, lo_open in (("--seconds", args.seconds, True), ("--warmup", args.warmup, False),
+                                   ("--early", args.early, True), ("--resets-on", args.resets_on, False),
+                                   ("--widen-target", args.widen_target, True),
+                                   ("--widen-factor", args.widen_factor, True)):
+            if val is not None:
+                check_number(val, flag, lo=0.0, lo_open=lo_open)
+        if args.seeds < 1:
+            raise InputError(f"--seeds = {args.seeds}: must be >= 1")
+        check_out_dir(args.out, "--out")  # before any cell is computed
+        if args.scheduler:
+            check_scheduler(args.scheduler)
         settings = Settings(modes=args.modes, grid=args.grid, kphi_grid=args.kphi_grid, kphi_values=args.kphi_values,
                             kphi=args.kphi, reset_phases=args.reset_phases, calibrate_s=args.calibrate_seconds,
                             resets_on_s=args.resets_on, seeds=args.seeds, seed=args.seed, noise=args.noise,
@@ -156,7 +168,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
             if not args.configs:
                 raise SpecError(f"--experiment {name} needs at least one CONFIG")
             load_entries(args.configs, overrides)  # every config checked before anything is written
-    except (UsageError, SpecError, ConfigError) as exc:
+    except (UsageError, SpecError, ConfigError, InputError) as exc:
         return _error(str(exc))
     except (FileNotFoundError, ValueError) as exc:
         return _error(str(exc))

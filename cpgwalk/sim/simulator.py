@@ -20,8 +20,9 @@ from ..config import Config, ConfigError, load_config, to_dict
 from ..core import layout as L
 from ..core.integrator import prime, refresh_command, run
 from ..params import build_params, delay_steps
+from ..validate import MAX_EVENT_BYTES, check_record_size
 from .initial import winter_heel_contact
-from .state import SimState
+from .state import SimState, StateError
 from .trajectory import Trajectory
 
 _NO_REC = np.zeros((0, L.NREC))  # shared empty trajectory buffer of step() (nothing is ever written to it)
@@ -81,7 +82,7 @@ class Simulator:
         if spec == "winter_heel_contact":
             return self.make_state(winter_heel_contact(self.config, self.P))
         st = SimState.load(spec)
-        self._check_state(st)
+        self._check_state(st, str(spec))
         return st
 
     def make_state(self, x: np.ndarray) -> SimState:
@@ -96,11 +97,15 @@ class Simulator:
         prime(st.x, st.D, st.pos_buf, st.tac_buf, self.P, self._zero)
         return st
 
-    def _check_state(self, st: SimState) -> None:
+    def _check_state(self, st: SimState, where: str = "state") -> None:
+        if not isinstance(st, SimState):
+            raise TypeError(f"{where}: expected a SimState, got {type(st).__name__}")
+        st.check(where)
         if abs(st.dt - self.dt) > 1e-15 or st.pos_buf.shape[0] != max(self.n_pos, 1) \
                 or st.tac_buf.shape[0] != max(self.n_tac, 1):
-            raise ConfigError(f"saved state (dt={st.dt}, delay lines {st.pos_buf.shape[0]}/{st.tac_buf.shape[0]} "
-                              f"steps) does not match this config (dt={self.dt}, {self.n_pos}/{self.n_tac} steps)")
+            raise StateError(f"{where}: saved with dt={st.dt}, delay lines {st.pos_buf.shape[0]}/"
+                             f"{st.tac_buf.shape[0]} steps; this config has dt={self.dt}, "
+                             f"{max(self.n_pos, 1)}/{max(self.n_tac, 1)} steps")
 
     def reset(self, state: SimState | None = None) -> SimState:
         """Reset to ``state`` (copied) or to the configured initial state; returns the live state."""
@@ -108,8 +113,6 @@ class Simulator:
             self.state = self.initial_state()
         else:
             self._check_state(state)
-            if not (np.all(np.isfinite(state.x)) and np.all(np.isfinite(state.D))):
-                raise ValueError("state contains non-finite values")
             self.state = state.copy()
         self._ev_count0 = int(self.state.D[L.D_NEV])
         return self.state
@@ -222,8 +225,23 @@ class Simulator:
     def step(self, n_steps: int, residual: np.ndarray | None = None) -> str:
         """Advance ``n_steps`` integration steps with a constant residual muscle input; returns the status.
 
+        Parameters
+        ----------
+        n_steps : int
+            Whole number of integration steps, >= 0 (a float is accepted only if it is integral, e.g. ``3.0``;
+            use :meth:`step_seconds` for a duration).
+        residual : (18,) array, optional
+            Residual muscle input, finite.
+
+        Raises
+        ------
+        ValueError
+            ``n_steps`` is not a whole number >= 0, or its event log would exceed
+            :data:`cpgwalk.validate.MAX_EVENT_BYTES`; ``residual`` has the wrong shape or non-finite values.
+
         Events are kept in a log that grows as needed; see :meth:`events`.
         """
+        n_steps = self._check_n_steps(n_steps)
         st = self.state
         r = self._residual(residual)
         self._ensure_event_room(n_steps)
@@ -233,8 +251,19 @@ class Simulator:
             st.D[L.D_STATUS] = L.STATUS_DIVERGED
             return self.status
         refresh_command(st.x, st.D, st.pos_buf, self.P, r)
-        run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, int(n_steps), r, 0, _NO_REC, 0, self._ev)
+        run(st.x, st.D, st.pos_buf, st.tac_buf, self.P, n_steps, r, 0, _NO_REC, 0, self._ev)
         return self.status
+
+    @staticmethod
+    def _check_n_steps(n_steps: Any) -> int:
+        if isinstance(n_steps, (bool, np.bool_)) or not isinstance(n_steps, (int, float, np.integer, np.floating)):
+            raise ValueError(f"n_steps = {n_steps!r}: must be a whole number of integration steps >= 0")
+        if isinstance(n_steps, (float, np.floating)) and not (np.isfinite(n_steps) and float(n_steps).is_integer()):
+            raise ValueError(f"n_steps = {n_steps!r}: must be a whole number of integration steps >= 0 "
+                             f"(use step_seconds for a duration)")
+        if n_steps < 0:
+            raise ValueError(f"n_steps = {n_steps!r}: must be >= 0")
+        return int(n_steps)
 
     def step_seconds(self, seconds: float, residual: np.ndarray | None = None) -> str:
         return self.step(self._n_steps(seconds), residual)
@@ -247,6 +276,10 @@ class Simulator:
 
     def _ensure_event_room(self, n_steps: int) -> None:
         need = int(self.state.D[L.D_NEV]) + 16 + int(40 * n_steps * self.dt)
+        if need * L.EV_COLS * 8 > MAX_EVENT_BYTES:
+            raise ValueError(f"n_steps = {n_steps}: {n_steps * self.dt:g} s in one call would need an event log of "
+                             f"{need * L.EV_COLS * 8 / 2 ** 30:.3g} GiB (at most {MAX_EVENT_BYTES / 2 ** 30:g} GiB); "
+                             f"step in shorter calls")
         if need > self._ev.shape[0]:
             new = np.zeros((max(need, 2 * self._ev.shape[0]), L.EV_COLS))
             new[:self._ev.shape[0]] = self._ev
@@ -262,9 +295,20 @@ class Simulator:
         """Run from the current state for ``seconds`` (default ``scenario.duration_s``) and record it.
 
         The run stops early when the model falls or diverges; the trajectory then ends there.
+
+        Raises
+        ------
+        ValueError
+            ``seconds`` is negative or not finite, or its trajectory would exceed
+            :data:`cpgwalk.validate.MAX_RECORD_BYTES` (the message gives the size it would need); ``chunk_s`` is not
+            a finite number > 0; ``residual`` has the wrong shape or non-finite values.
         """
         seconds = self.config.scenario.duration_s if seconds is None else seconds
         n_total = self._n_steps(seconds)
+        check_record_size(seconds, self.dt, self.record_every, L.NREC, flag="seconds")
+        if not (isinstance(chunk_s, (int, float, np.integer, np.floating)) and np.isfinite(chunk_s)
+                and chunk_s > 0):
+            raise ValueError(f"chunk_s = {chunk_s!r}: must be a finite number > 0")
         r = self._residual(residual)
         st = self.state
         t0 = self.time
@@ -280,7 +324,9 @@ class Simulator:
         if np.all(np.isfinite(st.x)):  # a state that is already non-finite gives no rows, never NaN rows
             record(st.x, st.D, self.P, rec, 0, np.zeros(L.NMUS), np.zeros(L.NQ), np.empty((4, 54)))
             rows = 1
-        chunk = max(1, self._n_steps(chunk_s)) if progress else n_total
+        # always in chunks of whole recording periods (bit-identical to one call, see the tests): Ctrl-C is
+        # noticed between chunks, and the event log is allocated per chunk
+        chunk = max(1, self._n_steps(chunk_s) // self.record_every) * self.record_every
         bar = _progress(seconds, progress, self.config.name)
         done = 0
         try:
