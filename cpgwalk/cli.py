@@ -269,13 +269,10 @@ class _Staging:
     def __enter__(self) -> "_Staging":
         import tempfile
 
-        missing = []
-        p = self.out.absolute()
-        while not p.exists():
-            missing.append(p)
-            p = p.parent
+        from .validate import missing_folders
+
+        self.created = missing_folders(self.out)  # innermost first
         self.out.mkdir(parents=True, exist_ok=True)
-        self.created = missing  # innermost first
         self.path = Path(tempfile.mkdtemp(dir=self.out, prefix=".partial-"))
         return self
 
@@ -300,12 +297,10 @@ class _Staging:
 
         if self.path != self.out and self.path.exists():
             shutil.rmtree(self.path, ignore_errors=True)
-        if not self.done:
-            for d in self.created:  # innermost first; only folders this run made, only if empty
-                try:
-                    d.rmdir()
-                except OSError:
-                    break
+        if not self.done:  # only folders this run made, only if empty
+            from .validate import remove_empty_folders
+
+            remove_empty_folders(self.created)
 
 
 class _defer_sigint:
@@ -454,16 +449,22 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit code."""
-    parser = build_parser()
+    """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit code.
+
+    Ctrl-C anywhere (also while the parser and plugins load) prints one line and returns 130; a handler that
+    can be resumed catches it itself and says how.
+    """
+    command = "cpgwalk"
     try:
-        args = parser.parse_args(argv)
-    except SystemExit as exc:  # argparse usage errors (2), --help / --version (0)
-        return int(exc.code) if isinstance(exc.code, int) else (0 if exc.code is None else EXIT_USAGE)
-    try:
+        parser = build_parser()
+        try:
+            args = parser.parse_args(argv)
+        except SystemExit as exc:  # argparse usage errors (2), --help / --version (0)
+            return int(exc.code) if isinstance(exc.code, int) else (0 if exc.code is None else EXIT_USAGE)
+        command = f"cpgwalk {args.command}"
         rc = args.func(args)
-    except KeyboardInterrupt:  # a handler that knows how to resume prints its own line and returns 130
-        print(f"cpgwalk {args.command}: interrupted; nothing partial was written", file=sys.stderr)
+    except KeyboardInterrupt:
+        print(f"{command}: interrupted; nothing partial was written", file=sys.stderr)
         return EXIT_INTERRUPTED
     return EXIT_OK if rc is None else int(rc)
 

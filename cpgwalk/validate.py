@@ -25,6 +25,8 @@ MAX_RECORD_BYTES = 2 * 2 ** 30
 """Largest trajectory buffer one rollout may allocate [bytes] (2 GiB: about 37 simulated minutes at 1 ms)."""
 MAX_EVENT_BYTES = 2 * 2 ** 30
 """Largest event-log buffer one ``step``/``rollout`` call may allocate [bytes]."""
+MAX_DELAY_BYTES = 2 ** 28
+"""Largest delay line (posture or tactile) a simulator may allocate [bytes] (256 MiB: 1.9e6 posture steps)."""
 
 
 class InputError(ConfigError):
@@ -52,6 +54,25 @@ def _check_parents(path: Path, flag: str) -> None:
         raise InputError(f"{flag} {path}: {anc} is a file, not a folder")
     if not os.access(anc, os.W_OK | os.X_OK):
         raise InputError(f"{flag} {path}: cannot create it, {anc} is not writable")
+
+
+def missing_folders(path: str | os.PathLike) -> list[Path]:
+    """``path`` and its ancestors that do not exist yet, innermost first (what ``mkdir(parents=True)`` makes)."""
+    out = []
+    p = Path(path).absolute()
+    while not p.exists() and p != p.parent:
+        out.append(p)
+        p = p.parent
+    return out
+
+
+def remove_empty_folders(folders: list[Path]) -> None:
+    """Remove the folders (innermost first) that are empty; stop at the first that is not (undo of mkdir)."""
+    for d in folders:
+        try:
+            d.rmdir()
+        except OSError:
+            break
 
 
 def check_out_dir(path: str | os.PathLike, flag: str = "--out") -> Path:

@@ -101,8 +101,11 @@ def _command(prog: str, args: argparse.Namespace) -> list[str]:
     return out
 
 
-def _remove_new_run(folder: Path, existed: bool) -> None:
-    """Remove what a new run wrote into ``folder`` before its first checkpoint (the run cannot be resumed)."""
+def _remove_new_run(folder: Path, created: list[Path]) -> None:
+    """Remove what a new run wrote into ``folder`` before its first checkpoint (the run cannot be resumed), and
+    the folders it made (``created``, innermost first) if they are empty."""
+    from cpgwalk.validate import remove_empty_folders
+
     from .records import RunFolder
 
     f = RunFolder(folder)
@@ -113,11 +116,7 @@ def _remove_new_run(folder: Path, existed: bool) -> None:
             p.unlink()
         except OSError:
             pass
-    if not existed:
-        try:
-            folder.rmdir()
-        except OSError:
-            pass
+    remove_empty_folders(created)
 
 
 def run_tune(args: argparse.Namespace) -> int:
@@ -128,7 +127,7 @@ def run_tune(args: argparse.Namespace) -> int:
     ``--scheduler``) removes the files it wrote.
     """
     from cpgwalk.cli import UsageError, parse_set
-    from cpgwalk.validate import InputError, check_number, check_scheduler, one_line
+    from cpgwalk.validate import InputError, check_number, check_scheduler, missing_folders, one_line
 
     from .executors import open_pool
     from .runner import TuneError, TuneRequest, setup
@@ -138,7 +137,7 @@ def run_tune(args: argparse.Namespace) -> int:
         return 2
 
     out = Path(args.resume or args.out) if (args.resume or args.out) else None
-    existed = out is not None and out.exists()
+    created = missing_folders(out) if out is not None else []
     new_run = not args.resume
     try:
         if out is None:
@@ -158,7 +157,7 @@ def run_tune(args: argparse.Namespace) -> int:
         tuner = setup(req)
     except KeyboardInterrupt:
         if new_run and out is not None:
-            _remove_new_run(out, existed)
+            _remove_new_run(out, created)
         print("cpgwalk tune: interrupted during set-up; nothing was started", file=sys.stderr)
         return 130
     except (ConfigError, TuneError, UsageError, InputError) as exc:
@@ -170,7 +169,7 @@ def run_tune(args: argparse.Namespace) -> int:
             pool = open_pool(args.workers, args.scheduler, tuner.settings.run.retries)
         except Exception as exc:
             if new_run:
-                _remove_new_run(out, existed)
+                _remove_new_run(out, created)
             where = f"--scheduler {args.scheduler}" if args.scheduler else "the worker pool"
             return fail(f"{where}: cannot start ({type(exc).__name__}: {one_line(exc)})"
                         + ("; no run folder was left" if new_run else ""))
@@ -178,7 +177,7 @@ def run_tune(args: argparse.Namespace) -> int:
             tuner.run(pool)
     except KeyboardInterrupt:
         if new_run:
-            _remove_new_run(out, existed)
+            _remove_new_run(out, created)
         if tuner.folder.checkpoint.exists():
             print(f"cpgwalk tune: interrupted; resume with cpgwalk tune --resume {out}", file=sys.stderr)
         else:

@@ -20,7 +20,7 @@ from ..config import Config, ConfigError, load_config, to_dict
 from ..core import layout as L
 from ..core.integrator import prime, refresh_command, run
 from ..params import build_params, delay_steps
-from ..validate import MAX_EVENT_BYTES, check_record_size
+from ..validate import MAX_DELAY_BYTES, MAX_EVENT_BYTES, check_record_size
 from .initial import winter_heel_contact
 from .state import SimState, StateError
 from .trajectory import Trajectory
@@ -60,6 +60,13 @@ class Simulator:
         self.n_pos = delay_steps(config.nervous.posture.delay_s, self.dt)
         self.n_tac = delay_steps(config.nervous.phase_reset.tau_tactile_s, self.dt)
         self.record_every = delay_steps(config.integrator.record_dt_s, self.dt)
+        for key, delay, n, cols in (("nervous.posture.delay_s", config.nervous.posture.delay_s, self.n_pos, L.NMUS),
+                                    ("nervous.phase_reset.tau_tactile_s", config.nervous.phase_reset.tau_tactile_s,
+                                     self.n_tac, 2)):
+            if n * cols * 8 > MAX_DELAY_BYTES:
+                raise ConfigError(f"integrator.dt_s = {self.dt:g}: the delay line of {key} = {delay:g} s would hold "
+                                  f"{n:.3g} steps ({n * cols * 8 / 2 ** 30:.3g} GiB, at most "
+                                  f"{MAX_DELAY_BYTES / 2 ** 30:g} GiB); use a larger integration step")
         self._zero = np.zeros(L.NMUS)
         self._ev = np.zeros((256, L.EV_COLS))
         self.state: SimState

@@ -107,9 +107,10 @@ class SimState:
         try:
             if p.stat().st_size == 0:
                 raise StateError(f"{path}: empty file, not a saved state (.npz)")
-            with np.load(p, allow_pickle=False) as z:
-                if not hasattr(z, "files"):
-                    raise StateError(f"{path}: a single array, not a saved state (.npz with x, D, pos_buf, tac_buf)")
+            z = np.load(p, allow_pickle=False)
+            if not isinstance(z, np.lib.npyio.NpzFile):
+                raise StateError(f"{path}: a single array, not a saved state (.npz with x, D, pos_buf, tac_buf)")
+            with z:
                 missing = [k for k in ("x", "D", "pos_buf", "tac_buf", "dt", "version", "nx", "nd")
                            if k not in z.files]
                 if missing:
