@@ -434,10 +434,20 @@ def _load_plugins(sub) -> None:
             reg(sub)
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line usage error (``PROG: error: MESSAGE (see PROG --help)``), exit code 2.
+
+    The subcommand parsers (plugins' too) are made by ``add_parser``, which uses the class of the main parser."""
+
+    def error(self, message: str):  # type: ignore[override]
+        msg = " ".join(str(message).split())
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {msg} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
 
-    parser = argparse.ArgumentParser(prog="cpgwalk", description="Aoi et al. (2010) CPG walking model.")
+    parser = _Parser(prog="cpgwalk", description="Aoi et al. (2010) CPG walking model.")
     parser.add_argument("--version", action="version", version=f"cpgwalk {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True

@@ -508,6 +508,8 @@ def _validate(cfg: Config) -> None:
         n = val / dt
         if abs(n - round(n)) > 1e-6 * max(1.0, n):
             _fail(key, val, f"must be a whole number of integration steps (integrator.dt_s = {dt})")
+        if key == "integrator.record_dt_s" and round(n) < 1:
+            _fail(key, val, f"must be at least one integration step (integrator.dt_s = {dt})")
     m = cfg.body.muscles
     for name in MUSCLES:
         if m.get(name) is None:

@@ -22,15 +22,22 @@ TUNE_HELP = "tune the nervous-system parameters with CMA-ES (resumable, parallel
 CALIBRATE_HELP = "set phi_off and phi_contact from a walk without phase reset (paper App. A.2)"
 
 
+def _int(s: str) -> int:
+    try:
+        return int(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{s!r}: not a whole number") from None
+
+
 def _positive_int(s: str) -> int:
-    v = int(s)
+    v = _int(s)
     if v < 1:
         raise argparse.ArgumentTypeError(f"{s}: must be >= 1")
     return v
 
 
 def _nonneg_int(s: str) -> int:
-    v = int(s)
+    v = _int(s)
     if v < 0:
         raise argparse.ArgumentTypeError(f"{s}: must be >= 0")
     return v

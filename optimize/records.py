@@ -12,7 +12,8 @@ file                content
                     rows, the best evaluation and the counters; the one source of truth on resume
 ``log.csv``         one row per generation (rewritten from the checkpoint's rows)
 ``evals.csv``       one row per evaluation: cost, failed/attempts, status, every term and measure, and the
-                    parameter values (appended per generation; truncated to the checkpoint on resume)
+                    parameter values (appended per generation; truncated to the checkpoint on resume); a
+                    measure that is not defined (e.g. no complete gait cycle) is an empty cell
 ``best.yaml``       the best parameters as a complete config (header: command, generation, cost, wall time)
 ``best.json``       cost terms and measures of the best evaluation
 ``convergence.png`` best-so-far, generation best and median cost, and sigma, per generation
@@ -80,6 +81,8 @@ def git_revision(where: Path | None = None) -> dict[str, Any]:
 
 def _fmt(v: Any) -> str:
     if isinstance(v, float):
+        if not math.isfinite(v):
+            return ""  # not defined (e.g. no gait cycle to measure): an empty cell, never nan/inf in a file
         return repr(v)  # shortest round-trip representation: logs compare exactly
     if isinstance(v, bool):
         return str(int(v))

@@ -301,7 +301,9 @@ class Simulator:
                 progress: bool = False, chunk_s: float = 1.0) -> Trajectory:
         """Run from the current state for ``seconds`` (default ``scenario.duration_s``) and record it.
 
-        The run stops early when the model falls or diverges; the trajectory then ends there.
+        The run stops early when the model falls or diverges; the trajectory then ends there. A recorded sample
+        with a non-finite value (possible with extreme parameters even while the state stays finite) ends the
+        trajectory before it, with status ``diverged``: a trajectory never holds NaN or inf.
 
         Raises
         ------
@@ -351,6 +353,12 @@ class Simulator:
         finally:
             if bar is not None:
                 bar.close()
+        # a finite state can still give non-finite derived quantities (e.g. a muscle force with l_opt ~ 1e-200):
+        # the trajectory ends before the first such row and the run counts as diverged; no NaN/inf is returned
+        bad = ~np.isfinite(rec[:rows]).all(axis=1)
+        if bad.any():
+            rows = int(np.argmax(bad))
+            st.D[L.D_STATUS] = L.STATUS_DIVERGED
         n_ev = int(st.D[L.D_NEV])
         ev = self._ev[ev0:n_ev]
         meta = {"config": self.config.name, "dt_s": self.dt, "record_dt_s": self.config.integrator.record_dt_s,
