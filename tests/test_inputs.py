@@ -253,22 +253,29 @@ def test_rows_from_a_shell(row, assets, tmp_path):
     _check(row, assets, tmp_path, p.returncode, p.stderr, before)
 
 
-@pytest.mark.skipif(hasattr(os, "geteuid") and os.geteuid() == 0, reason="root writes into read-only folders")
 @pytest.mark.parametrize("argv", [["simulate", "tuned", *SIM, "--out", "ro/o"],
                                   ["simulate", "tuned", *SIM, "--out", "o", "--save-state", "ro/s.npz"],
                                   ["calibrate-reset", "tuned", "--out", "ro/c.yaml"],
-                                  ["robustness", "tuned", "--experiment", "posture", "--out", "ro/r"]])
+                                  ["robustness", "tuned", "--experiment", "posture", "--out", "ro/r"],
+                                  ["tune", "paper", "--out", "ro/t", "--quiet"]])
 def test_read_only_output_folder_is_refused_before_work(argv, tmp_path, monkeypatch, capsys):
+    """A read-only folder (chmod 555; as root, who may write anyway, the permission check is simulated)."""
+    import cpgwalk.validate as V
+
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "ro").mkdir()
-    (tmp_path / "ro").chmod(0o555)
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        real = os.access
+        monkeypatch.setattr(V.os, "access", lambda p, mode: real(p, mode) and Path(p).absolute() != ro)
     try:
         assert main(argv) == 2
         err = capsys.readouterr().err
-        assert "not writable" in err and len(err.strip().splitlines()) == 1
-        assert not (tmp_path / "o").exists() and not list((tmp_path / "ro").iterdir())
+        assert "not writable" in err and len(err.strip().splitlines()) == 1, err
+        assert not (tmp_path / "o").exists() and not list(ro.iterdir())
     finally:
-        (tmp_path / "ro").chmod(0o755)
+        ro.chmod(0o755)
 
 
 def test_output_checks_unit(tmp_path):
