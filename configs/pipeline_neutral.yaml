@@ -1,11 +1,11 @@
 # Tuning pipeline of the neutral-reset gait (issues 14, 15), run by
 #   python -m optimize.pipeline configs/pipeline_neutral.yaml --out runs/pipeline_neutral --workers 2
-# It starts from configs/tuned_stiff.yaml (the stiff gait, itself from configs/paper.yaml by the 8 stages in
+# It starts from configs/tuned_nonneutral.yaml (the stiff gait, itself from configs/paper.yaml by the 8 stages in
 # its header) and ends with the shipped configs/tuned.yaml.
 stages:
   - name: human                 # Winter kinematics + effort, resets neutral (calibrated) in mode both
     kind: tune
-    base: configs/tuned_stiff.yaml
+    base: configs/tuned_nonneutral.yaml
     set: {nervous.posture.K_com_SO: 0.0, nervous.phase_reset.mode: both}   # start inside the paper's sign of K_com_SO
     tune_config: configs/tune_gait_human.yaml
     generations: 33

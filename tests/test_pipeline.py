@@ -42,7 +42,7 @@ def test_shipped_stage_file_is_valid_and_chains_the_stages(tmp_path):
                         "--out", str(tmp_path / "p"), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
-    assert "tune configs/tuned_stiff.yaml" in lines[0]
+    assert "tune configs/tuned_nonneutral.yaml" in lines[0]
     assert f"tune {tmp_path / 'p' / 'human' / 'best.yaml'}" in lines[1]  # base: previous
     assert "optimize.verify" in lines[2] and str(tmp_path / "p" / "neutral") in lines[2] and "--calibrate" in lines[2]
     assert f"--config {tmp_path / 'p' / 'verify.yaml'}" in lines[3]

@@ -1,5 +1,5 @@
-# The stiff-kneed gait shipped as configs/tuned.yaml until the neutral-reset gait (issue 14/15) replaced it:
-# it walks, but with the knee on its -0.1 rad stop through swing and non-neutral resets (README, status).
+# The gait shipped as configs/tuned.yaml until the neutral-reset gait replaced it (issues 14, 15): stiff-kneed,
+# with reset phases that are not neutral (jumps of +0.13 / -0.33 rad); with resets at contact alone it falls.
 # Produced by cpgwalk tune (CMA-ES) from configs/paper.yaml, in these stages (README: tuning pipeline):
 # docs/tuning/tune_walk: 64 parameters, popsize 32, seed 1, dt 0.0005 s; 294 generations, 9408 evaluations, 244 s wall, best cost 12.11
 #   command: cpgwalk tune configs/paper.yaml --out runs/tune_walk --tune-config configs/tune_walk.yaml --config-set nervous.phase_reset.mode=none --generations 400 --popsize 32 --seed 1 --workers 2
@@ -24,7 +24,7 @@
 # stages 5, 5b, 5c (tune_reset*) tuned with resets at foot off and contact AND without reset (objective.also_mode)
 # after 5c: python -m optimize.verify runs/tune_reset3 --top 16 --write runs/verified3.yaml (48 s wall; 60 s at dt 1e-4 in modes none and both; the lowest-cost passing candidate, evaluation 30/2)
 # shipped with phase_reset.mode: both (the paper's model); walks 60 s with none and both, also with off; with contact alone it falls (3.7 s)
-name: tuned_stiff
+name: tuned_nonneutral
 body:
   preset: winter_h0918
   source: 'SUBSTITUTE preset (body_params.md recommendation): segments c1, sole points c5 (gait2d scaled), muscles
