@@ -1,6 +1,13 @@
-"""The shipped gait (configs/tuned.yaml) does what the tuning issue asks, at the reference step of 0.1 ms:
-from the shipped initial state it walks 60 s on flat ground with phase resetting none and both, at 1.2-1.6 m/s,
-with a gait cycle of 0.9-1.1 s and the trunk pitch inside +-0.2 rad."""
+"""The shipped gait (configs/tuned.yaml) at the reference step of 0.1 ms, 60 s from the shipped initial state.
+
+What it does (tests that pass): it walks 60 s in every phase-reset mode (none, off, contact, both) at
+1.2-1.6 m/s with a gait cycle of 0.95-1.05 s and the trunk pitch inside +-0.2 rad, and its reset phases are
+neutral (App. A.2): the mean |phase jump| at the resets of every mode is at most 0.05 rad.
+
+What issue 14 asks and it does not do yet (strict xfail: these tests fail the suite the day they pass, so the
+marker has to go): joint angles within RMS 0.12 / 0.20 / 0.15 rad of Winter App. A at hip / knee / ankle,
+sum of a^2 <= 2.0, mean speed 1.3-1.5 m/s.
+"""
 
 from __future__ import annotations
 
@@ -9,15 +16,30 @@ from pathlib import Path
 import pytest
 
 from cpgwalk import load_config
-from cpgwalk.sim.batch import RolloutJob, rollout_batch
+from cpgwalk.sim.batch import map_jobs
 
 TUNED = Path(__file__).resolve().parents[1] / "configs" / "tuned.yaml"
+MODES = ("none", "off", "contact", "both")
+
+
+def _walk(mode: str) -> dict:
+    from cpgwalk.experiments.neutral import reset_jumps
+    from cpgwalk.measures import summarize
+    from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+    from cpgwalk.sim.simulator import Simulator
+
+    cfg = load_config(TUNED, {"nervous.phase_reset.mode": mode})
+    traj = Simulator(cfg).rollout(60.0)
+    s = summarize(traj, transient_s=3.0)
+    pr = cfg.nervous.phase_reset
+    s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=3.0)["mean_abs_rad"]
+    s["rms"] = rms_vs_winter(mean_joint_cycle(traj, 3.0))
+    return s
 
 
 @pytest.fixture(scope="module")
 def summaries() -> dict:
-    jobs = [RolloutJob(load_config(TUNED, {"nervous.phase_reset.mode": m}), 60.0, tag=m) for m in ("none", "both")]
-    return {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=2)}
+    return dict(zip(MODES, map_jobs(_walk, MODES, workers=2), strict=True))
 
 
 def test_the_shipped_config_is_the_reference_step_and_flat_ground():
@@ -26,12 +48,29 @@ def test_the_shipped_config_is_the_reference_step_and_flat_ground():
     assert cfg.scenario.ground.slope_deg == 0.0 and cfg.scenario.push.force_N == 0.0
     assert cfg.scenario.initial_state == "winter_heel_contact"
     assert cfg.nervous.phase_reset.mode == "both"
+    assert cfg.nervous.tracking.kp_per_m == 0.0 and cfg.nervous.tracking.kd_s_per_m == 0.0  # no scaffold left
 
 
-@pytest.mark.parametrize("mode", ["none", "both"])
-def test_the_shipped_gait_walks_60_s(summaries, mode):
+@pytest.mark.parametrize("mode", MODES)
+def test_the_shipped_gait_walks_60_s_in_every_mode(summaries, mode):
     s = summaries[mode]
     assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0)
     assert 1.2 <= s["mean_speed_mps"] <= 1.6
-    assert 0.9 <= s["gait_cycle_s"] <= 1.1 and s["n_cycles"] >= 100
+    assert 0.95 <= s["gait_cycle_s"] <= 1.05 and s["n_cycles"] >= 100
     assert s["trunk_pitch_max_abs_rad"] <= 0.2
+
+
+@pytest.mark.parametrize("mode", ("off", "contact", "both"))
+def test_the_shipped_resets_are_neutral(summaries, mode):
+    """App. A.2: phi_off / phi_contact equal the phases the steady gait has when the resets act."""
+    assert summaries[mode]["reset_jump_rad"] <= 0.05
+
+
+@pytest.mark.xfail(strict=True, reason="issue 14 open: the shipped gait is stiff-kneed (README, status)")
+@pytest.mark.parametrize("mode", ("none", "both"))
+def test_issue14_kinematics_effort_and_speed(summaries, mode):
+    s = summaries[mode]
+    rms = s["rms"]
+    assert rms["hip"] <= 0.12 and rms["knee"] <= 0.20 and rms["ankle"] <= 0.15
+    assert s["mean_activation_sq"] <= 2.0
+    assert 1.3 <= s["mean_speed_mps"] <= 1.5
