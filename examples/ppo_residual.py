@@ -533,7 +533,13 @@ def cmd_train(args: argparse.Namespace) -> int:
         raise UsageError(f"{hp_path}: {exc}") from None
     if residual_init and args.algo == "sac":
         _residual_init_sac(model, torch)
-    model.set_logger(configure(str(logs), ["csv", "tensorboard"]))
+    try:
+        import torch.utils.tensorboard  # noqa: F401  (SB3's tensorboard output needs the tensorboard package)
+
+        formats = ["csv", "tensorboard"]
+    except ImportError:
+        formats = ["csv"]
+    model.set_logger(configure(str(logs), formats))
 
     val_eps = task.heldout(task.val_seed, task.val_episodes)
     dt = 1e-4 * task.env_kwargs.get("frame_skip", 100)
@@ -811,6 +817,33 @@ def cmd_video(args: argparse.Namespace) -> int:
     return 0
 
 
+# ============================================================================================ summarize
+def cmd_summarize(args: argparse.Namespace) -> int:
+    """Join evaluation JSONs (one per algorithm), their run.json and a bench JSON into one results file."""
+    out: dict[str, Any] = {"note": "numbers from the committed commands; see docs/rl/README_section.md"}
+    for f in args.evals:
+        if not f.is_file():
+            raise UsageError(f"{f} not found")
+        try:
+            ev = json.loads(f.read_text())
+            algo = ev["algo"]
+            run = json.loads((Path(ev["policy_file"]).parent / "run.json").read_text())
+        except (json.JSONDecodeError, KeyError, OSError) as exc:
+            raise UsageError(f"{f}: not an evaluate JSON of this script ({exc})") from None
+        out[algo] = {k: ev[k] for k in ("policy", "baseline", "episodes", "seed", "success_difference",
+                                        "success_difference_ci95", "paired_outcomes", "wall_s")}
+        out[algo].update(evaluation_file=str(f), policy_file=ev["policy_file"], command=ev["command"],
+                         train={k: run.get(k) for k in ("timesteps", "timesteps_requested", "train_wall_s",
+                                                        "train_steps_per_s", "n_envs", "vec_env", "command")})
+    if args.bench:
+        if not args.bench.is_file():
+            raise UsageError(f"{args.bench} not found")
+        out["env_steps_per_s"] = json.loads(args.bench.read_text())
+    atomic_write_text(args.json, json.dumps(out, indent=2, allow_nan=False, default=_json_default) + "\n")
+    print(f"wrote {args.json}")
+    return 0
+
+
 # ============================================================================================ CLI
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -854,6 +887,11 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     v.add_argument("--width", type=int, default=320)
     v.add_argument("--height", type=int, default=240)
 
+    sm = sub.add_parser("summarize", help="join evaluate JSONs and a bench JSON into one results file")
+    sm.add_argument("evals", type=Path, nargs="+", help="evaluate JSONs (one per algorithm)")
+    sm.add_argument("--bench", type=Path, default=None)
+    sm.add_argument("--json", type=Path, required=True)
+
     pl = sub.add_parser("plot", help="redraw OUT/learning_curve.png")
     pl.add_argument("run_dir", type=Path)
     return p.parse_args(argv)
@@ -870,6 +908,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_bench(args)
         if args.cmd == "video":
             return cmd_video(args)
+        if args.cmd == "summarize":
+            return cmd_summarize(args)
         if not (args.run_dir / "run.json").is_file():
             raise UsageError(f"{args.run_dir / 'run.json'} not found")
         print(plot_learning_curve(args.run_dir))

@@ -11,7 +11,7 @@ cpgwalk/CPGWalk-v0:
   buffer_size: 500000
   batch_size: 256
   learning_starts: 2000
-  train_freq: 1
+  train_freq: 2
   gradient_steps: 1
   gamma: 0.99
   tau: 0.005
