@@ -472,6 +472,21 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _sigterm_as_interrupt() -> None:
+    """SIGTERM (``kill PID``) takes the same path as Ctrl-C: files consistent, worker pools shut down (an
+    uncaught SIGTERM left a tuning run's pool workers computing for minutes after the parent was gone)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return
+
+    def _raise(*_: Any) -> None:
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _raise)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit code.
 
@@ -479,6 +494,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     can be resumed catches it itself and says how.
     """
     command = "cpgwalk"
+    _sigterm_as_interrupt()
     try:
         parser = build_parser()
         try:

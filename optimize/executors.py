@@ -146,9 +146,10 @@ class EvalPool:
             todo = [i for i in again if strikes[i] <= self.retries]
         return [Outcome(values[i], attempts[i], errors[i] if values[i] is None else "") for i in range(n)]
 
-    def close(self) -> None:
+    def close(self, cancel: bool = False) -> None:
+        """Shut the executor down; ``cancel`` drops the evaluations not yet started (on an interrupt)."""
         try:
-            self.executor.shutdown(wait=True)
+            self.executor.shutdown(wait=True, cancel_futures=cancel)
         finally:
             if self._close is not None:
                 self._close()
@@ -157,7 +158,7 @@ class EvalPool:
         return self
 
     def __exit__(self, *exc: Any) -> None:
-        self.close()
+        self.close(cancel=exc[0] is not None)
 
 
 def open_pool(workers: int | None = None, scheduler: str | None = None, retries: int = 2) -> EvalPool:

@@ -71,3 +71,67 @@ def test_two_stage_pipeline_runs_records_wall_times_and_resumes(tmp_path):
     # run again: both stages are skipped, nothing is recomputed
     r2 = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     assert r2.returncode == 0 and r2.stdout.count("done earlier") == 2, r2.stdout
+
+
+def test_verify_calibrate_writes_the_candidate_with_its_own_calibrated_phases(tmp_path):
+    """optimize.verify --calibrate: the written config carries the App. A.2 phases of that candidate,
+    calibrated at the check's step, the same as a separate calibrate_reset of the candidate gives."""
+    from cpgwalk.config import replace
+    from cpgwalk.experiments.neutral import calibrate_reset
+    from optimize.verify import candidates
+
+    run = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "tuned_nonneutral.yaml"),
+                        "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
+                        "--generations", "1", "--popsize", "2", "--workers", "1", "--quiet",
+                        "--set", "nervous.phase_reset.mode=none"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = tmp_path / "verified.yaml"
+    r = subprocess.run([sys.executable, "-m", "optimize.verify", str(run), "--top", "1", "--seconds", "6",
+                        "--modes", "contact", "none", "--calibrate", "--speed", "0.5", "2.5", "--workers", "1",
+                        "--write", str(out)], capture_output=True, text=True, cwd=ROOT)
+    assert " j0." in r.stdout, r.stdout + r.stderr[-2000:]
+    (_, _, _, cand), = candidates(run, 1)
+    if r.returncode == 0:
+        cfg = load_config(out)
+        cal = calibrate_reset(replace(cand, **{"integrator.dt_s": 1e-4}), 6.0)
+        assert cfg.nervous.phase_reset.phi_off_rad == pytest.approx(cal.phi_off_rad, abs=1e-12)
+        assert cfg.nervous.phase_reset.phi_contact_rad == pytest.approx(cal.phi_contact_rad, abs=1e-12)
+        assert cfg.nervous.phase_reset.mode == "contact"
+    else:  # the candidate missed the box: the table says why and nothing is written
+        assert r.returncode == 1 and not out.exists(), r.stdout
+
+
+def _children(pid: int) -> set[int]:
+    out: set[int] = set()
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        text = (task / "children").read_text().split()
+        out |= {int(c) for c in text}
+    return out
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="needs Linux /proc")
+def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
+    """kill PID on `cpgwalk tune` takes the Ctrl-C path: exit 130, the resume hint, and no pool worker left
+    computing (before, the workers of a killed run kept going for minutes)."""
+    import signal
+    import time
+
+    run = tmp_path / "run"
+    p = subprocess.Popen([sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "paper.yaml"),
+                          "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
+                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    t0 = time.time()
+    while not (run / "checkpoint.pkl").exists() and time.time() - t0 < 120 and p.poll() is None:
+        time.sleep(0.2)
+    workers = _children(p.pid)
+    assert workers, "the run should have a worker pool"
+    p.send_signal(signal.SIGTERM)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert "resume with cpgwalk tune --resume" in err and "Traceback" not in err
+    time.sleep(1.0)
+    alive = {w for w in workers if Path(f"/proc/{w}").exists()
+             and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]}
+    assert not alive, f"pool workers still running after the run ended: {alive}"
