@@ -28,3 +28,6 @@ stages:
     kind: finalize
     out: configs/tuned.yaml
     set: {nervous.phase_reset.mode: both}
+    note:
+      - "the first stage starts from configs/tuned_nonneutral.yaml, made from configs/paper.yaml by the 8 stages in its header (26.4 min of tuning)"
+      - "reset phases: App. A.2 calibration of the verified candidate at 0.1 ms (optimize.verify --calibrate); every mode walks 60 s with them, mean |phase jump| <= 0.05 rad" 

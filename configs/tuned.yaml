@@ -1,27 +1,16 @@
 # Produced by cpgwalk tune (CMA-ES) from configs/paper.yaml, in these stages (README: tuning pipeline):
-# docs/tuning/tune_walk: 64 parameters, popsize 32, seed 1, dt 0.0005 s; 294 generations, 9408 evaluations, 244 s wall, best cost 12.11
-#   command: cpgwalk tune configs/paper.yaml --out runs/tune_walk --tune-config configs/tune_walk.yaml --config-set nervous.phase_reset.mode=none --generations 400 --popsize 32 --seed 1 --workers 2
-# docs/tuning/tune_walk2: 64 parameters, popsize 24, seed 2, dt 0.00025 s; 40 generations, 960 evaluations, 185 s wall, best cost 13.03
-#   command: cpgwalk tune runs/tune_walk/best.yaml --out runs/tune_walk2 --tune-config configs/tune_walk_refine.yaml --generations 40 --popsize 24 --seed 2 --workers 2
-# docs/tuning/tune_walk3: 64 parameters, popsize 24, seed 3, dt 0.00025 s; 40 generations, 960 evaluations, 166 s wall, best cost 42.75
-#   command: cpgwalk tune runs/tune_walk2/best.yaml --out runs/tune_walk3 --tune-config configs/tune_walk_upright.yaml --generations 40 --popsize 24 --seed 3 --workers 2
-# docs/tuning/tune_walk3b: 64 parameters, popsize 24, seed 4, dt 0.00025 s; 30 generations, 720 evaluations, 133 s wall, best cost 48.01
-#   command: cpgwalk tune runs/tune_walk3/best.yaml --out runs/tune_walk3b --tune-config configs/tune_walk_upright.yaml --generations 30 --popsize 24 --seed 4 --workers 2
-# docs/tuning/tune_walk3c: 64 parameters, popsize 24, seed 6, dt 0.00025 s; 20 generations, 480 evaluations, 165 s wall, best cost 36.91
-#   command: cpgwalk tune runs/tune_walk3b/best.yaml --out runs/tune_walk3c --tune-config configs/tune_walk_long.yaml --generations 20 --popsize 24 --seed 6 --workers 2
-# docs/tuning/tune_reset1: 33 parameters, popsize 24, seed 11, dt 0.00025 s; 80 generations, 1920 evaluations, 408 s wall, best cost 55.47
-#   command: cpgwalk tune runs/calibrated.yaml --out runs/tune_reset1 --tune-config configs/tune_walk_reset.yaml --set nervous.phase_reset.mode=both --generations 80 --popsize 24 --seed 11 --workers 2
-# docs/tuning/tune_reset2: 33 parameters, popsize 24, seed 12, dt 0.00025 s; 40 generations, 960 evaluations, 164 s wall, best cost 63.68
-#   command: cpgwalk tune runs/tune_reset1/best.yaml --out runs/tune_reset2 --tune-config configs/tune_walk_reset2.yaml --set nervous.phase_reset.mode=both --generations 40 --popsize 24 --seed 12 --workers 2
-# docs/tuning/tune_reset3: 11 parameters, popsize 16, seed 13, dt 0.00025 s; 30 generations, 480 evaluations, 116 s wall, best cost 80.31
-#   command: cpgwalk tune runs/tune_reset2/best.yaml --out runs/tune_reset3 --tune-config configs/tune_walk_reset3.yaml --set nervous.phase_reset.mode=both --generations 30 --popsize 16 --seed 13 --workers 2
-# total tuning wall time: 1582 s (26.4 min) on this 2-core machine
-# then: python -m optimize.finalize docs/tuning/tune_walk docs/tuning/tune_walk2 docs/tuning/tune_walk3 docs/tuning/tune_walk3b docs/tuning/tune_walk3c docs/tuning/tune_reset1 docs/tuning/tune_reset2 docs/tuning/tune_reset3 --out configs/tuned.yaml --dt 0.0001 --config runs/verified3.yaml --set nervous.phase_reset.mode=both
-# stages 1-3c tuned without reset; their folders' commands name runs/ (the logs are copied to docs/tuning/)
-# before stage 5: cpgwalk calibrate-reset configs/tuned.yaml(stage 3c, finalized) --out runs/calibrated.yaml --mode both --seconds 20 (App. A.2; 6 s wall; docs/tuning/calibrated_stage5_start.yaml)
-# stages 5, 5b, 5c (tune_reset*) tuned with resets at foot off and contact AND without reset (objective.also_mode)
-# after 5c: python -m optimize.verify runs/tune_reset3 --top 16 --write runs/verified3.yaml (48 s wall; 60 s at dt 1e-4 in modes none and both; the lowest-cost passing candidate, evaluation 30/2)
-# shipped with phase_reset.mode: both (the paper's model); walks 60 s with none and both, also with off; with contact alone it falls (3.7 s)
+# runs/pipeline_neutral/human: 64 parameters, popsize 24, seed 1, dt 0.00025 s; 33 generations, 792 evaluations, 217 s wall, best cost 354
+#   command: cpgwalk tune configs/tuned_nonneutral.yaml --out runs/pipeline_neutral/human --tune-config configs/tune_gait_human.yaml --set nervous.posture.K_com_SO=0.0 --set nervous.phase_reset.mode=both --generations 33 --popsize 24 --seed 1 --workers 2 --confirm-top 8
+# runs/pipeline_neutral/neutral: 64 parameters, popsize 24, seed 1, dt 0.00025 s; 80 generations, 1920 evaluations, 898 s wall, best cost 244.9
+#   command: cpgwalk tune runs/pipeline_neutral/human/best.yaml --out runs/pipeline_neutral/neutral --tune-config configs/tune_gait_neutral.yaml --set nervous.phase_reset.mode=both --generations 80 --popsize 24 --seed 1 --workers 2 --confirm-top 8
+# total tuning wall time: 1115 s (18.6 min) on this 2-core machine
+# then: python -m optimize.finalize runs/pipeline_neutral/human runs/pipeline_neutral/neutral --out configs/tuned.yaml --dt 0.0001 --config runs/pipeline_neutral/verify.yaml --set nervous.phase_reset.mode=both
+# the first stage starts from configs/tuned_nonneutral.yaml, made from configs/paper.yaml by the 8 stages in its header (26.4 min of tuning)
+# reset phases: App. A.2 calibration of the verified candidate at 0.1 ms (optimize.verify --calibrate); every mode walks 60 s with them, mean |phase jump| <= 0.05 rad
+# pipeline stage human (tune): 227 s wall
+# pipeline stage neutral (tune): 907 s wall
+# pipeline stage verify (verify): 173 s wall
+# pipeline: python -m optimize.pipeline configs/pipeline_neutral.yaml --out runs/pipeline_neutral; 21.8 min before this stage
 name: tuned
 body:
   preset: winter_h0918
@@ -202,98 +191,104 @@ body:
       - -0.0479
 nervous:
   omega_rad_s: 6.283185307179586
-  K_phi: 3.0614389988167905
+  K_phi: 3.0021646374406217
   pulses:
     start_rad:
-    - 0.2816815310754364
-    - 1.3065682872128601
-    - 2.119231365039302
-    - 3.2593913476753875
-    - 5.0038303154483055
+    - 0.19967530679253237
+    - 1.1932152871637958
+    - 2.2463772016095955
+    - 2.9769922080105244
+    - 5.139267829073702
     width_rad:
-    - 1.035302233871693
-    - 0.37572371643881075
-    - 1.1157573462923611
-    - 2.1666089910744675
-    - 1.95875738010987
+    - 1.1652543005367337
+    - 0.20953685632902952
+    - 0.9791816769537665
+    - 2.208826342948188
+    - 2.0494047931969437
   weights:
     IL:
-    - 0.18062404012281483
-    - 0.4775330805451686
-    - 0.9056614066005837
-    - 0.9084872954457001
-    - 0.0004994711276513712
+    - 0.16674931125639136
+    - 0.6508198149092282
+    - 0.8963263069685351
+    - 0.9861192814207872
+    - 0.03808329187715129
     GM:
-    - 0.06622933679829127
-    - 0.4419431882230599
-    - 0.45709425269280995
-    - 0.12586409310054394
-    - 0.9693187606442327
+    - 0.07885636563049074
+    - 0.36239957541886
+    - 0.4946348071401679
+    - 0.10027857779048917
+    - 0.901639947318255
     VA:
-    - 1.5148549399480764
-    - 0.7000380488607116
-    - 0.05584213241892129
-    - 0.2015323655344239
-    - 0.02228117459092019
+    - 1.4217867430667717
+    - 0.7000915991805724
+    - 0.2037358207095135
+    - 0.2525529877232112
+    - 0.031539784470840604
     BFS:
-    - 0.20474080357078195
-    - 0.037568066553439694
-    - 1.5736342012294875
-    - 0.17102791772690226
-    - 0.9677114816240976
+    - 0.13943955819492257
+    - 0.04545661755044728
+    - 1.4338566589696158
+    - 0.15243799581755918
+    - 1.1067074203048584
     TA:
-    - 0.19035495055248353
-    - 0.5756212342929361
-    - 0.18730189793157065
-    - 1.1816408514711483
-    - 0.00550382991034291
+    - 0.270487253639529
+    - 0.5715594541116193
+    - 0.2784470537465951
+    - 1.0711651819547465
+    - 0.014532735578304656
     SO:
-    - 0.43028957350271696
-    - 1.2403673225401108
-    - 0.28270554303704715
-    - 0.015473093422902442
-    - 0.6521599941702848
+    - 0.31795735551784476
+    - 1.2525652031104626
+    - 0.4254926358880511
+    - 2.232999883069336e-05
+    - 0.7231009750533253
     RF:
-    - 0.015045917464833984
-    - 0.0475187327441767
-    - 1.2692267816711233
-    - 0.5876289814226112
-    - 0.2142079517291305
+    - 6.820577076379612e-05
+    - 0.013716871164935883
+    - 1.281020239388318
+    - 0.5696694724236072
+    - 0.23358339140932383
     BFL:
-    - 0.36335011092699465
-    - 0.0384593971457248
-    - 0.22243853585371892
-    - 0.20193323705837984
-    - 0.5851075325187516
+    - 0.306254997022141
+    - 0.0132923448480144
+    - 0.1929866403714412
+    - 0.20787570880706452
+    - 0.6589017181083693
     GC:
-    - 0.7786864838340647
-    - 0.656375914000018
-    - 0.4680019033866584
-    - 0.007301962938642153
-    - 0.9337067922223342
+    - 0.682515411407978
+    - 0.6850164990946149
+    - 0.5569548789011038
+    - 0.011343402420930473
+    - 1.0473351672785578
   phase_reset:
     mode: both
-    phi_off_rad: 3.5689777709861312
-    phi_contact_rad: 0.29075360986241916
+    phi_off_rad: 3.864969194035681
+    phi_contact_rad: 0.1237120220324977
     tau_tactile_s: 0.05
     min_swing_s: 0.1
     min_stance_s: 0.1
   posture:
-    theta_trunk_ref_rad: -0.14928891744284103
-    v_com_ref_m_s: 1.5516542296092601
-    K_trunk_IL: -4.9996536525882
-    K_trunk_GM: 1.7381861303535011
-    D_trunk_IL: -0.616384191328371
-    D_trunk_GM: 0.41297650871947056
-    K_com_TA: -1.3287538216118902
-    K_com_SO: -0.2005752996405934
+    theta_trunk_ref_rad: -0.1842588817583228
+    v_com_ref_m_s: 1.4636377170616737
+    K_trunk_IL: -4.992285510850911
+    K_trunk_GM: 1.6943508067976434
+    D_trunk_IL: -0.6666150769123813
+    D_trunk_GM: 0.33004520034244844
+    K_com_TA: -1.095996177480132
+    K_com_SO: 0.15809832315606842
     delay_s: 0.08
     trunk_enabled: true
     com_enabled: true
+  tracking:
+    kp_per_m: 0.0
+    kd_s_per_m: 0.0
+    stance: trunk
+    reference: appendixA
 integrator:
   method: rk4
   dt_s: 0.0001
   record_dt_s: 0.001
+  fast_dt_s: 0.00025
 scenario:
   duration_s: 10.0
   initial_state: winter_heel_contact
