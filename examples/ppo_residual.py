@@ -3,7 +3,7 @@
 The policy adds 18 residual inputs to the spinal controller's muscle commands (``action_mode="residual"`` of
 ``cpgwalk/CPGWalk-v0``) on the shipped default gait. Every training episode gets one horizontal push on the HAT
 (magnitude, direction, onset and duration drawn from ``examples/hyperparams/task.yml``); a curriculum scales the
-push magnitudes up from 30 % to 100 % over the first 40 % of training. Observations are normalised with SB3's
+push magnitudes up from 60 % to 100 % over the first 30 % of training. Observations are normalised with SB3's
 ``VecNormalize`` (its statistics are saved beside the policy). The env itself is unchanged: reward, dynamics and
 termination are the registered env's (``help(cpgwalk.envs.walk.CPGWalkEnv)``), so the env id stays ``-v0``.
 
@@ -84,14 +84,14 @@ class Task:
 
     env_kwargs: dict = field(default_factory=dict)
     episode_seconds: float = 6.0
-    force_N: tuple[float, float] = (60.0, 200.0)
+    force_N: tuple[float, float] = (60.0, 160.0)
     start_s: tuple[float, float] = (1.5, 3.0)
     duration_s: tuple[float, float] = (0.1, 0.1)
     direction: str = "both"
-    curriculum_start: float = 0.3
-    curriculum_ramp: float = 0.4
+    curriculum_start: float = 0.6
+    curriculum_ramp: float = 0.3
     val_episodes: int = 24
-    val_every: int = 200_000
+    val_every: int = 300_000
     val_seed: int = 987654321
 
     @classmethod
@@ -126,11 +126,11 @@ class Task:
             return lo, hi
 
         t = cls(env_kwargs=dict(d.get("env_kwargs") or {}), episode_seconds=float(d.get("episode_seconds", 6.0)),
-                force_N=rng("force_N", (60.0, 200.0)), start_s=rng("start_s", (1.5, 3.0)),
+                force_N=rng("force_N", (60.0, 160.0)), start_s=rng("start_s", (1.5, 3.0)),
                 duration_s=rng("duration_s", (0.1, 0.1)), direction=str(push.get("direction", "both")),
-                curriculum_start=float(cur.get("start_level", 0.3)),
-                curriculum_ramp=float(cur.get("ramp_fraction", 0.4)),
-                val_episodes=int(val.get("episodes", 24)), val_every=int(val.get("every_steps", 200_000)),
+                curriculum_start=float(cur.get("start_level", 0.6)),
+                curriculum_ramp=float(cur.get("ramp_fraction", 0.3)),
+                val_episodes=int(val.get("episodes", 24)), val_every=int(val.get("every_steps", 300_000)),
                 val_seed=int(val.get("seed", 987654321)))
         if t.direction not in ("both", "forward", "backward"):
             raise UsageError(f"{where}: push.direction must be both, forward or backward, got {t.direction!r}")

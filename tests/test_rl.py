@@ -27,6 +27,7 @@ COMMITTED = [DOCS / "ppo" / "policy.zip", DOCS / "sac" / "policy.zip"]
 def _module():
     spec = importlib.util.spec_from_file_location("ppo_residual_example", SCRIPT)
     mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod  # dataclasses look their module up there
     spec.loader.exec_module(mod)
     return mod
 
