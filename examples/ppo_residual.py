@@ -261,7 +261,9 @@ def wilson(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
     den = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / den
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
-    return max(0.0, centre - half), min(1.0, centre + half)
+    lo = 0.0 if k == 0 else max(0.0, centre - half)  # exact ends (rounding leaves ~1e-17 otherwise)
+    hi = 1.0 if k == n else min(1.0, centre + half)
+    return lo, hi
 
 
 def newcombe_diff(k1: int, n1: int, k2: int, n2: int) -> tuple[float, float]:
@@ -410,18 +412,23 @@ def _callbacks(task: Task, total: int, max_minutes: float | None, val_fn):
     from stable_baselines3.common.callbacks import BaseCallback
 
     class Curriculum(BaseCallback):
-        """Push-magnitude level: ``start_level`` at step 0, linear to 1 at ``ramp_fraction`` of training."""
+        """Push-magnitude level: ``start_level`` at step 0, linear to 1 at ``ramp_fraction`` of training
+        (of the steps, or of the wall-time budget ``--max-minutes`` if that comes first)."""
 
         def __init__(self):
             super().__init__()
             self.level = None
 
         def _level(self) -> float:
-            ramp = task.curriculum_ramp * total
-            frac = 1.0 if ramp <= 0 else min(1.0, self.num_timesteps / ramp)
+            # progress through training: by steps, or by wall time when a budget is given (whichever is further)
+            prog = self.num_timesteps / total
+            if max_minutes is not None:
+                prog = max(prog, (time.perf_counter() - self.t0) / (60 * max_minutes))
+            frac = 1.0 if task.curriculum_ramp <= 0 else min(1.0, prog / task.curriculum_ramp)
             return task.curriculum_start + (1.0 - task.curriculum_start) * frac
 
         def _on_training_start(self) -> None:
+            self.t0 = time.perf_counter()
             self._apply()
 
         def _apply(self) -> None:
