@@ -32,6 +32,7 @@ Bad input (a missing file, a wrong value) prints one line ``error: ...`` and exi
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -421,7 +422,7 @@ def _callbacks(task: Task, total: int, max_minutes: float | None, val_fn):
 
         def _level(self) -> float:
             # progress through training: by steps, or by wall time when a budget is given (whichever is further)
-            prog = self.num_timesteps / total
+            prog = (self.num_timesteps - self.start) / total
             if max_minutes is not None:
                 prog = max(prog, (time.perf_counter() - self.t0) / (60 * max_minutes))
             frac = 1.0 if task.curriculum_ramp <= 0 else min(1.0, prog / task.curriculum_ramp)
@@ -429,6 +430,7 @@ def _callbacks(task: Task, total: int, max_minutes: float | None, val_fn):
 
         def _on_training_start(self) -> None:
             self.t0 = time.perf_counter()
+            self.start = self.num_timesteps
             self._apply()
 
         def _apply(self) -> None:
@@ -450,8 +452,9 @@ def _callbacks(task: Task, total: int, max_minutes: float | None, val_fn):
             from tqdm import tqdm
 
             self.t0 = time.perf_counter()
-            self.bar = tqdm(total=total, unit="step", dynamic_ncols=True, mininterval=2.0, file=sys.stderr)
-            self.last = 0
+            self.last = self.num_timesteps  # > 0 when a run is resumed
+            self.bar = tqdm(total=self.last + total, initial=self.last, unit="step", dynamic_ncols=True,
+                            mininterval=2.0, file=sys.stderr)
 
         def _on_step(self) -> bool:
             self.bar.update(self.num_timesteps - self.last)
@@ -514,11 +517,27 @@ def cmd_train(args: argparse.Namespace) -> int:
     residual_init = bool(algo_kwargs.pop("residual_init", args.algo == "sac"))
 
     out: Path = args.out
+    prev = None
+    if args.resume is not None:  # continue a finished run: its policy, statistics, logs and history
+        prev_meta = args.resume / "run.json"
+        if not (prev_meta.is_file() and (args.resume / "policy.zip").is_file()):
+            raise UsageError(f"--resume {args.resume}: needs run.json and policy.zip from a train run")
+        prev = json.loads(prev_meta.read_text())
+        if prev.get("algo") != args.algo:
+            raise UsageError(f"--resume {args.resume}: that run is {prev.get('algo')}, not {args.algo}")
+        if args.resume.resolve() == out.resolve():
+            raise UsageError("--resume needs another --out folder than the run it continues")
+        task = Task.from_dict(prev["task"], str(prev_meta))
     out.mkdir(parents=True, exist_ok=True)
     logs = out / "logs"
     logs.mkdir(exist_ok=True)
     for old in logs.glob("monitor_*.csv"):
         old.unlink()
+    if prev is not None:
+        import shutil
+
+        for i, f in enumerate(sorted((args.resume / "logs").glob("monitor_*.csv"))):
+            shutil.copy(f, logs / f"monitor_prev{i}.monitor.csv")
 
     def thunk(rank: int):
         def make():
@@ -529,17 +548,27 @@ def cmd_train(args: argparse.Namespace) -> int:
     vec_cls = SubprocVecEnv if args.vec == "subproc" and n_envs > 1 else DummyVecEnv
     venv = vec_cls([thunk(i) for i in range(n_envs)])
     venv.seed(args.seed)
-    if norm_kwargs is not None:
-        venv = VecNormalize(venv, **norm_kwargs)
     algo_cls = sb3[args.algo.upper()]
-    try:
-        model = algo_cls(hp.get("policy", "MlpPolicy"), venv, seed=args.seed, device=args.device, verbose=0,
-                         policy_kwargs=policy_kwargs, **algo_kwargs)
-    except TypeError as exc:
-        venv.close()
-        raise UsageError(f"{hp_path}: {exc}") from None
-    if residual_init and args.algo == "sac":
-        _residual_init_sac(model, torch)
+    if prev is not None:
+        if prev.get("vecnormalize"):
+            venv = VecNormalize.load(str(args.resume / prev["vecnormalize"]), venv)
+            venv.training = True
+            norm_kwargs = {}
+        model = algo_cls.load(args.resume / "policy.zip", env=venv, device=args.device)
+        hp = prev["hyperparams"]
+        task_cb = dataclasses.replace(task, curriculum_start=1.0)  # the curriculum was done in that run
+    else:
+        if norm_kwargs is not None:
+            venv = VecNormalize(venv, **norm_kwargs)
+        try:
+            model = algo_cls(hp.get("policy", "MlpPolicy"), venv, seed=args.seed, device=args.device, verbose=0,
+                             policy_kwargs=policy_kwargs, **algo_kwargs)
+        except TypeError as exc:
+            venv.close()
+            raise UsageError(f"{hp_path}: {exc}") from None
+        if residual_init and args.algo == "sac":
+            _residual_init_sac(model, torch)
+        task_cb = task
     try:
         import torch.utils.tensorboard  # noqa: F401  (SB3's tensorboard output needs the tensorboard package)
 
@@ -558,15 +587,24 @@ def cmd_train(args: argparse.Namespace) -> int:
                             e["reset_seed"]) for e in val_eps]
         return summarize(recs)
 
-    cur, prog, val = _callbacks(task, total, args.max_minutes, val_fn if val_eps else None)
+    cur, prog, val = _callbacks(task_cb, total, args.max_minutes, val_fn if val_eps else None)
+    if prev is not None:
+        val.history = list(prev.get("validation") or [])
+        if val.history and val.history[-1].get("timesteps") == model.num_timesteps:
+            val.history.pop()  # measured again at the start of this stage
     print(f"training {args.algo.upper()} for up to {total} steps on {n_envs} {vec_cls.__name__} envs "
           f"({hp_path}); logs in {logs}", file=sys.stderr)
     t0 = time.perf_counter()
     try:
-        model.learn(total_timesteps=total, callback=[cur, val, prog])
+        model.learn(total_timesteps=total, callback=[cur, val, prog], reset_num_timesteps=prev is None)
     except KeyboardInterrupt:
         print("interrupted: saving the policy as it is", file=sys.stderr)
     train_s = time.perf_counter() - t0
+    stages = list((prev or {}).get("stages") or ([{k: prev.get(k) for k in ("timesteps", "train_wall_s", "command")}]
+                                                 if prev else []))
+    stages.append({"timesteps": int(model.num_timesteps), "train_wall_s": train_s,
+                   "command": " ".join(["python", "examples/ppo_residual.py", *sys.argv[1:]])})
+    train_s = sum(st["train_wall_s"] for st in stages)  # all stages of this policy
     steps = int(model.num_timesteps)
     final_val = val_fn(model, venv) if val_eps else None
     if final_val is not None:
@@ -593,7 +631,8 @@ def cmd_train(args: argparse.Namespace) -> int:
         "seed": args.seed, "n_envs": n_envs, "vec_env": vec_cls.__name__,
         "timesteps": steps, "timesteps_requested": total, "train_wall_s": train_s,
         "train_steps_per_s": steps / train_s if train_s > 0 else None,
-        "validation": val.history, "validation_baseline": zero_val,
+        "validation": val.history, "validation_baseline": zero_val, "stages": stages,
+        "resumed_from": str(args.resume) if prev is not None else None,
         "command": " ".join(["python", "examples/ppo_residual.py", *sys.argv[1:]]),
         "versions": _versions(),
     }
@@ -659,14 +698,17 @@ def plot_learning_curve(run_dir: Path) -> Path:
     rows = []
     for f in sorted((run_dir / "logs").glob("monitor_*.csv")):
         with open(f) as fh:
-            lines = fh.read().splitlines()[1:]  # first line: JSON header
-        if not lines:
+            lines = fh.read().splitlines()
+        if len(lines) < 2:
             continue
-        hdr = lines[0].split(",")
-        for ln in lines[1:]:
+        t_start = float(json.loads(lines[0][1:]).get("t_start", 0.0))  # first line: #{JSON header}
+        hdr = lines[1].split(",")
+        for ln in lines[2:]:
             vals = ln.split(",")
             if len(vals) == len(hdr):
-                rows.append(dict(zip(hdr, vals, strict=True)))
+                row = dict(zip(hdr, vals, strict=True))
+                row["t"] = t_start + float(row["t"])  # wall clock: files of several stages interleave right
+                rows.append(row)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     n_envs = max(1, int(meta.get("n_envs", 1)))
     if rows:
@@ -869,6 +911,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     t.add_argument("--task", type=Path, default=HYPERPARAMS / "task.yml", help=task_help)
     t.add_argument("--set", action="append", metavar="KEY=VALUE", help="override one hyper-parameter (YAML value)")
     t.add_argument("--device", default="cpu")
+    t.add_argument("--resume", type=Path, default=None,
+                   help="continue the policy of this train folder (same algo) for --timesteps more steps")
 
     e = sub.add_parser("evaluate", help="held-out pushes: policy vs zero residual")
     e.add_argument("--policy", type=Path, required=True, help="policy.zip (run.json and vecnormalize.pkl beside)")
