@@ -606,8 +606,11 @@ def cmd_train(args: argparse.Namespace) -> int:
                    "command": " ".join(["python", "examples/ppo_residual.py", *sys.argv[1:]])})
     train_s = sum(st["train_wall_s"] for st in stages)  # all stages of this policy
     steps = int(model.num_timesteps)
-    final_val = val_fn(model, venv) if val_eps else None
-    if final_val is not None:
+    final_val = None
+    if val_eps and val.history and val.history[-1]["timesteps"] == steps:
+        final_val = val.history[-1]  # the callback validated the last step already
+    elif val_eps:
+        final_val = val_fn(model, venv)
         final_val.update(timesteps=steps)
         val.history.append(final_val)
 
