@@ -149,7 +149,10 @@ class EvalPool:
     def close(self, cancel: bool = False) -> None:
         """Shut the executor down; ``cancel`` drops the evaluations not yet started (on an interrupt)."""
         try:
-            self.executor.shutdown(wait=True, cancel_futures=cancel)
+            try:
+                self.executor.shutdown(wait=True, cancel_futures=cancel)
+            except TypeError:  # dask's ClientExecutor has no cancel_futures
+                self.executor.shutdown(wait=True)
         finally:
             if self._close is not None:
                 self._close()
