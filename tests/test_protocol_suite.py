@@ -240,7 +240,9 @@ def test_suite_small_form_tables_carry_kphi_phases_jumps_and_intervals(tmp_path)
     assert {r["grid"] for r in counts} <= {"paper", "widened"} and sum(int(r["main"]) for r in counts) == 2
     for r in counts:
         assert float(r["K_phi"]) > 0 and r["kphi_source"].startswith("config")
-        assert int(r["cells_pooled"]) == 2 * int(r["total"]) and int(r["seeds"]) == 2
+        trials = [int(x) for x in r["trials_per_seed"].split()]
+        assert len(trials) == int(r["seeds"]) == 2 and all(0 <= t <= int(r["total"]) for t in trials)
+        assert int(r["cells_pooled"]) == sum(trials)  # cells whose walk fell before the push are no trials
         assert float(r["ci_lo_pct"]) <= float(r["walked_pct"]) <= float(r["ci_hi_pct"])
         if r["mode"] == "both":
             assert r["reset_phases"].startswith(("calibrated", "config (calibration failed"))
@@ -248,6 +250,9 @@ def test_suite_small_form_tables_carry_kphi_phases_jumps_and_intervals(tmp_path)
     setup = _csv(out / "setup" / "modes.csv")
     assert [r["mode"] for r in setup] == ["none", "both"]
     results = _csv(out / "grid" / "results.csv")
+    for r in counts:  # the pooled trials are exactly the cells with a push applied
+        sel = [x for x in results if x["grid"] == r["grid"] and x["mode"] == r["mode"]]
+        assert int(r["cells_pooled"]) == sum(1 for x in sel if x["outcome"] != "fell_before_push")
     assert {r["replicate"] for r in results} == {"0", "1"}
     jit = [r for r in results if r["replicate"] == "1"]
     assert any(float(r["impulse_actual_Ns"]) != float(r["impulse_Ns"]) for r in jit)
@@ -259,3 +264,14 @@ def test_suite_same_seed_gives_identical_results_serial_and_parallel(tmp_path):
     assert _suite(tmp_path / "pool", workers=2) == 0
     for f in ("grid/results.csv", "grid/counts.csv", "setup/modes.csv"):
         assert _csv(tmp_path / "serial" / f) == _csv(tmp_path / "pool" / f), f
+
+
+def test_pooled_interval_leaves_out_replicates_without_a_baseline():
+    """A replicate whose unperturbed walk fell has no push trials: 192 + 0 + 192 walked of 200 + 0 + 200 trials
+    is 96 %, not 64 % of 600."""
+    from cpgwalk.experiments.stats import count_interval
+
+    ci = count_interval([192, 0, 192], 200, n_per_seed=[200, 0, 200])
+    assert (ci.k, ci.n) == (384, 400) and ci.p == pytest.approx(0.96)
+    assert ci.as_dict()["n_per_seed"] == [200, 0, 200]
+    assert count_interval([192, 0, 192], 200).n == 600  # default: every cell of every replicate counts

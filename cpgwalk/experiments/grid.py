@@ -305,7 +305,8 @@ class WidenSpec:
 
 COUNT_COLUMNS = ("config", "grid", "main", "impulse_max_Ns", "mode", "K_phi", "kphi_source", "phi_off_rad",
                  "phi_contact_rad", "reset_phases", "reset_jump_rad", "neutral", "seeds", "walked_pooled",
-                 "cells_pooled", "walked_pct", "ci_lo_pct", "ci_hi_pct", "walked_per_seed", *OUTCOMES, "pending",
+                 "cells_pooled", "walked_pct", "ci_lo_pct", "ci_hi_pct", "walked_per_seed", "trials_per_seed", *OUTCOMES,
+                 "pending",
                  "total")
 
 
@@ -406,7 +407,9 @@ def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes
                 nominal = [r for r in sel if r["replicate"] == 0]
                 counts = count_outcomes(nominal)
                 per_seed = [_walked([r for r in sel if r["replicate"] == rp.index]) for rp in reps]
-                ci = count_interval(per_seed, len(g), interval)
+                trials = [sum(1 for r in sel if r["replicate"] == rp.index and r.get("outcome") is not None
+                              and r.get("outcome") != "fell_before_push") for rp in reps]
+                ci = count_interval(per_seed, len(g), interval, n_per_seed=trials)
                 _, src = ctx.kphi_of(e, m)
                 cal = ctx.calibration(e, m)
                 phases = ("n/a (no reset)" if m == "none" else "config" if ctx.reset_phases != "calibrate" else
@@ -423,7 +426,8 @@ def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes
                     "kphi_source": src, "phi_off_rad": pr.phi_off_rad, "phi_contact_rad": pr.phi_contact_rad,
                     "reset_phases": phases, "reset_jump_rad": jump, "neutral": neutral, "seeds": len(reps),
                     "walked_pooled": ci.k, "cells_pooled": ci.n, "walked_pct": 100 * ci.p, "ci_lo_pct": 100 * ci.lo,
-                    "ci_hi_pct": 100 * ci.hi, "walked_per_seed": " ".join(map(str, per_seed)), **counts,
+                    "ci_hi_pct": 100 * ci.hi, "walked_per_seed": " ".join(map(str, per_seed)),
+                    "trials_per_seed": " ".join(map(str, trials)), **counts,
                     "pending": pend})
                 summary["configs"].setdefault(e.label, {})
                 d = {"K_phi": base.nervous.k_phi, "kphi_source": src, "phi_off_rad": pr.phi_off_rad,

@@ -517,8 +517,12 @@ def _grid_section(grid: dict, labels: Sequence[str]) -> list[str]:
             for m, d in (gs.get("modes") or {}).items():
                 c, iv = d["counts"], d["interval"]
                 per = iv.get("per_seed") or []
+                nps = iv.get("n_per_seed") or [iv.get("cells_per_seed")] * len(per)
+                seeds = "/".join(f"{k}" if n else "-" for k, n in zip(per, nps, strict=True))
+                dropped = sum(1 for n in nps if not n)
                 ci = (f"{iv['k']} of {iv['n']} ({100 * iv['p']:.1f} %, {100 * iv['lo']:.1f}-{100 * iv['hi']:.1f} %; "
-                      f"{'/'.join(map(str, per))})") if iv.get("n") else "n/a"
+                      f"{seeds}" + (f"; {dropped} replicate(s) without a walking baseline left out" if dropped
+                                    else "") + ")") if iv.get("n") else "n/a"
                 L.append(f"| {m} | {_f(d.get('K_phi'), '.3g')} | {ci} | {c['walked']} | {c['fell_late']} | "
                          f"{c['fell_early']} | {c['fell_before_push']} | {c['diverged']} | {c['pending']} | "
                          f"{d.get('neutral') or 'n/a'} |")

@@ -97,6 +97,7 @@ class CountInterval:
     cells_per_seed: int = 0
     method: str = "wilson"
     confidence: float = DEFAULT_CONFIDENCE
+    n_per_seed: tuple[int, ...] = ()  # the cells of each replicate that count (0: its baseline did not walk)
 
     @property
     def p(self) -> float:
@@ -114,15 +115,23 @@ class CountInterval:
 
     def as_dict(self) -> dict:
         return {"k": self.k, "n": self.n, "p": self.p, "lo": self.lo, "hi": self.hi, "per_seed": list(self.per_seed),
-                "cells_per_seed": self.cells_per_seed, "method": self.method, "confidence": self.confidence}
+                "cells_per_seed": self.cells_per_seed, "method": self.method, "confidence": self.confidence,
+                "n_per_seed": list(self.n_per_seed or [self.cells_per_seed] * len(self.per_seed))}
 
 
 def count_interval(per_seed: Sequence[int], cells_per_seed: int, method: str = "wilson",
-                   confidence: float = DEFAULT_CONFIDENCE) -> CountInterval:
-    """Pool the walked counts of the seed replicates (each of ``cells_per_seed`` cells) into one interval."""
-    k, n = int(sum(per_seed)), int(cells_per_seed) * len(per_seed)
+                   confidence: float = DEFAULT_CONFIDENCE,
+                   n_per_seed: Sequence[int] | None = None) -> CountInterval:
+    """Pool the walked counts of the seed replicates (each of ``cells_per_seed`` cells) into one interval.
+
+    ``n_per_seed`` gives the cells of each replicate that count (default: all ``cells_per_seed``): cells whose
+    unperturbed walk fell before the push are no trials of the push and are left out of the pool.
+    """
+    ns = [int(cells_per_seed)] * len(per_seed) if n_per_seed is None else [int(v) for v in n_per_seed]
+    k, n = int(sum(per_seed)), int(sum(ns))
     lo, hi = binomial_interval(k, n, method, confidence)
-    return CountInterval(k, n, lo, hi, tuple(int(c) for c in per_seed), int(cells_per_seed), method, confidence)
+    return CountInterval(k, n, lo, hi, tuple(int(c) for c in per_seed), int(cells_per_seed), method, confidence,
+                         tuple(ns))
 
 
 def spread(values: Sequence[float]) -> dict:
