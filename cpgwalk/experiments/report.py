@@ -118,6 +118,7 @@ def verdict_ordering_intervals(modes: dict[str, dict], pending: int = 0) -> str:
         return _na(f"incomplete grid: {pending} cell(s) not run")
     dead = [m for m in MODES4 if modes[m]["counts"]["total"] and
             modes[m]["counts"]["fell_before_push"] == modes[m]["counts"]["total"]]
+    dead += [m for m in MODES4 if m not in dead and modes[m].get("interval", {}).get("n") == 0]
     if dead:
         return _na(f"no walking baseline in mode(s) {', '.join(dead)}: every cell fell before the push")
     iv = {m: (modes[m]["interval"]["lo"], modes[m]["interval"]["hi"]) for m in MODES4}
@@ -338,8 +339,9 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
             main = gg["main"]
             md = gg[main]["modes"]
             pend = sum(d["counts"]["pending"] for d in md.values())
-            txt = "; ".join(f"{m} {100 * md[m]['interval']['p']:.0f} % [{100 * md[m]['interval']['lo']:.0f}-"
-                            f"{100 * md[m]['interval']['hi']:.0f}]" for m in MODES4 if m in md)
+            txt = "; ".join((f"{m} {100 * md[m]['interval']['p']:.0f} % [{100 * md[m]['interval']['lo']:.0f}-"
+                             f"{100 * md[m]['interval']['hi']:.0f}]") if md[m]["interval"].get("n")
+                            else f"{m} n/a (no push trials)" for m in MODES4 if m in md)
             txt += f" ({main} grid, {grid.get('seeds', 1)} seed(s))"
             cells.append((txt, verdict_ordering_intervals(md, pend)))
             continue
