@@ -118,6 +118,7 @@ def verdict_ordering_intervals(modes: dict[str, dict], pending: int = 0) -> str:
         return _na(f"incomplete grid: {pending} cell(s) not run")
     dead = [m for m in MODES4 if modes[m]["counts"]["total"] and
             modes[m]["counts"]["fell_before_push"] == modes[m]["counts"]["total"]]
+    dead += [m for m in MODES4 if m not in dead and modes[m].get("interval", {}).get("n") == 0]
     if dead:
         return _na(f"no walking baseline in mode(s) {', '.join(dead)}: every cell fell before the push")
     iv = {m: (modes[m]["interval"]["lo"], modes[m]["interval"]["hi"]) for m in MODES4}
@@ -338,8 +339,9 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
             main = gg["main"]
             md = gg[main]["modes"]
             pend = sum(d["counts"]["pending"] for d in md.values())
-            txt = "; ".join(f"{m} {100 * md[m]['interval']['p']:.0f} % [{100 * md[m]['interval']['lo']:.0f}-"
-                            f"{100 * md[m]['interval']['hi']:.0f}]" for m in MODES4 if m in md)
+            txt = "; ".join((f"{m} {100 * md[m]['interval']['p']:.0f} % [{100 * md[m]['interval']['lo']:.0f}-"
+                             f"{100 * md[m]['interval']['hi']:.0f}]") if md[m]["interval"].get("n")
+                            else f"{m} n/a (no push trials)" for m in MODES4 if m in md)
             txt += f" ({main} grid, {grid.get('seeds', 1)} seed(s))"
             cells.append((txt, verdict_ordering_intervals(md, pend)))
             continue
@@ -517,8 +519,12 @@ def _grid_section(grid: dict, labels: Sequence[str]) -> list[str]:
             for m, d in (gs.get("modes") or {}).items():
                 c, iv = d["counts"], d["interval"]
                 per = iv.get("per_seed") or []
+                nps = iv.get("n_per_seed") or [iv.get("cells_per_seed")] * len(per)
+                seeds = "/".join(f"{k}" if n else "-" for k, n in zip(per, nps, strict=True))
+                dropped = sum(1 for n in nps if not n)
                 ci = (f"{iv['k']} of {iv['n']} ({100 * iv['p']:.1f} %, {100 * iv['lo']:.1f}-{100 * iv['hi']:.1f} %; "
-                      f"{'/'.join(map(str, per))})") if iv.get("n") else "n/a"
+                      f"{seeds}" + (f"; {dropped} replicate(s) without a walking baseline left out" if dropped
+                                    else "") + ")") if iv.get("n") else "n/a"
                 L.append(f"| {m} | {_f(d.get('K_phi'), '.3g')} | {ci} | {c['walked']} | {c['fell_late']} | "
                          f"{c['fell_early']} | {c['fell_before_push']} | {c['diverged']} | {c['pending']} | "
                          f"{d.get('neutral') or 'n/a'} |")
