@@ -882,11 +882,25 @@ def cmd_summarize(args: argparse.Namespace) -> int:
             run = json.loads((Path(ev["policy_file"]).parent / "run.json").read_text())
         except (json.JSONDecodeError, KeyError, OSError) as exc:
             raise UsageError(f"{f}: not an evaluate JSON of this script ({exc})") from None
-        out[algo] = {k: ev[k] for k in ("policy", "baseline", "episodes", "seed", "success_difference",
-                                        "success_difference_ci95", "paired_outcomes", "wall_s")}
-        out[algo].update(evaluation_file=str(f), policy_file=ev["policy_file"], command=ev["command"],
+        key = algo if algo not in out else f"{algo}_seed{ev['seed']}"  # a further seed of the same policy
+        out[key] = {k: ev[k] for k in ("policy", "baseline", "episodes", "seed", "success_difference",
+                                       "success_difference_ci95", "paired_outcomes", "wall_s")}
+        out[key].update(evaluation_file=str(f), policy_file=ev["policy_file"], command=ev["command"],
                          train={k: run.get(k) for k in ("timesteps", "timesteps_requested", "train_wall_s",
                                                         "train_steps_per_s", "n_envs", "vec_env", "command")})
+    for algo in ALGOS:  # several seeds of one policy: pooled success rates (the pushes are independent draws)
+        runs = [v for k, v in out.items() if k == algo or k.startswith(f"{algo}_seed")]
+        if len(runs) > 1:
+            n = sum(r["episodes"] for r in runs)
+            pooled = {"episodes": n, "seeds": [r["seed"] for r in runs]}
+            for side in ("policy", "baseline"):
+                k = sum(r[side]["successes"] for r in runs)
+                pooled[side] = {"success_rate": k / n, "success_ci95": list(wilson(k, n)), "successes": k,
+                                "return_mean": sum(r[side]["return_mean"] * r["episodes"] for r in runs) / n}
+            kp, kb = pooled["policy"]["successes"], pooled["baseline"]["successes"]
+            pooled["success_difference"] = (kp - kb) / n
+            pooled["success_difference_ci95"] = list(newcombe_diff(kp, n, kb, n))
+            out[f"{algo}_pooled"] = pooled
     if args.bench:
         if not args.bench.is_file():
             raise UsageError(f"{args.bench} not found")
