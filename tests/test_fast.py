@@ -15,7 +15,7 @@ from cpgwalk.experiments.cache import cell_key, without_fast_step
 from cpgwalk.fast import REFERENCE_DT_S, fast_info, fast_overrides
 
 ROOT = Path(__file__).resolve().parents[1]
-TUNED = str(ROOT / "configs" / "tuned.yaml")
+TUNED = str(ROOT / "configs" / "tuned_nonneutral.yaml")  # the gait of the fidelity study and of these pins
 
 
 def test_fast_step_is_the_studys_choice_and_checked():
