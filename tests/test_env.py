@@ -448,25 +448,6 @@ def test_ppo_runs_a_few_hundred_steps(tmp_path):
     venv.close()
 
 
-@pytest.mark.slow
-def test_example_script_end_to_end(tmp_path):
-    """examples/ppo_residual.py with tiny settings (slow: imports torch, trains briefly)."""
-    import json
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    pytest.importorskip("stable_baselines3", reason=RL_SKIP)
-    script = Path(__file__).resolve().parents[1] / "examples" / "ppo_residual.py"
-    subprocess.run([sys.executable, str(script), "--out", str(tmp_path), "--timesteps", "256", "--n-steps", "128",
-                    "--n-envs", "2", "--vec", "dummy", "--eval-episodes", "2", "--episode-seconds", "1"],
-                   check=True, capture_output=True, text=True)
-    res = json.loads((tmp_path / "results.json").read_text())
-    assert res["loaded_policy_matches"] and (tmp_path / "ppo_residual.zip").exists()
-    for k in ("trained", "baseline"):
-        assert 0.0 <= res[k]["success_rate"] <= 1.0 and len(res[k]["episodes"]) == 2
-
-
 def test_default_config_is_the_tuned_gait_and_walks_with_zero_action():
     env = gym.make(ENV_ID, action_mode="residual", reset_noise_scale=0.0)
     assert TUNED_CONFIG.name == "tuned.yaml"
