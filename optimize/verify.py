@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from cpgwalk.config import Config, ConfigError, dump_config, load_config, replace
+from cpgwalk.experiments.neutral import NEUTRAL_JUMP_RAD
 from cpgwalk.sim.batch import RolloutJob, rollout_batch
 
 from .settings import load_settings
@@ -64,7 +65,7 @@ def calibrated_job(args: tuple[Config, str, float, float]) -> dict:
     """Calibrate ``cfg``'s reset phases on its reset-free walk of ``seconds`` (App. A.2), then walk ``seconds``
     in ``mode`` with them: ``{"summary": ..., "config": calibrated config}`` (summary gains ``reset_jump_rad``,
     the mean |phase jump| after the 3 s transient)."""
-    from cpgwalk.experiments.neutral import calibration_from, reset_jumps
+    from cpgwalk.experiments.neutral import calibrated_config, calibration_from, reset_jumps
     from cpgwalk.measures import summarize
     from cpgwalk.sim.simulator import Simulator
 
@@ -75,9 +76,7 @@ def calibrated_job(args: tuple[Config, str, float, float]) -> dict:
     except ConfigError as exc:
         return {"summary": {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0,
                             "error": str(exc)}, "config": cfg}
-    cc = replace(cfg, **{"nervous.phase_reset.phi_off_rad": cal.phi_off_rad,
-                         "nervous.phase_reset.phi_contact_rad": cal.phi_contact_rad,
-                         "nervous.phase_reset.mode": mode})
+    cc = calibrated_config(cfg, cal, mode)
     traj = free if mode == "none" else Simulator(cc).rollout(seconds)
     s = summarize(traj, transient_s=transient)
     j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=transient)
@@ -227,7 +226,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="calibrate each candidate's reset phases at the check's step first (App. A.2)")
     ap.add_argument("--speed", type=float, nargs=2, default=(1.2, 1.6), metavar=("LO", "HI"),
                     help="accepted mean speed [m/s] (1.2 1.6)")
-    ap.add_argument("--max-jump", type=float, default=0.05,
+    ap.add_argument("--max-jump", type=float, default=NEUTRAL_JUMP_RAD,
                     help="with --calibrate: largest mean |phase jump| of a reset mode [rad] (0.05)")
     a = ap.parse_args(argv)
     try:
