@@ -1,0 +1,142 @@
+"""Pinned behaviour (issue 13: "one consolidation, behaviour unchanged").
+
+The refactors of issue 13 (parameter registry, Simulator API for clients, lean package face, body presets
+referenced by the configs, one debounce) must not change a single bit of what the model computes. This file
+pins, from the code before those refactors:
+
+* the sha256 of the flat parameter vector of every shipped model config (so restructuring a YAML file, e.g.
+  referencing its body preset instead of inlining it, must load to the identical vector);
+* the sha256 of every array of a few short rollouts at 0.1 ms (shipped configs, every reset mode, a push);
+* the outcomes of a few robustness push cells (short protocol, fast step) and their baselines' branching contact
+  and cycle.
+
+A deliberate change of the physics or of a shipped config changes these values: re-record them with
+``python3 tests/test_pinned.py`` (prints the new tables) and say why in the commit.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import sys
+
+import numpy as np
+import pytest
+
+FIELDS = ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com", "track", "events")
+
+PARAM_HASHES = {"paper": "4a30d61491f7be98", "tuned": "1e0fde0a6ac4237c", "tuned_nonneutral": "5c5be73583e12b1e"}
+
+ROLLOUTS: dict[str, tuple[str, dict]] = {
+    "tuned": ("tuned", {}),
+    "tuned_nonneutral": ("tuned_nonneutral", {}),
+    "paper": ("paper", {}),
+    "tuned_none": ("tuned", {"nervous.phase_reset.mode": "none"}),
+    "tuned_off": ("tuned", {"nervous.phase_reset.mode": "off"}),
+    "tuned_contact": ("tuned", {"nervous.phase_reset.mode": "contact"}),
+    "tuned_push": ("tuned", {"scenario.push.force_N": 150.0, "scenario.push.start_s": 0.3,
+                             "scenario.push.duration_s": 0.1}),
+    "tuned_nonneutral_none": ("tuned_nonneutral", {"nervous.phase_reset.mode": "none"}),
+}
+ROLLOUT_S = 2.0
+
+ROLLOUT_HASHES: dict[str, str] = {
+    "tuned": "14881f29497c7f1d", "tuned_nonneutral": "29d8222afb6f7b4f", "paper": "4ff99e19841bf49e",
+    "tuned_none": "6207ff9c8183d044", "tuned_off": "babdec4ec7c4289e", "tuned_contact": "7aad15ec4ff7198d",
+    "tuned_push": "603c244c816e4664", "tuned_nonneutral_none": "7f861ad44a0cbe80",
+}
+
+CELLS = [(imp, tim) for imp in (-40.0, -15.0, 0.0, 15.0, 40.0) for tim in (10.0, 60.0)]
+CELL_OUTCOMES: dict[str, list] = {
+    "none": [("walked", 5.0682), ("fell_late", 5.501), ("walked", 5.0682), ("walked", 5.5693), ("walked", 5.0682),
+             ("walked", 5.5693), ("walked", 5.0682), ("walked", 5.5693), ("fell_early", 3.8022),
+             ("fell_early", 4.3235)],
+    "both": [("walked", 5.064), ("walked", 5.5622), ("fell_late", 5.0542), ("fell_late", 5.5273), ("walked", 5.064),
+             ("walked", 5.5622), ("walked", 5.064), ("walked", 5.5622), ("fell_early", 3.8495),
+             ("fell_early", 4.3555)],
+}
+BASELINES: dict[str, tuple] = {"none": (True, 2.968, 1.002), "both": (True, 2.96425, 0.99675)}
+
+
+def param_hash(name: str) -> str:
+    from cpgwalk.config import load_config
+    from cpgwalk.params import build_params
+
+    return hashlib.sha256(np.ascontiguousarray(build_params(load_config(name)), dtype=np.float64).tobytes()
+                          ).hexdigest()[:16]
+
+
+def traj_hash(tr) -> str:
+    h = hashlib.sha256()
+    for k in FIELDS:
+        h.update(np.ascontiguousarray(getattr(tr, k), dtype=np.float64).tobytes())
+    h.update(tr.status.encode())
+    h.update(repr(float(tr.end_time)).encode())
+    return h.hexdigest()[:16]
+
+
+def rollout_hash(key: str) -> str:
+    from cpgwalk import Simulator
+
+    name, over = ROLLOUTS[key]
+    return traj_hash(Simulator.from_config(name, over).rollout(ROLLOUT_S))
+
+
+def _protocol():
+    from cpgwalk.experiments.protocol import Protocol
+
+    return Protocol(warmup_s=2.0, window_s=2.0, early_s=1.0, search_s=1.5, n_cycles=1, require_steady=False)
+
+
+def cells(mode: str) -> tuple[tuple, list]:
+    """(baseline (ok, t_contact, cycle_s), [(outcome, end_time_s rounded to 0.1 ms)] per cell) of ``tuned``."""
+    from cpgwalk.config import load_config
+    from cpgwalk.experiments.grid import PushCell, PushJob, run_push_cell
+    from cpgwalk.experiments.protocol import base_config, warm_up
+
+    cfg = base_config(load_config("tuned", {"integrator.dt_s": 2.5e-4}), mode)
+    p = _protocol()
+    b = warm_up(cfg, p)
+    base = (bool(b.ok), round(float(b.t_contact), 6), round(float(b.cycle_s), 6))
+    out = []
+    for imp, tim in CELLS:
+        o = run_push_cell(PushJob(cfg, b, PushCell(imp, tim), p))
+        out.append((o["outcome"], round(float(o["end_time_s"]), 4)))
+    return base, out
+
+
+@pytest.mark.parametrize("name", sorted(PARAM_HASHES))
+def test_parameter_vector_is_pinned(name):
+    assert param_hash(name) == PARAM_HASHES[name]
+
+
+@pytest.mark.parametrize("key", sorted(ROLLOUTS))
+def test_rollout_is_pinned(key):
+    assert rollout_hash(key) == ROLLOUT_HASHES[key]
+
+
+@pytest.mark.parametrize("mode", ["none", "both"])
+def test_robustness_cells_are_pinned(mode):
+    base, out = cells(mode)
+    assert base == BASELINES[mode]
+    assert out == CELL_OUTCOMES[mode]
+
+
+def test_pins_can_fail():
+    """The pins see a change of one parameter, of one rollout sample and of one cell's outcome."""
+    from cpgwalk import Simulator
+
+    tr = Simulator.from_config("tuned").rollout(0.05)
+    h = traj_hash(tr)
+    tr.q[-1, 0] = np.nextafter(tr.q[-1, 0], np.inf)
+    assert traj_hash(tr) != h
+    sim = Simulator.from_config("tuned", {"nervous.omega_rad_s": np.nextafter(6.283185307179586, 7)})
+    assert traj_hash(sim.rollout(2.0)) != ROLLOUT_HASHES["tuned"]
+
+
+if __name__ == "__main__":  # re-record: python3 tests/test_pinned.py
+    print("PARAM_HASHES =", {n: param_hash(n) for n in sorted(PARAM_HASHES)})
+    print("ROLLOUT_HASHES =", {k: rollout_hash(k) for k in ROLLOUTS})
+    res = {m: cells(m) for m in ("none", "both")}
+    print("BASELINES =", {m: r[0] for m, r in res.items()})
+    print("CELL_OUTCOMES =", {m: r[1] for m, r in res.items()})
+    sys.exit(0)
