@@ -25,10 +25,12 @@ Subcommands
 
 Plugins
 -------
-Other packages add subcommands: each module in :data:`PLUGINS` that can be imported and has
-``register(subparsers)`` is called with the argparse subparsers object. A plugin adds its parser with
-``subparsers.add_parser(...)`` and sets ``set_defaults(func=handler)``; ``handler(args)`` returns the exit code
-(``None`` means 0). A plugin module that does not exist is skipped silently; any other import error propagates.
+Subcommands beyond these three are found through the entry-point group :data:`ENTRY_POINT_GROUP`
+(``cpgwalk.commands``): each entry point names a ``register(subparsers)`` function, called with the argparse
+subparsers object (this package declares ``tune``/``calibrate-reset`` in ``optimize.cli`` and ``robustness`` in
+``cpgwalk.experiments.cli`` in ``pyproject.toml``; another package adds its own the same way). A plugin adds its
+parser with ``subparsers.add_parser(...)`` and sets ``set_defaults(func=handler)``; ``handler(args)`` returns the
+exit code (``None`` means 0). A plugin whose import fails raises (a broken plugin is never hidden).
 
 Ctrl-C in any command prints one line and returns 130 (a command that can be resumed says how).
 
@@ -39,7 +41,6 @@ can be called in-process.
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import math
 import sys
@@ -49,7 +50,8 @@ from typing import Any, Sequence
 
 import yaml
 
-PLUGINS: tuple[str, ...] = ("optimize.cli", "cpgwalk.experiments.cli")
+ENTRY_POINT_GROUP = "cpgwalk.commands"
+"""The entry-point group of CLI plugins (``[project.entry-points."cpgwalk.commands"]`` in ``pyproject.toml``)."""
 
 EXIT_OK = 0
 EXIT_FAILED = 1
@@ -434,18 +436,19 @@ def cmd_view(args: argparse.Namespace) -> int:
 
 
 # =============================================================================================== main
+def plugins() -> list[Any]:
+    """The entry points of :data:`ENTRY_POINT_GROUP`, sorted by name (their order in ``cpgwalk --help``)."""
+    from importlib.metadata import entry_points
+
+    return sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda ep: ep.name)
+
+
 def _load_plugins(sub) -> None:
-    for name in PLUGINS:
-        try:
-            mod = importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            missing = exc.name or ""
-            if missing == name or name.startswith(missing + "."):
-                continue  # the plugin (or its package) is not there yet
-            raise
-        reg = getattr(mod, "register", None)
-        if callable(reg):
-            reg(sub)
+    for ep in plugins():
+        reg = ep.load()
+        if not callable(reg):
+            raise TypeError(f"entry point {ep.name} = {ep.value!r} of {ENTRY_POINT_GROUP}: not callable")
+        reg(sub)
 
 
 class _Parser(argparse.ArgumentParser):

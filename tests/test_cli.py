@@ -162,10 +162,30 @@ def test_parse_set_yaml_scalars():
     assert d == {"a": 2.0, "b": 1e-4, "c": True, "d": [1, 2.5], "e": "none", "f": "x=y"}
 
 
-def test_plugins_missing_are_skipped(monkeypatch):
-    monkeypatch.setattr(cli, "PLUGINS", ("cpgwalk.no_such_plugin_module", "no_such_pkg_xyz.cli"))
-    parser = cli.build_parser()
-    assert parser.parse_args(["simulate", "x.yaml"]).command == "simulate"
+def _entry_points(*pairs):
+    from importlib.metadata import EntryPoint
+
+    return lambda: [EntryPoint(name, value, cli.ENTRY_POINT_GROUP) for name, value in pairs]
+
+
+def test_subcommands_come_from_the_installed_entry_points():
+    """tune, calibrate-reset and robustness are plugins declared in pyproject.toml, found as entry points."""
+    from importlib.metadata import entry_points
+
+    eps = {ep.name: ep.value for ep in entry_points(group=cli.ENTRY_POINT_GROUP)}
+    assert eps == {"optimize": "optimize.cli:register", "robustness": "cpgwalk.experiments.cli:register"}
+    pyproject = (Path(__file__).resolve().parents[1] / "pyproject.toml").read_text()
+    for name, value in eps.items():
+        assert f'{name} = "{value}"' in pyproject
+    sub = cli.build_parser()._subparsers._group_actions[0].choices
+    assert {"simulate", "configs", "view", "tune", "calibrate-reset", "robustness"} <= set(sub)
+    assert "PLUGINS" not in vars(cli)  # no hard-coded module list besides the entry points
+
+
+def test_no_plugins_leaves_the_builtin_commands(monkeypatch):
+    monkeypatch.setattr(cli, "plugins", _entry_points())
+    sub = cli.build_parser()._subparsers._group_actions[0].choices
+    assert set(sub) == {"simulate", "configs", "view"}
 
 
 def test_plugin_register_is_called(monkeypatch):
@@ -180,7 +200,7 @@ def test_plugin_register_is_called(monkeypatch):
 
     mod.register = register
     monkeypatch.setitem(sys.modules, "cpgwalk_fake_plugin", mod)
-    monkeypatch.setattr(cli, "PLUGINS", ("cpgwalk_fake_plugin",))
+    monkeypatch.setattr(cli, "plugins", _entry_points(("fake", "cpgwalk_fake_plugin:register")))
     assert main(["hello"]) == 7
 
 
@@ -189,7 +209,7 @@ def test_plugin_with_broken_import_is_not_hidden(monkeypatch, tmp_path):
 
     (tmp_path / "cpgwalk_broken_plugin.py").write_text("import no_such_dependency_xyz\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    monkeypatch.setattr(cli, "PLUGINS", ("cpgwalk_broken_plugin",))
+    monkeypatch.setattr(cli, "plugins", _entry_points(("broken", "cpgwalk_broken_plugin:register")))
     with pytest.raises(ModuleNotFoundError):
         cli.build_parser()
     sys.modules.pop("cpgwalk_broken_plugin", None)

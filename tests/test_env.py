@@ -64,16 +64,40 @@ def test_registered_with_string_entry_point_and_time_limit():
     env.close()
 
 
-def test_core_does_not_import_gymnasium():
-    import subprocess
-    import sys
+HEAVY = ("gymnasium", "cma", "stable_baselines3", "torch", "dask")
 
-    code = ("import sys, cpgwalk, cpgwalk.sim, cpgwalk.measures, cpgwalk.config, cpgwalk.params\n"
-            "import cpgwalk.sim.batch\n"
-            "bad = [m for m in ('cpgwalk.envs', 'stable_baselines3', 'torch') if m in sys.modules]\n"
-            "print(bad)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+
+def test_core_does_not_import_gymnasium(import_probe):
+    """The model works with gymnasium, cma, sb3, torch and dask unimportable, and loads none of them."""
+    core = ["cpgwalk", "cpgwalk.sim", "cpgwalk.measures", "cpgwalk.config", "cpgwalk.params", "cpgwalk.sim.batch",
+            "cpgwalk.sim.simulator"]
+    mods = import_probe(core, blocked=HEAVY)
+    assert not {m for m in mods if m.split(".")[0] in HEAVY}
+    assert "cpgwalk.envs" not in mods
+
+
+def test_import_cpgwalk_registers_the_env_but_loads_nothing_of_it(import_probe):
+    """Only gymnasium's registry loads with ``import cpgwalk``; the env module loads on ``gym.make``."""
+    mods = import_probe(["cpgwalk"])
+    assert "gymnasium.envs.registration" in mods
+    assert not {m for m in mods if m.startswith("cpgwalk.")} - {"cpgwalk.config", "cpgwalk.shipped"}
+    assert not {"numba", "cma", "dask", "torch", "stable_baselines3"} & mods
+
+
+def test_import_config_is_lean(import_probe):
+    """``import cpgwalk.config`` compiles and imports nothing heavy (issue 13)."""
+    mods = import_probe(["cpgwalk.config"])
+    assert not {"numba", "cma", "dask", "torch", "stable_baselines3", "matplotlib", "scipy"} & mods
+    assert "cpgwalk.sim.simulator" not in mods and "cpgwalk.core.integrator" not in mods
+
+
+def test_the_probe_sees_an_import():
+    """The probe can fail: importing the env module shows up, and a blocked dependency makes the import fail."""
+    from conftest import loaded_modules
+
+    assert "cpgwalk.envs.walk" in loaded_modules(["cpgwalk.envs.walk"])
+    with pytest.raises(AssertionError, match="blocked by the test"):
+        loaded_modules(["cpgwalk.envs.walk"], blocked=("gymnasium",))
 
 
 @pytest.mark.parametrize("mode,weight_set", MODES, ids=MODE_IDS)

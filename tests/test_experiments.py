@@ -464,16 +464,13 @@ def test_library_run_with_budget_reports_pending(tmp_path, stand_in):
     assert sum(r["outcome"] == "" for r in rows) == res["stats"]["pending"]
 
 
-def test_experiment_code_does_not_import_gymnasium_cma_or_sb3():
-    src = REPO / "cpgwalk" / "experiments"
-    for f in src.glob("*.py"):
-        text = f.read_text()
-        for mod in ("gymnasium", "cma", "stable_baselines3"):
-            assert f"import {mod}" not in text and f"from {mod}" not in text, (f.name, mod)
-    code = ("import sys, cpgwalk.experiments.run, cpgwalk.experiments.cli, cpgwalk.experiments.figures, "
-            "cpgwalk.experiments.report; print(sorted(m for m in ('cma', 'stable_baselines3') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=REPO)
-    assert out.stdout.strip() == "[]"
+def test_experiment_code_does_not_import_gymnasium_cma_or_sb3(import_probe):
+    """The experiments run with gymnasium, cma, sb3 and torch unimportable, and load none of them."""
+    heavy = ("gymnasium", "cma", "stable_baselines3", "torch")
+    mods = import_probe(["cpgwalk.experiments.run", "cpgwalk.experiments.cli", "cpgwalk.experiments.figures",
+                         "cpgwalk.experiments.report"], blocked=heavy)
+    assert "cpgwalk.experiments.run" in mods
+    assert not {m for m in mods if m.split(".")[0] in heavy}
 
 
 def test_unused_baseline_fields_are_json_ready():
