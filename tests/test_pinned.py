@@ -121,6 +121,31 @@ def test_robustness_cells_are_pinned(mode):
     assert out == CELL_OUTCOMES[mode]
 
 
+def test_start_state_noise_is_pinned():
+    """A seed replicate's start-state noise (the draws and where they go)."""
+    from cpgwalk import Simulator
+    from cpgwalk.experiments.protocol import replicates
+
+    st = replicates(2, seed=3)[1].start_state(Simulator.from_config("tuned"))
+    assert hashlib.sha256(st.x.tobytes() + st.D.tobytes()).hexdigest()[:16] == "94afb550a81ed407"
+
+
+def test_env_episode_is_pinned():
+    """Observations and rewards of 30 env steps from a noisy reset (default env, constant action 0.3)."""
+    gym = pytest.importorskip("gymnasium")
+    import cpgwalk  # noqa: F401  (registers the env)
+
+    env = gym.make("cpgwalk/CPGWalk-v0", reset_noise_scale=0.01)
+    obs, _ = env.reset(seed=5)
+    h = hashlib.sha256(obs.tobytes())
+    for _ in range(30):
+        o, rew, *_ = env.step(env.action_space.sample() * 0 + 0.3)
+        h.update(o.tobytes())
+        h.update(np.float64(rew).tobytes())
+    env.close()
+    assert h.hexdigest()[:16] == "69a2d2a7d98f5472"
+
+
 def test_pins_can_fail():
     """The pins see a change of one parameter, of one rollout sample and of one cell's outcome."""
     from cpgwalk import Simulator
