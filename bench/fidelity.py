@@ -102,12 +102,10 @@ def gait_job(job: tuple) -> dict[str, Any]:
 
 def _timed(cfg, seconds: float) -> float:
     """Real-time factor of one rollout with the fall check off (every repeat runs the same steps)."""
-    from cpgwalk.core import layout as L
     from cpgwalk.sim.simulator import Simulator
 
     sim = Simulator(cfg)
-    sim.P[L.P_FALL_HIP_H] = -1e9
-    sim.P[L.P_FALL_PITCH] = 1e9
+    sim.set_fall_check(False)
     t0 = time.perf_counter()
     sim.step_seconds(seconds)
     return sim.time / (time.perf_counter() - t0)

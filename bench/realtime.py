@@ -45,7 +45,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpgwalk import Simulator, load_config  # noqa: E402
 from cpgwalk.config import atomic_write_text  # noqa: E402
-from cpgwalk.core import layout as L  # noqa: E402
 from cpgwalk.measures import summarize  # noqa: E402
 from cpgwalk.sim.batch import default_workers  # noqa: E402
 
@@ -53,8 +52,7 @@ from cpgwalk.sim.batch import default_workers  # noqa: E402
 def _sim(path: str, overrides: dict) -> Simulator:
     """A simulator whose fall check never fires, so every repeat runs the full number of steps."""
     sim = Simulator.from_config(path, overrides)
-    sim.P[L.P_FALL_HIP_H] = -1e9
-    sim.P[L.P_FALL_PITCH] = 1e9
+    sim.set_fall_check(False)
     return sim
 
 

@@ -140,10 +140,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     """
     from . import __version__, shipped
     from .config import ConfigError, dump_config, json_safe, load_config
-    from .core import layout as L
     from .measures import summarize
-    from .sim.simulator import Simulator
-    from .validate import check_out_dir, check_out_file, check_record_size, check_seconds, one_line
+    from .sim.simulator import Simulator, check_rollout_size
+    from .validate import check_out_dir, check_out_file, check_seconds, one_line
 
     # ---- everything that can be wrong with the input is checked before anything is written
     try:
@@ -174,9 +173,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             check_out_file(args.save_state, "--save-state")
         if args.seconds is not None:
             check_seconds(seconds, cfg.integrator.dt_s, "--seconds")
-        record_every = max(1, int(round(cfg.integrator.record_dt_s / cfg.integrator.dt_s)))
-        check_record_size(seconds, cfg.integrator.dt_s, record_every, L.NREC,
-                          "--seconds" if args.seconds is not None else "scenario.duration_s")
+        check_rollout_size(cfg, seconds, "--seconds" if args.seconds is not None else "scenario.duration_s")
         sim = Simulator(cfg)  # reads and checks a saved scenario.initial_state
     except (ConfigError, FileNotFoundError, ValueError) as exc:
         return _error(one_line(exc))

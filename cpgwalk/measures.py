@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from .core import layout as L
+from .sim import model as L
 from .sim.trajectory import Trajectory
 
 
@@ -136,7 +136,7 @@ def posture_share(traj: Trajectory, muscles: tuple[str, ...] = ("IL", "GM", "TA"
     sel = (traj.t >= a) & (traj.t < b)
     out = {}
     for m in muscles:
-        i = L.NMUS_LEG * leg + MUSCLES.index(m)
+        i = L.N_MUSCLES_LEG * leg + MUSCLES.index(m)
         pos = math.fsum(np.abs(traj.pos[sel, i]))
         mov = math.fsum(np.abs(traj.mov[sel, i]))
         out[m] = float(pos / (pos + mov)) if pos + mov > 0 else math.nan

@@ -33,9 +33,10 @@ from pathlib import Path
 import numpy as np
 
 from .config import MUSCLES
-from .core import layout as L
 from .measures import steps
 from .reference import emg_onoff, winter_cycle
+from .sim import model as L
+from .sim.model import body_weight_N, posture_reference
 from .sim.trajectory import Trajectory
 
 PCT = np.linspace(0.0, 100.0, 101)
@@ -195,12 +196,6 @@ def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
         d = d[np.isfinite(d)]
         out[j] = float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
     return out
-
-
-def body_weight_N(P: np.ndarray) -> float:
-    """Nominal body weight m g [N] from the parameter vector (no scenario mass change)."""
-    m = P[L.P_M_HAT] + 2.0 * (P[L.P_M_TH] + P[L.P_M_SH] + P[L.P_M_FT])
-    return float(m * P[L.P_G])
 
 
 # ============================================================================================ drawing
@@ -408,8 +403,8 @@ def plot_trunk_pitch(traj: Trajectory, P: np.ndarray, path: str | os.PathLike, t
     fig = _figure(7.0, 3.0)
     ax = fig.subplots()
     ax.plot(traj.t, traj.trunk_pitch, color=_SIM_COLOR, lw=1.3, label="Simulation")
-    ax.axhline(P[L.P_THETA_REF], color=_REF_COLOR, ls="--", lw=1.0,
-               label=f"reference {P[L.P_THETA_REF]:.3f} rad (eq. 8)")
+    theta_ref = posture_reference(P)[0]
+    ax.axhline(theta_ref, color=_REF_COLOR, ls="--", lw=1.0, label=f"reference {theta_ref:.3f} rad (eq. 8)")
     _time_axes(ax, traj, transient_s)
     ax.set_ylabel("Trunk pitch [rad]\n(+ backward)")
     lo, hi = ax.get_ylim()
@@ -430,7 +425,8 @@ def plot_com_velocity(traj: Trajectory, P: np.ndarray, path: str | os.PathLike, 
     fig = _figure(7.0, 3.0)
     ax = fig.subplots()
     ax.plot(traj.t, traj.com_vx, color=_SIM_COLOR, lw=1.3, label="Simulation")
-    ax.axhline(P[L.P_V_REF], color=_REF_COLOR, ls="--", lw=1.0, label=f"reference {P[L.P_V_REF]:.2f} m/s (eq. 9)")
+    v_ref = posture_reference(P)[1]
+    ax.axhline(v_ref, color=_REF_COLOR, ls="--", lw=1.0, label=f"reference {v_ref:.2f} m/s (eq. 9)")
     late = traj.t >= traj.start_time + transient_s
     if late.sum() > 1:
         ax.axhline(float(np.mean(traj.com_vx[late])), color=_SIM_COLOR, ls=":", lw=1.0,
@@ -489,7 +485,7 @@ def plot_stick_diagram(traj: Trajectory, P: np.ndarray, path: str | os.PathLike,
         q = traj.q[i]
         draw_stick(ax, q, P, lw=1.1, alpha=0.85)
         if k % 5 == 0:
-            ax.text(q[L.X_Q], -0.09, f"{traj.t[i]:.1f}", ha="center", va="top", fontsize=7, color="0.3")
+            ax.text(q[0], -0.09, f"{traj.t[i]:.1f}", ha="center", va="top", fontsize=7, color="0.3")
     draw_ground(ax, P, x0, x1)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
@@ -534,7 +530,7 @@ def plot_activations(traj: Trajectory, path: str | os.PathLike, transient_s: flo
     top = 1.0
     stacks = []
     for m_i in range(len(MUSCLES)):
-        st = cyc.stack(traj.t, traj.act[:, L.NMUS_LEG * leg + m_i])
+        st = cyc.stack(traj.t, traj.act[:, L.N_MUSCLES_LEG * leg + m_i])
         stacks.append(st)
         if cyc.n:
             top = max(top, float(np.nanmax(st.mean(axis=0) + (st.std(axis=0) if cyc.n > 1 else 0.0))))

@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .core import layout as L
-from .core.contact import ground_height
-from .core.dynamics import link_frames
+from .sim import model as M
 
 LANDMARKS = ("hip", "knee", "ankle", "heel", "heel_inner", "toe_inner", "toe", "thigh_com", "shank_com",
              "foot_com", "hat_com", "hat_top")
@@ -14,9 +12,7 @@ LANDMARKS = ("hip", "knee", "ankle", "heel", "heel_inner", "toe_inner", "toe", "
 
 def landmarks(q: np.ndarray, P: np.ndarray) -> np.ndarray:
     """(2, 12, 2) landmark positions [m] for one posture ``q`` (9,): [leg, LANDMARKS index, (x, y)]."""
-    out = np.zeros((2, 13, 2))
-    link_frames(np.ascontiguousarray(q, dtype=float), P, out)
-    return out[:, :12]
+    return M.landmarks(q, P)[:, :12]
 
 
 def draw_stick(ax, q: np.ndarray, P: np.ndarray, color_right: str = "tab:red", color_left: str = "tab:blue",
@@ -34,7 +30,7 @@ def draw_stick(ax, q: np.ndarray, P: np.ndarray, color_right: str = "tab:red", c
 
 def draw_ground(ax, P: np.ndarray, x0: float, x1: float, **kw) -> None:
     xs = np.linspace(x0, x1, 200)
-    ax.plot(xs, [ground_height(x, P) for x in xs], color=kw.pop("color", "0.4"), lw=kw.pop("lw", 1.0), **kw)
+    ax.plot(xs, [M.ground_height(x, P) for x in xs], color=kw.pop("color", "0.4"), lw=kw.pop("lw", 1.0), **kw)
 
 
 def render_rgb(q: np.ndarray, P: np.ndarray, width: int = 480, height: int = 360, span_m: float = 2.4,
@@ -46,7 +42,7 @@ def render_rgb(q: np.ndarray, P: np.ndarray, width: int = 480, height: int = 360
     fig = Figure(figsize=(width / 100, height / 100), dpi=100)
     canvas = FigureCanvasAgg(fig)
     ax = fig.add_axes((0, 0, 1, 1))
-    cx = float(q[L.X_Q])
+    cx = float(q[0])  # hip x
     draw_ground(ax, P, cx - span_m / 2, cx + span_m / 2)
     draw_stick(ax, q, P, lw=2.5)
     ax.set_xlim(cx - span_m / 2, cx + span_m / 2)

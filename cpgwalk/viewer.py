@@ -241,11 +241,10 @@ def view_data(run: Run, max_rate_hz: float = MAX_RATE_HZ, max_frames: int = MAX_
     """
     from . import __version__
     from .config import MUSCLES
-    from .core import layout as L
-    from .core.contact import ground_height
-    from .plots import body_weight_N
     from .reference import winter_cycle
     from .render import landmarks
+    from .sim import model as L
+    from .sim.model import body_weight_N, ground_height, posture_reference, slope_start_m
 
     traj, P, cfg = run.traj, run.P, run.config
     idx = frame_indices(traj.t, max_rate_hz, max_frames)
@@ -262,17 +261,17 @@ def view_data(run: Run, max_rate_hz: float = MAX_RATE_HZ, max_frames: int = MAX_
     x_hi = float(np.nanmax(stick[..., 0])) + 3.0
 
     # ---- ground: flat, then the slope (piecewise linear: sampled at its ends and its kink)
-    x0 = float(P[L.P_SLOPE_X0])
+    x0 = slope_start_m(P)
     gx = np.unique(np.concatenate([np.linspace(x_lo, x_hi, 9), [x0] if x_lo < x0 < x_hi else []]))
-    gy = np.array([ground_height(float(x), P) for x in gx])
+    gy = np.array([ground_height(x, P) for x in gx])
 
     # ---- events (all of them, not decimated); footprints at counted contacts and foot-offs
     ev = np.asarray(traj.events, float)
     events = []
     for row in ev:
         te, leg, kind = float(row[0]), int(row[1]), int(row[2])
-        rec: dict[str, Any] = {"t": round(te, 4), "leg": leg, "kind": L.EV_NAMES[kind] if 0 <= kind < len(
-            L.EV_NAMES) else str(kind)}
+        rec: dict[str, Any] = {"t": round(te, 4), "leg": leg, "kind": L.EVENT_KINDS[kind] if 0 <= kind < len(
+            L.EVENT_KINDS) else str(kind)}
         if kind in (L.EV_CONTACT, L.EV_OFF):
             i = int(np.clip(np.searchsorted(traj.t, te), 0, len(traj.t) - 1))
             lm = landmarks(traj.q[i], P)
@@ -322,7 +321,7 @@ def view_data(run: Run, max_rate_hz: float = MAX_RATE_HZ, max_frames: int = MAX_
                 for c, comp in (("y", 1), ("x", 0)) for leg, side in ((0, "r"), (1, "l"))},
         "body_weight_N": round(bw, 2),
         "pitch": _ints(traj.trunk_pitch[idx], _MRAD),
-        "pitch_ref": _num(P[L.P_THETA_REF], 5),
+        "pitch_ref": _num(posture_reference(P)[0], 5),
         "act": _ints(traj.act[idx].T, _ACT),  # muscle-major: 18 rows of len(idx)
         "events": events,
         "ref": {"cycles": [[round(a, 5), round(b, 5)] for a, b in ref_cycles],

@@ -204,15 +204,8 @@ def run_tune(args: argparse.Namespace) -> int:
 def run_calibrate(args: argparse.Namespace) -> int:
     """Handler of ``calibrate-reset``: every input is checked before the walk; 2 (one line) on bad input."""
     from cpgwalk.config import atomic_write_text, dump_config, load_config
-    from cpgwalk.core import layout as L
-    from cpgwalk.validate import (
-        InputError,
-        check_number,
-        check_out_file,
-        check_record_size,
-        check_seconds,
-        one_line,
-    )
+    from cpgwalk.sim.simulator import check_rollout_size
+    from cpgwalk.validate import InputError, check_number, check_out_file, check_seconds, one_line
 
     from .calibrate import LEGS, calibrate_reset, calibrated_config
 
@@ -233,8 +226,7 @@ def run_calibrate(args: argparse.Namespace) -> int:
                 raise InputError(f"--report {args.report}: the same file as --out")
         cfg = load_config(args.config, overrides={"integrator.dt_s": args.dt} if args.dt is not None else None)
         check_seconds(args.seconds, cfg.integrator.dt_s, "--seconds")
-        check_record_size(args.seconds, cfg.integrator.dt_s,
-                          max(1, int(round(cfg.integrator.record_dt_s / cfg.integrator.dt_s))), L.NREC, "--seconds")
+        check_rollout_size(cfg, args.seconds, "--seconds")
         cal = calibrate_reset(cfg, args.seconds, transient_s=args.transient, fall_margin_s=args.fall_margin,
                               min_events=args.min_events)
         out_cfg = calibrated_config(cfg, cal, args.mode)

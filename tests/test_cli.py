@@ -14,8 +14,9 @@ from cpgwalk.cli import main
 from cpgwalk.config import load_config
 from cpgwalk.core import layout as L
 from cpgwalk.params import build_params
-from cpgwalk.plots import FIG5_FILES, body_weight_N, fig5, gait_cycles, mean_joint_cycle, rms_vs_winter
+from cpgwalk.plots import FIG5_FILES, fig5, gait_cycles, mean_joint_cycle, rms_vs_winter
 from cpgwalk.reference import winter_cycle
+from cpgwalk.sim.model import body_weight_N
 from cpgwalk.sim.trajectory import Trajectory
 
 REPO = Path(__file__).resolve().parents[1]

@@ -19,8 +19,7 @@ ARRAYS = ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com", "ev
 
 def _no_fall(sim: Simulator) -> Simulator:
     """Keep the run going whatever the gait does (these tests are about the API, not about walking)."""
-    sim.P[L.P_FALL_HIP_H] = -1e9
-    sim.P[L.P_FALL_PITCH] = 1e9
+    sim.set_fall_check(False)
     return sim
 
 
@@ -234,6 +233,55 @@ def test_fall_on_the_ground_without_muscles():
     assert traj.end_time < 3.0
     hip_h = sim.q[1]
     assert hip_h < 0.6 or abs(sim.q[2]) > 0.8
+
+
+def test_fall_check_switch_off_and_on_again_and_across_set_config():
+    """set_fall_check(False) lets a falling walker go on; on restores the config's thresholds (issue 13)."""
+    sim = Simulator.from_config(PAPER)
+    sim.set_fall_check(False)
+    assert not sim.fall_check
+    sim.set_config(sim.config)  # a new parameter vector: the check stays off
+    _floating(sim, _coasting_state(hip_y=0.70, vy=-0.5))
+    P0 = sim.P.copy()
+    assert sim.rollout(0.4).status == "walking" and sim.q[1] < 0.6
+    sim.set_fall_check(True)
+    assert sim.fall_check and (sim.P[L.P_FALL_HIP_H], sim.P[L.P_FALL_PITCH]) == (0.6, 0.8)
+    P0[[L.P_FALL_HIP_H, L.P_FALL_PITCH]] = (0.6, 0.8)
+    assert sim.P.tobytes() == P0.tobytes()
+    assert sim.step(1) == "fell"
+
+
+def test_named_reads_match_the_kernel_layout():
+    """The Simulator's named reads are the kernel's values (clients use these, never core.layout)."""
+    from cpgwalk.sim import model as M
+
+    sim = Simulator.from_config(PAPER, {"scenario.ground.slope_deg": 5.0, "scenario.ground.slope_start_m": 0.2})
+    x = sim.state.x
+    assert sim.hip_height_m == x[L.X_Q + 1] - sim.ground_height(x[L.X_Q])
+    assert sim.ground_height(0.0) == 0.0 and sim.ground_height(1.2) == pytest.approx(np.tan(np.radians(5.0)))
+    m = sum(getattr(sim.config.body.segments, k).mass_kg * (1 if k == "hat" else 2)
+            for k in ("hat", "thigh", "shank", "foot"))
+    assert sim.body_weight_N == pytest.approx(m * sim.config.body.gravity_m_s2, rel=1e-12)
+    assert M.posture_reference(sim.P) == (sim.config.nervous.posture.theta_trunk_ref_rad,
+                                          sim.config.nervous.posture.v_com_ref_m_s)
+    assert M.slope_start_m(sim.P) == 0.2
+    for name, view in (("q", sim.q), ("qd", sim.qd), ("phi", sim.phi), ("act", sim.activation)):
+        assert np.array_equal(x[M.x_index(name)], view)
+    for name, view in (("contact", sim.contact), ("com", sim.com), ("grf", sim.grf.ravel())):
+        assert np.array_equal(sim.state.D[M.d_index(name)], view)
+    lm = sim.landmarks()
+    assert lm.shape == (2, 13, 2) and lm[0, 0, 0] == pytest.approx(sim.q[0])  # hip
+
+
+def test_perturbed_state_moves_everything_but_the_hip_x():
+    sim = Simulator.from_config(PAPER)
+    st0 = sim.initial_state()
+    st = sim.perturbed_state(np.random.default_rng(1), 0.01)
+    d = st.x - st0.x
+    assert d[L.X_Q] == 0.0 and np.all(d[L.X_Q + 1:L.X_Q + L.NQ] != 0) and np.all(d[L.X_QD:L.X_QD + L.NQ] != 0)
+    assert np.all(np.abs(d) <= 0.01)
+    again = sim.perturbed_state(np.random.default_rng(1), 0.01)
+    assert again.x.tobytes() == st.x.tobytes()
 
 
 # ------------------------------------------------------------------------------------------ batch

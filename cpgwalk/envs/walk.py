@@ -19,9 +19,8 @@ from gymnasium import spaces
 
 from .. import shipped
 from ..config import MUSCLES, Config, ConfigError, Scenario, build_dataclass, load_config, to_dict
-from ..core import layout as L
-from ..core.contact import ground_height
 from ..params import total_mass
+from ..sim import model as M
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
 
@@ -62,12 +61,13 @@ OBS_NAMES: tuple[str, ...] = tuple(f[0] for f in _OBS_FIELDS)
 # observation gather: obs[_OX_DST] = x[_OX_SRC] (continuous state), obs[_OD_DST] = D[_OD_SRC] (discrete state)
 _O_PHASE = 17  # sin/cos of the phases at 17..20, computed
 _OX_DST = np.r_[np.arange(0, 17), np.arange(23, 41)]
-_OX_SRC = np.r_[[L.X_Q + 1, L.X_Q + 2, L.X_QD + 0, L.X_QD + 1, L.X_QD + 2],
-                np.arange(L.X_Q + 3, L.X_Q + L.NQ), np.arange(L.X_QD + 3, L.X_QD + L.NQ),
-                np.arange(L.X_ACT, L.X_ACT + L.NMUS)].astype(np.intp)
+_XQ, _XQD, _XPHI, _XACT = (M.x_index(k) for k in ("q", "qd", "phi", "act"))
+_DCONTACT, _DCOM, _DGRF = (M.d_index(k) for k in ("contact", "com", "grf"))
+_X_HIP = int(_XQ[0])  # hip x position in SimState.x
+_D_COM_X = int(_DCOM[0])  # COM x position in SimState.D
+_OX_SRC = np.r_[_XQ[1:3], _XQD[0:3], _XQ[3:], _XQD[3:], _XACT].astype(np.intp)
 _OD_DST = np.r_[21, 22, 41, 42, np.arange(43, 47)]
-_OD_SRC = np.r_[[L.D_CONTACT, L.D_CONTACT + 1, L.D_COM + 2, L.D_COM + 3],
-                np.arange(L.D_GRF, L.D_GRF + 4)].astype(np.intp)
+_OD_SRC = np.r_[_DCONTACT, _DCOM[2:4], _DGRF].astype(np.intp)
 _O_GRF = slice(43, 47)  # scaled by 1 / body weight
 
 # the episode schedule accepted by reset(options=...): option name -> (config section, fields)
@@ -379,7 +379,7 @@ class CPGWalkEnv(gym.Env):
         self._posture_names = tuple(g0)
         self._g0 = np.array([g0[k] for k in self._posture_names])
         self._g_span = self.posture_scale * np.maximum(np.abs(self._g0), _POSTURE_FLOOR)
-        sizes = {"weights": self._w_index.size, "posture_gains": len(self._posture_names), "residual": L.NMUS}
+        sizes = {"weights": self._w_index.size, "posture_gains": len(self._posture_names), "residual": M.N_MUSCLES}
         if "weights" in parts and sizes["weights"] == 0:
             raise ValueError("action_mode 'weights' with weight_set='nonzero': the config has no non-zero w_mi; "
                              "use weight_set='all'")
@@ -395,7 +395,7 @@ class CPGWalkEnv(gym.Env):
         self._use_g = "posture_gains" in self.action_slices
         self._a = np.zeros(n)
         self._act_shape = (n,)
-        self._res = np.zeros(L.NMUS)
+        self._res = np.zeros(M.N_MUSCLES)
         self._make_views()
         self.action_space = spaces.Box(-np.ones(n, np.float32), np.ones(n, np.float32), dtype=np.float32)
 
@@ -456,7 +456,7 @@ class CPGWalkEnv(gym.Env):
         self._a_views = {c: self._a[s] for c, s in self.action_slices.items()}
         self._x = self.sim.state.x
         self._D = self.sim.state.D
-        self._act = self._x[L.X_ACT:L.X_ACT + L.NMUS]
+        self._act = self._x[M.X_SLICES["act"]]
 
     @staticmethod
     def _load(config: Any, overrides: dict[str, Any]) -> Config:
@@ -498,15 +498,12 @@ class CPGWalkEnv(gym.Env):
         st = sim.initial_state()
         eps = self.reset_noise_scale
         if eps > 0:
-            x = st.x.copy()
-            x[L.X_Q + 1:L.X_Q + L.NQ] += self.np_random.uniform(-eps, eps, L.NQ - 1)
-            x[L.X_QD:L.X_QD + L.NQ] += self.np_random.uniform(-eps, eps, L.NQ)
-            st = sim.make_state(x)
+            st = sim.perturbed_state(self.np_random, eps, st)
         sim.reset(st)
         self._make_views()  # the simulator's state arrays are new after a reset
         self._steps = 0
-        self._com_x0 = float(self._D[L.D_COM])
-        self._hip_x = float(self._x[L.X_Q])
+        self._com_x0 = float(self._D[_D_COM_X])
+        self._hip_x = float(self._x[_X_HIP])
         obs = self._observe()
         sc = cfg.scenario
         info = {"time_s": sim.time, "x_position": self._com_x0, "x_position_hip": self._hip_x,
@@ -542,7 +539,7 @@ class CPGWalkEnv(gym.Env):
         residual = None
         if self._use_res:
             residual = np.multiply(self._a_views["residual"], self.residual_scale, out=self._res)
-        com_x_before = float(D[L.D_COM])
+        com_x_before = float(D[_D_COM_X])
         status = sim.step(self.frame_skip, residual)
         self._steps += 1
         walking = status == "walking"
@@ -557,21 +554,21 @@ class CPGWalkEnv(gym.Env):
             effort = 0.0
             com_x = com_x_before
         else:
-            com_x = float(D[L.D_COM])
+            com_x = float(D[_D_COM_X])
             v = (com_x - com_x_before) / self.dt
             if self.target_speed_m_s is None:
                 forward = self._wf * v
             else:
                 forward = self._wf * math.exp(-((v - self.target_speed_m_s) / self.speed_tolerance_m_s) ** 2)
             act = self._act
-            effort = -self._we * float(np.dot(act, act)) / L.NMUS
+            effort = -self._we * float(np.dot(act, act)) / M.N_MUSCLES
         alive = self._wa if walking else 0.0
         action_cost = -self._wc * float(np.dot(a, a)) / self._n_act
         fall = 0.0 if walking else -self._wfall
         reward = forward + alive + effort + action_cost + fall
         terminated = not walking
         if not diverged:
-            self._hip_x = float(self._x[L.X_Q])
+            self._hip_x = float(self._x[_X_HIP])
         hip_x = self._hip_x
         t = sim.time
         dist = com_x - self._com_x0
@@ -595,9 +592,9 @@ class CPGWalkEnv(gym.Env):
         x, o = self._x, self._obs
         o[_OX_DST] = x[_OX_SRC]
         o[_OD_DST] = self._D[_OD_SRC]
-        o[0] -= ground_height(x[L.X_Q], self.sim.P)
-        pr = x[L.X_PHI]
-        pl = x[L.X_PHI + 1]
+        o[0] -= M.ground_height(x[_X_HIP], self.sim.P)
+        pr = x[_XPHI[0]]
+        pl = x[_XPHI[1]]
         o[_O_PHASE] = math.sin(pr)
         o[_O_PHASE + 1] = math.cos(pr)
         o[_O_PHASE + 2] = math.sin(pl)
@@ -662,11 +659,11 @@ class CPGWalkEnv(gym.Env):
         from ..measures import gait_cycles, steps
 
         sim = self.sim
-        traj = Trajectory.from_buffer(np.zeros((0, L.NREC)), sim.events(), sim.status, sim.time, 0.0)
+        traj = Trajectory.from_events(sim.events(), sim.status, sim.time, 0.0)
         gc = gait_cycles(traj)
         cyc, stance = gc["cycle_s"], gc["stance_fraction"]
         t = sim.time
-        com_x = float(self._D[L.D_COM])
+        com_x = float(self._D[_D_COM_X])
         dist = com_x - self._com_x0 if math.isfinite(com_x) else math.nan
         return {
             "time_walked_s": t,
@@ -714,7 +711,7 @@ class CPGWalkEnv(gym.Env):
         ax.clear()
         q = self.sim.q
         span = 2.4
-        cx = float(q[L.X_Q])
+        cx = float(q[0])  # hip x
         draw_ground(ax, self.sim.P, cx - span / 2, cx + span / 2)
         draw_stick(ax, q, self.sim.P, lw=2.5)
         ax.set_xlim(cx - span / 2, cx + span / 2)

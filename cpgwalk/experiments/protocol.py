@@ -221,13 +221,7 @@ class Replicate:
         eps = self.noise.start
         if self.nominal or eps == 0:
             return st
-        from ..core import layout as L
-
-        g = self.rng(0)
-        x = st.x.copy()
-        x[L.X_Q + 1:L.X_Q + L.NQ] += g.uniform(-eps, eps, L.NQ - 1)
-        x[L.X_QD:L.X_QD + L.NQ] += g.uniform(-eps, eps, L.NQ)
-        return sim.make_state(x)
+        return sim.perturbed_state(self.rng(0), eps, st)
 
     def jitter(self, impulse_Ns: float, timing_pct: float) -> tuple[float, float]:
         """(impulse [N s], onset timing [%]) of the nominal cell ``(impulse_Ns, timing_pct)`` in this replicate."""
@@ -471,10 +465,7 @@ def branch_simulator(cfg: Config, baseline: Baseline, fall_check: bool = True) -
 
 def disable_fall_check(sim: Simulator) -> None:
     """Make the fall criterion of ``sim`` never fire (benchmarks: every run lasts its full length)."""
-    from ..core import layout as L
-
-    sim.P[L.P_FALL_HIP_H] = -1.0e9
-    sim.P[L.P_FALL_PITCH] = 1.0e9
+    sim.set_fall_check(False)
 
 
 # ====================================================================================== trajectories

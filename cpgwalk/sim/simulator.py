@@ -21,6 +21,7 @@ from ..core import layout as L
 from ..core.integrator import prime, refresh_command, run
 from ..params import build_params, delay_steps
 from ..validate import MAX_DELAY_BYTES, MAX_EVENT_BYTES, check_record_size
+from . import model as M
 from .initial import winter_heel_contact
 from .state import SimState, StateError
 from .trajectory import Trajectory
@@ -37,6 +38,13 @@ def _progress(total: float, enabled: bool, desc: str):
         return None
     return tqdm(total=round(total, 3), unit="sim s", desc=desc, leave=False,
                 bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
+
+
+def check_rollout_size(config: Config, seconds: float, flag: str = "seconds") -> None:
+    """Raise ``ValueError`` (naming ``flag``) when a rollout of ``seconds`` of ``config`` would record more than
+    :data:`cpgwalk.validate.MAX_RECORD_BYTES`; for the CLIs, before anything is built or written."""
+    record_every = max(1, int(round(config.integrator.record_dt_s / config.integrator.dt_s)))
+    check_record_size(seconds, config.integrator.dt_s, record_every, L.NREC, flag)
 
 
 class Simulator:
@@ -69,6 +77,7 @@ class Simulator:
                                   f"{MAX_DELAY_BYTES / 2 ** 30:g} GiB); use a larger integration step")
         self._zero = np.zeros(L.NMUS)
         self._ev = np.zeros((256, L.EV_COLS))
+        self._fall_check = True
         self.state: SimState
         self.reset()
 
@@ -103,6 +112,18 @@ class Simulator:
                       np.zeros((max(self.n_tac, 1), 2)), self.dt)
         prime(st.x, st.D, st.pos_buf, st.tac_buf, self.P, self._zero)
         return st
+
+    def perturbed_state(self, rng: np.random.Generator, half_width: float, state: SimState | None = None
+                        ) -> SimState:
+        """``state`` (default: the configured initial state) with uniform noise U(-half_width, half_width) on
+        every coordinate but the hip x position and on every velocity (m, rad, m/s, rad/s), primed again.
+
+        The draws are, in this order, ``rng.uniform(..., 8)`` for q[1:] and ``rng.uniform(..., 9)`` for qd."""
+        st = self.initial_state() if state is None else state
+        x = st.x.copy()
+        x[L.X_Q + 1:L.X_Q + L.NQ] += rng.uniform(-half_width, half_width, L.NQ - 1)
+        x[L.X_QD:L.X_QD + L.NQ] += rng.uniform(-half_width, half_width, L.NQ)
+        return self.make_state(x)
 
     def _check_state(self, st: SimState, where: str = "state") -> None:
         if not isinstance(st, SimState):
@@ -168,6 +189,25 @@ class Simulator:
         return self.state.D[L.D_CONTACT:L.D_CONTACT + 2]
 
     @property
+    def hip_height_m(self) -> float:
+        """Hip height above the ground under it [m] (the quantity of the fall check)."""
+        x = self.state.x
+        return float(x[L.X_Q + 1]) - M.ground_height(x[L.X_Q], self.P)
+
+    @property
+    def body_weight_N(self) -> float:
+        """Body weight [N] of the compiled body (:func:`cpgwalk.sim.model.body_weight_N`)."""
+        return M.body_weight_N(self.P)
+
+    def ground_height(self, x_m: float) -> float:
+        """Ground height [m] at horizontal position ``x_m``."""
+        return M.ground_height(x_m, self.P)
+
+    def landmarks(self) -> np.ndarray:
+        """(2, 13, 2) body landmarks [m] of the current posture (:func:`cpgwalk.sim.model.landmarks`)."""
+        return M.landmarks(self.q, self.P)
+
+    @property
     def command(self) -> dict[str, np.ndarray]:
         D = self.state.D
         return {"mov": D[L.D_MOV:L.D_MOV + L.NMUS], "pos": D[L.D_POS:L.D_POS + L.NMUS],
@@ -210,13 +250,27 @@ class Simulator:
     def set_config(self, config: Config) -> None:
         """Switch to another config (e.g. a new push, slope or mass schedule) keeping the current state.
 
-        The integration step and both delays must be unchanged."""
+        The integration step and both delays must be unchanged. A fall check switched off stays off."""
         P = build_params(config)
         if (P[L.P_DT] != self.P[L.P_DT] or P[L.P_N_POS] != self.P[L.P_N_POS]
                 or P[L.P_N_TAC] != self.P[L.P_N_TAC]):
             raise ConfigError("set_config: dt and the delays must match the running simulator")
         self.config = config
         self.P = P
+        if not self._fall_check:
+            self.set_fall_check(False)
+
+    @property
+    def fall_check(self) -> bool:
+        """Whether the fall criterion (``scenario.fall``) ends a run (see :meth:`set_fall_check`)."""
+        return self._fall_check
+
+    def set_fall_check(self, on: bool) -> None:
+        """Switch the fall criterion on (the config's ``scenario.fall`` thresholds) or off (benchmarks: every run
+        then lasts its full length) from the next step on."""
+        fall = self.config.scenario.fall
+        M.set_fall_check(self.P, bool(on), (fall.hip_height_m, fall.pitch_rad))
+        self._fall_check = bool(on)
 
     # ------------------------------------------------------------------ stepping
     def _residual(self, residual: np.ndarray | None) -> np.ndarray:

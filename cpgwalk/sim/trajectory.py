@@ -72,6 +72,12 @@ class Trajectory:
             events=ev.copy(), status=status, end_time=float(end_time), start_time=float(start_time),
             meta=dict(meta or {}), track=rec[:, L.R_TRACK:L.R_TRACK + L.NMUS].copy())
 
+    @classmethod
+    def from_events(cls, events: np.ndarray, status: str, end_time: float, start_time: float,
+                    meta: dict | None = None) -> "Trajectory":
+        """A trajectory without samples, only the event log (gait measures of a run stepped, not recorded)."""
+        return cls.from_buffer(np.zeros((0, L.NREC)), events, status, end_time, start_time, meta)
+
     # ----------------------------------------------------------------- named accessors
     @property
     def trunk_pitch(self) -> np.ndarray:
