@@ -44,9 +44,10 @@ class ConfigError(ValueError):
 
 
 def _f(unit: str, lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
-       hi_open: bool = False, doc: str = "", default: Any = dataclasses.MISSING) -> Any:
-    """A float field with unit and range metadata."""
-    meta = {"unit": unit, "lo": lo, "hi": hi, "lo_open": lo_open, "hi_open": hi_open, "doc": doc}
+       hi_open: bool = False, doc: str = "", default: Any = dataclasses.MISSING, **extra: Any) -> Any:
+    """A float field with unit and range metadata (``extra``: ``kind``, ``periodic``, ``eq`` of the parameter
+    registry, :mod:`cpgwalk.params`)."""
+    meta = {"unit": unit, "lo": lo, "hi": hi, "lo_open": lo_open, "hi_open": hi_open, "doc": doc, **extra}
     if default is dataclasses.MISSING:
         return field(metadata=meta)
     return field(default=default, metadata=meta)
@@ -198,8 +199,14 @@ class Body:
 class Pulses:
     """The five rectangular pulses CPG_i (eq. 5), Appendix A.1."""
 
-    start_rad: tuple[float, float, float, float, float]
-    width_rad: tuple[float, float, float, float, float]
+    # the ranges are checked per item by _validate; "item_range" (lo, hi, lo_open, hi_open) is the same range for
+    # the parameter registry (cpgwalk.params.NERVOUS_PARAMS)
+    start_rad: tuple[float, float, float, float, float] = field(metadata={
+        "unit": "rad", "item_range": (0.0, 2 * math.pi, False, True), "kind": "pulse_start", "periodic": True,
+        "eq": "eq. 5 (A.1)", "doc": "phi_i^Start, onset phase of pulse i (phi = 0 at heel contact)"})
+    width_rad: tuple[float, float, float, float, float] = field(metadata={
+        "unit": "rad", "item_range": (0.0, 2 * math.pi, True, True), "kind": "pulse_width", "eq": "eq. 5 (A.1)",
+        "doc": "Delta phi_i, width of pulse i"})
 
 
 @dataclass(frozen=True)
@@ -207,8 +214,10 @@ class PhaseReset:
     """Phase resetting at foot-off and foot-contact (eq. 7), Appendix A.2."""
 
     mode: str = _choice(*RESET_MODES)
-    phi_off_rad: float = _f("rad", 0, 2 * math.pi)
-    phi_contact_rad: float = _f("rad", 0, 2 * math.pi)
+    phi_off_rad: float = _f("rad", 0, 2 * math.pi, kind="reset_phase", periodic=True, eq="eq. 7 (A.2)",
+                            doc="phi^Off, the phase set at foot off")
+    phi_contact_rad: float = _f("rad", 0, 2 * math.pi, kind="reset_phase", periodic=True, eq="eq. 7 (A.2)",
+                                doc="phi^Contact, the phase set at foot contact")
     tau_tactile_s: float = _f("s", 0, 1)
     # Not in the paper (our choice, see README "Modelling choices"): which GRF transitions are foot-contact
     # events. The swing toe can brush the ground just after toe-off and the heel can bounce after contact;
@@ -223,14 +232,15 @@ class PhaseReset:
 class Posture:
     """Posture control of trunk pitch (eq. 8) and COM velocity (eq. 9), delayed (eq. 10). Appendix A.3."""
 
-    theta_trunk_ref_rad: float = _f("rad", -1, 1)
-    v_com_ref_m_s: float = _f("m/s", -5, 5)
-    K_trunk_IL: float = _f("1/rad", None, None)
-    K_trunk_GM: float = _f("1/rad", None, None)
-    D_trunk_IL: float = _f("s/rad", None, None)
-    D_trunk_GM: float = _f("s/rad", None, None)
-    K_com_TA: float = _f("s/m", None, None)
-    K_com_SO: float = _f("s/m", None, None)
+    theta_trunk_ref_rad: float = _f("rad", -1, 1, kind="theta_ref", eq="eq. 8 (A.3)",
+                                    doc="reference trunk pitch")
+    v_com_ref_m_s: float = _f("m/s", -5, 5, kind="v_ref", eq="eq. 9 (A.3)", doc="reference COM velocity")
+    K_trunk_IL: float = _f("1/rad", None, None, kind="K_trunk", eq="eq. 8 (A.3)")
+    K_trunk_GM: float = _f("1/rad", None, None, kind="K_trunk", eq="eq. 8 (A.3)")
+    D_trunk_IL: float = _f("s/rad", None, None, kind="D_trunk", eq="eq. 8 (A.3)")
+    D_trunk_GM: float = _f("s/rad", None, None, kind="D_trunk", eq="eq. 8 (A.3)")
+    K_com_TA: float = _f("s/m", None, None, kind="K_com", eq="eq. 9 (A.3)")
+    K_com_SO: float = _f("s/m", None, None, kind="K_com", eq="eq. 9 (A.3)")
     delay_s: float = _f("s", 0, 1, doc="tau_Somato + tau_Descend (eq. 10)")
     trunk_enabled: bool = True
     com_enabled: bool = True
@@ -279,11 +289,12 @@ class Nervous:
     """
 
     omega_rad_s: float = _f("rad/s", 0, lo_open=True, doc="basic frequency of eq. 4")
-    K_phi: float | KPhiByMode = _f("rad/s", 0, 100, doc=(
+    K_phi: float | KPhiByMode = _f("rad/s", 0, 100, kind="K_phi", eq="eq. 4 (A.1)", doc=(
         "interlimb coupling gain of eq. 4: a number, or a mapping {none, off, contact, both} per reset mode"))
     pulses: Pulses = None  # type: ignore[assignment]
     weights: dict[str, tuple[float, float, float, float, float]] = field(
-        default=None, metadata={"item_lo": 0.0, "unit": "", "why": "w_mi >= 0, eq. 6",
+        default=None, metadata={"item_lo": 0.0, "unit": "", "why": "w_mi >= 0, eq. 6", "kind": "weight",
+                                "item_range": (0.0, None, False, False), "eq": "eq. 6 (A.1)",
                                 "doc": "w_mi >= 0 (eq. 6), columns = pulses 1..5"})
     phase_reset: PhaseReset = None  # type: ignore[assignment]
     posture: Posture = None  # type: ignore[assignment]

@@ -47,33 +47,35 @@ from typing import Any
 
 import numpy as np
 
-from cpgwalk.config import MUSCLES, N_PULSES, Config, ConfigError, config_from_dict, to_dict
+from cpgwalk.config import MUSCLES, Config, ConfigError, config_from_dict, to_dict
+from cpgwalk.params import NERVOUS_PARAMS, PARAM_BY_NAME, paper_nonzero_weights, params_of_kind
 
 from .settings import BoundSpec, KindBounds, SpaceSettings
 
 TWO_PI = 2.0 * math.pi
 
-# the 12 weights the paper leaves non-zero (Appendix A.1), (muscle, 0-based pulse index)
-PAPER_NONZERO_WEIGHTS: tuple[tuple[str, int], ...] = (
-    ("VA", 0), ("TA", 0), ("SO", 1), ("GC", 1), ("IL", 2), ("BFS", 2), ("RF", 2), ("VA", 3), ("TA", 3),
-    ("GM", 4), ("BFS", 4), ("BFL", 4))
-POSTURE_REFS = ("theta_trunk_ref_rad", "v_com_ref_m_s")
-POSTURE_GAINS = ("K_trunk_IL", "K_trunk_GM", "D_trunk_IL", "D_trunk_GM", "K_com_TA", "K_com_SO")
+# Everything about the 66 parameters (names, kinds, units, ranges, periodicity, paper values) comes from the
+# parameter registry (cpgwalk.params.NERVOUS_PARAMS), itself generated from the config schema.
+PAPER_NONZERO_WEIGHTS: tuple[tuple[str, int], ...] = tuple(
+    (PARAM_BY_NAME[n].path[1], PARAM_BY_NAME[n].path[2]) for n in paper_nonzero_weights())
+"""The 12 weights the paper leaves non-zero (Appendix A.1), (muscle, 0-based pulse index)."""
+POSTURE_REFS = tuple(p.path[1] for p in params_of_kind("theta_ref", "v_ref"))
+POSTURE_GAINS = tuple(p.path[1] for p in params_of_kind("K_trunk", "D_trunk", "K_com"))
 
-# physical limits per kind: (lo, hi, lo_open, hi_open, unit); None = unbounded. Periodic kinds: span <= 2 pi.
-_LIMITS: dict[str, tuple[float | None, float | None, bool, bool, str]] = {
-    "K_phi": (0.0, 100.0, False, False, "rad/s"),
-    "pulse_start": (None, None, False, False, "rad"),
-    "pulse_width": (0.0, TWO_PI, True, True, "rad"),
-    "weight": (0.0, None, False, False, ""),
-    "reset_phase": (None, None, False, False, "rad"),
-    "theta_ref": (-1.0, 1.0, False, False, "rad"),
-    "v_ref": (-5.0, 5.0, False, False, "m/s"),
-    "K_trunk": (None, None, False, False, "1/rad"),
-    "D_trunk": (None, None, False, False, "s/rad"),
-    "K_com": (None, None, False, False, "s/m"),
-}
-_PERIODIC = ("pulse_start", "reset_phase")
+
+def _kind_limits() -> dict[str, tuple[float | None, float | None, bool, bool, str]]:
+    """Physical limits per kind from the registry: (lo, hi, lo_open, hi_open, unit); None = unbounded. A periodic
+    kind has none (its bounds may extend beyond [0, 2 pi), e.g. x0 +- delta; its span must be <= 2 pi)."""
+    out: dict[str, tuple[float | None, float | None, bool, bool, str]] = {}
+    for p in NERVOUS_PARAMS:
+        lim = (None, None, False, False, p.unit) if p.periodic else (p.lo, p.hi, p.lo_open, p.hi_open, p.unit)
+        if out.setdefault(p.kind, lim) != lim:
+            raise AssertionError(f"parameter kind {p.kind}: its parameters have different ranges")  # pragma: no cover
+    return out
+
+
+_LIMITS = _kind_limits()
+_PERIODIC = tuple(sorted({p.kind for p in NERVOUS_PARAMS if p.periodic}))
 
 
 @dataclass(frozen=True)
@@ -89,21 +91,7 @@ class ParamDef:
         return self.kind in _PERIODIC
 
 
-def _catalogue() -> tuple[ParamDef, ...]:
-    defs = [ParamDef("K_phi", ("K_phi",), "K_phi")]
-    defs += [ParamDef(f"pulses.start_rad[{i}]", ("pulses", "start_rad", i), "pulse_start") for i in range(N_PULSES)]
-    defs += [ParamDef(f"pulses.width_rad[{i}]", ("pulses", "width_rad", i), "pulse_width") for i in range(N_PULSES)]
-    defs += [ParamDef(f"weights.{m}[{i}]", ("weights", m, i), "weight") for m in MUSCLES for i in range(N_PULSES)]
-    defs += [ParamDef(f"phase_reset.{k}", ("phase_reset", k), "reset_phase")
-             for k in ("phi_off_rad", "phi_contact_rad")]
-    kinds = {"theta_trunk_ref_rad": "theta_ref", "v_com_ref_m_s": "v_ref", "K_trunk_IL": "K_trunk",
-             "K_trunk_GM": "K_trunk", "D_trunk_IL": "D_trunk", "D_trunk_GM": "D_trunk", "K_com_TA": "K_com",
-             "K_com_SO": "K_com"}
-    defs += [ParamDef(f"posture.{k}", ("posture", k), kinds[k]) for k in POSTURE_REFS + POSTURE_GAINS]
-    return tuple(defs)
-
-
-CATALOGUE: tuple[ParamDef, ...] = _catalogue()
+CATALOGUE: tuple[ParamDef, ...] = tuple(ParamDef(p.name, p.path, p.kind) for p in NERVOUS_PARAMS)
 BY_NAME: dict[str, ParamDef] = {d.name: d for d in CATALOGUE}
 assert len(CATALOGUE) == 66
 
@@ -172,12 +160,8 @@ def unknown_name_message(raw: str, where: str) -> str:
 
 
 def get_value(cfg: Config, d: ParamDef) -> float:
-    if d.kind == "K_phi":  # a number, or the active reset mode's entry of a per-mode mapping
-        return cfg.nervous.k_phi
-    node: Any = cfg.nervous
-    for k in d.path:
-        node = node[k] if isinstance(k, int) or isinstance(node, dict) else getattr(node, k)
-    return float(node)
+    """The value of ``d`` in ``cfg`` (K_phi: the active reset mode's entry of a per-mode mapping)."""
+    return PARAM_BY_NAME[d.name].get(cfg.nervous)
 
 
 # ------------------------------------------------------------------------------------------- bounds

@@ -125,7 +125,11 @@ def fig9_kphi(summary: dict, kphi: Sequence[float], path: str | Path, title: str
     ax.plot(kphi, counts, "o-", color=MODE_COLORS["both"], label="phase reset at foot off and contact")
     ax.axhline(summary["reference_walked"], color=MODE_COLORS["none"], ls="--",
                label=f"without phase resetting (K_phi = {summary['reference_K_phi']:g})")
-    for x, lab in ((0.8, "paper 0.8"), (1.7, "paper optimum 1.7"), (3.4, "paper 3.4")):
+    from .report import PAPER
+
+    lo, hi = PAPER["kphi_crossings"]
+    opt = PAPER["kphi_optimum"]
+    for x, lab in ((lo, f"paper {lo:g}"), (opt, f"paper optimum {opt:g}"), (hi, f"paper {hi:g}")):
         ax.axvline(x, color="0.6", ls=":", lw=0.9)
         ax.text(x, 1.0, lab, transform=ax.get_xaxis_transform(), fontsize=7, ha="center", va="bottom", color="0.4")
     for x in summary.get("crossings", []):

@@ -37,6 +37,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from ..config import atomic_write_text
+from ..params import paper_k_phi
 from .stats import ordering_with_intervals
 
 __all__ = ["build_report", "verdict_close", "verdict_shares", "verdict_ordering", "verdict_ordering_intervals",
@@ -52,7 +53,7 @@ MODES4 = ("none", "off", "contact", "both")
 
 PAPER: dict[str, Any] = {
     "speed_mps": 1.4, "cycle_s": 1.0, "shares_pct": {"IL": 4.0, "GM": 23.0, "TA": 3.0, "SO": 4.0},
-    "kphi_optimum": 1.7, "kphi_crossings": (0.8, 3.4),
+    "kphi_optimum": paper_k_phi()["both"], "kphi_crossings": (0.8, 3.4),  # Fig. 9; the optimum is App. A.1's K_phi
     "mass": (2.8, 4.2), "upslope": (0.74, 1.20), "downslope": (0.45, 0.74),
 }
 """The paper's numbers (Sect. 3.1-3.3; downslopes as magnitudes of -0.45 / -0.74 deg)."""
@@ -370,7 +371,7 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
         c_opt.append((f"{opt_txt} ({k.get('best_count')} cells)", v_opt))
         cr_txt = f"{_f(k.get('lower_crossing'))} / {_f(k.get('upper_crossing'))}" if k.get("best_count") else "n/a"
         c_cr.append((cr_txt, v_cr))
-    row("Fig. 9 K_phi optimum", "1.7", c_opt)
+    row("Fig. 9 K_phi optimum", f"{PAPER['kphi_optimum']:g}", c_opt)
     row("Fig. 9 crossings of the no-reset count", "0.8 / 3.4", c_cr)
 
     th = S["thresholds"] or {}

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 from ..config import RESET_MODES, atomic_write_text, load_config
+from ..params import PARAM_BY_NAME, paper_k_phi
 from . import EXPERIMENTS
 from .cache import code_digest
 from .context import ConfigEntry, Context, json_ready
@@ -37,8 +38,9 @@ __all__ = ["EXPERIMENTS", "ALIASES", "Settings", "resolve_experiment", "load_ent
 
 ALIASES: dict[str, str] = {"fig6": "posture", "fig7": "grid", "fig8": "recovery", "fig9": "kphi",
                            "mass": "thresholds", "slope": "thresholds"}
-PAPER_MODE_KPHI: dict[str, float] = {"off": 4.0, "contact": 2.0, "both": 1.7}
-"""App. A.1: the K_phi the paper used per mode (``--mode-kphi paper``)."""
+PAPER_MODE_KPHI: dict[str, float] = {m: k for m, k in paper_k_phi().items() if m != "none"}
+"""App. A.1: the K_phi the paper used per mode (``--mode-kphi paper``; from configs/paper.yaml, the parameter
+registry :func:`cpgwalk.params.paper_k_phi`)."""
 DEFAULT_NOISE = "start=0.005; timing=2.5; impulse=0.05"
 """Perturbations of the seed replicates (our choice; :class:`~cpgwalk.experiments.protocol.Noise`)."""
 TUNE_KPHI = "0.5,1.0,1.7,2.0,3.0,4.0,5.0"
@@ -128,8 +130,9 @@ class Settings:
         kgrid = GridSpec.parse(kgrid_text, protocol.push_duration_s) if kgrid_text else grid
         kphi_text = self.kphi_values or (TUNE_KPHI if tune else DEFAULT_KPHI)
         kphi = parse_values(kphi_text, "--kphi-values")
-        if any(k < 0 or k > 100 for k in kphi):
-            raise SpecError(f"--kphi-values {kphi_text!r}: allowed range is [0, 100] rad/s")
+        lim = PARAM_BY_NAME["K_phi"]
+        if any(k < lim.lo or k > lim.hi for k in kphi):
+            raise SpecError(f"--kphi-values {kphi_text!r}: allowed range is [{lim.lo:g}, {lim.hi:g}] {lim.unit}")
         if tune and self.mode_kphi not in (None, "", "config"):
             raise SpecError("--kphi tune and --mode-kphi exclude each other (tune chooses every mode's K_phi)")
         reps = replicates(self.seeds, self.seed, parse_noise(self.noise))

@@ -19,7 +19,7 @@ import numpy as np
 from ..config import Config, ConfigError, load_config, to_dict
 from ..core import layout as L
 from ..core.integrator import prime, refresh_command, run
-from ..params import build_params, delay_steps
+from ..params import POSTURE_KERNEL, WEIGHTS_KERNEL, build_params, delay_steps
 from ..validate import MAX_DELAY_BYTES, MAX_EVENT_BYTES, check_record_size
 from . import model as M
 from .initial import winter_heel_contact
@@ -214,16 +214,12 @@ class Simulator:
                 "u": D[L.D_U:L.D_U + L.NMUS]}
 
     # ------------------------------------------------------------------ fast parameter changes
-    _POSTURE_INDEX = {
-        "theta_trunk_ref_rad": L.P_THETA_REF, "v_com_ref_m_s": L.P_V_REF,
-        "K_trunk_IL": L.P_K_TR_IL, "K_trunk_GM": L.P_K_TR_GM, "D_trunk_IL": L.P_D_TR_IL,
-        "D_trunk_GM": L.P_D_TR_GM, "K_com_TA": L.P_K_COM_TA, "K_com_SO": L.P_K_COM_SO,
-    }
+    _POSTURE_INDEX = POSTURE_KERNEL  # the parameter registry's (cpgwalk.params), in config order
 
     @property
     def weights(self) -> np.ndarray:
         """(9, 5) CPG weights w_mi currently in use (eq. 6); rows in ``config.MUSCLES`` order. A copy."""
-        return self.P[L.P_W:L.P_W + 45].reshape(9, 5).copy()
+        return self.P[WEIGHTS_KERNEL].reshape(9, 5).copy()
 
     def set_weights(self, w: np.ndarray) -> None:
         """Replace the CPG weights w_mi (eq. 6) from the next step on. ``w``: (9, 5), all >= 0."""
@@ -232,7 +228,7 @@ class Simulator:
             raise ValueError(f"weights must have shape (9, 5), got {w.shape}")
         if not np.all(np.isfinite(w)) or np.any(w < 0):
             raise ValueError("weights must be finite and >= 0 (w_mi >= 0, eq. 6)")
-        self.P[L.P_W:L.P_W + 45] = w.ravel()
+        self.P[WEIGHTS_KERNEL] = w.ravel()
 
     def posture_gains(self) -> dict[str, float]:
         """The 8 posture parameters currently in use (eq. 8-9)."""
