@@ -83,7 +83,7 @@ def gait_job(job: tuple) -> dict[str, Any]:
     job : (Config, seconds [s])
     """
     from cpgwalk.measures import summarize
-    from cpgwalk.plots import gait_cycles, mean_joint_cycle, rms_vs_winter
+    from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
     from cpgwalk.sim.simulator import Simulator
 
     cfg, seconds = job
@@ -91,7 +91,7 @@ def gait_job(job: tuple) -> dict[str, Any]:
     traj = Simulator(cfg).rollout(seconds)
     wall = time.perf_counter() - t0
     s = summarize(traj, transient_s=1.0)
-    cyc = gait_cycles(traj, 1.0, 0)
+    cyc = leg_cycles(traj, 1.0, 0)
     rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc))
     return {"status": s["status"], "time_walked_s": s["time_walked_s"], "mean_speed_mps": s["mean_speed_mps"],
             "gait_cycle_s": s["gait_cycle_s"], "stance_fraction": s["stance_fraction"],

@@ -30,7 +30,6 @@ space:
 objective:
   seconds: 12.0
   transient_s: 2.0
-  min_swing_s: 0.1
   fallen_terms: measured
   terms:
     survive:    {weight: 100.0, cap: 1.0}

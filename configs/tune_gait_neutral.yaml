@@ -32,7 +32,6 @@ space:
 objective:
   seconds: 15.0
   transient_s: 3.0
-  min_swing_s: 0.1
   fallen_terms: measured
   terms:
     survive:    {weight: 60.0, cap: 1.0}

@@ -34,7 +34,6 @@ space:
 objective:
   seconds: 20.0           # rollout length T [s]: "survive" = 1 - t_walked / T
   transient_s: 2.0        # gait measures (speed, cycle, pitch) use t >= transient_s
-  min_swing_s: 0.1        # debounce of foot contact / off (cpgwalk.measures)
   fallen_terms: measured  # a fallen run is scored on the part it walked (tune.yaml: cap)
   # cost = sum of weight * value; values lie in [0, cap] (survive, fall, robustness in [0, 1]), so the cost
   # is always finite; an undefined measure (no gait cycle yet) costs its cap. See optimize/objective.py.

@@ -192,9 +192,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             state = None
 
     # ---- outputs: staged, then moved into place (summary.json last)
-    from .plots import gait_cycles, mean_joint_cycle, rms_vs_winter
+    from .plots import leg_cycles, mean_joint_cycle, rms_vs_winter
 
-    cyc = gait_cycles(traj, args.transient, 0)
+    cyc = leg_cycles(traj, args.transient, 0)
     rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc))
     summary = summarize(traj, transient_s=args.transient)
     summary.update({

@@ -1,15 +1,19 @@
-"""Gait measures of a trajectory, as named terms (used by the CLI summary, the tuner and the experiments).
+"""Gait measures of a trajectory, as named terms (used by the CLI summary, the env, the tuner and the
+experiments).
 
 Definitions
 -----------
 * time walked: from the start of the trajectory to its end (a fall or divergence ends it).
 * distance: forward displacement of the whole-body COM over the trajectory [m].
-* heel contact / foot off: the foot's vertical GRF becoming positive / zero (the same events that trigger
-  phase resetting). For gait measures, bounces are removed: a contact counts as a new step only after the
-  foot was off the ground for at least ``min_swing_s``.
-* gait cycle: time between successive counted contacts of the same foot, both feet pooled [s].
-* stance fraction: for each counted cycle, the time until the first foot-off lasting ``min_swing_s``,
-  divided by the cycle.
+* heel contact / foot off: the core's gait events (the foot's vertical GRF becoming positive / zero), the same
+  events that trigger phase resetting. They are debounced once, in the core, by the config's
+  ``nervous.phase_reset.min_swing_s`` / ``min_stance_s`` (a contact is an event only after the foot was off the
+  ground that long, a foot-off only after it was on the ground that long); the measures take them as they are.
+* gait cycle: time between successive heel contacts of the same foot, both feet pooled [s].
+* stance fraction: for each cycle, the time until its foot-off, divided by the cycle.
+
+:func:`gait_summary` is the one gait summary (the run summary :func:`summarize`, the env's
+``gait_measures`` and its ``info`` are built from it); :func:`gait_cycles` gives the cycles it averages.
 """
 
 from __future__ import annotations
@@ -22,37 +26,20 @@ from .sim import model as L
 from .sim.trajectory import Trajectory
 
 
-def steps(traj: Trajectory, leg: int, min_swing_s: float = 0.1) -> tuple[np.ndarray, np.ndarray]:
-    """Debounced (contact times, off times) of one foot: off periods shorter than ``min_swing_s`` are ignored."""
+def steps(traj: Trajectory, leg: int) -> tuple[np.ndarray, np.ndarray]:
+    """(heel-contact times, foot-off times) [s] of one foot (0 right, 1 left): the core's gait events."""
     e = traj.events
     if len(e) == 0:
         return np.zeros(0), np.zeros(0)
-    sel = (e[:, 1] == leg) & ((e[:, 2] == L.EV_CONTACT) | (e[:, 2] == L.EV_OFF))
-    ev = e[sel]
-    contacts, offs = [], []
-    pending_off = None
-    in_contact = None
-    for t, _, kind, _ in ev:
-        if kind == L.EV_OFF:
-            pending_off = t
-            in_contact = False
-        else:
-            if pending_off is None or t - pending_off >= min_swing_s:
-                if pending_off is not None:
-                    offs.append(pending_off)
-                contacts.append(t)
-            pending_off = None
-            in_contact = True
-    if in_contact is False and pending_off is not None and traj.end_time - pending_off >= min_swing_s:
-        offs.append(pending_off)
-    return np.asarray(contacts), np.asarray(offs)
+    mine = e[:, 1] == leg
+    return e[mine & (e[:, 2] == L.EV_CONTACT), 0].copy(), e[mine & (e[:, 2] == L.EV_OFF), 0].copy()
 
 
-def gait_cycles(traj: Trajectory, t_from: float = 0.0, min_swing_s: float = 0.1) -> dict[str, np.ndarray]:
+def gait_cycles(traj: Trajectory, t_from: float = 0.0) -> dict[str, np.ndarray]:
     """Per-cycle durations and stance fractions of both feet for cycles starting at or after ``t_from``."""
     cyc, stance = [], []
     for leg in (0, 1):
-        c, o = steps(traj, leg, min_swing_s)
+        c, o = steps(traj, leg)
         for a, b in zip(c[:-1], c[1:], strict=True):
             if a < t_from:
                 continue
@@ -87,35 +74,50 @@ def _std(a: np.ndarray) -> float:
     return exact_std(a) if len(a) > 1 else math.nan
 
 
-def summarize(traj: Trajectory, transient_s: float = 0.0, min_swing_s: float = 0.1) -> dict:
-    """The run summary written to ``summary.json``.
+GAIT_KEYS: tuple[str, ...] = ("time_walked_s", "distance_m", "mean_speed_mps", "gait_cycle_s", "gait_cycle_std_s",
+                              "stance_fraction", "n_cycles", "steps_right", "steps_left")
+"""Keys of :func:`gait_summary` (NaN where undefined)."""
 
-    Keys: status, time_walked_s, distance_m, mean_speed_mps, gait_cycle_s, gait_cycle_std_s,
-    stance_fraction, n_cycles, trunk_pitch_max_abs_rad, trunk_pitch_mean_rad, com_speed_std_mps,
-    mean_activation_sq (effort), steps_right, steps_left. NaN (JSON null) where undefined.
-    Cycle-based measures use cycles starting at or after ``start + transient_s``.
-    """
+
+def gait_summary(traj: Trajectory, distance_m: float, transient_s: float = 0.0) -> dict:
+    """The gait measures of a run from its events (``traj`` may hold no samples, see
+    :meth:`~cpgwalk.sim.trajectory.Trajectory.from_events`) and its COM distance [m]: the :data:`GAIT_KEYS`.
+
+    Cycle-based measures use cycles starting at or after ``start + transient_s``."""
     t0 = traj.start_time
     dur = traj.end_time - t0
-    dist = float(traj.com[-1, 0] - traj.com[0, 0]) if len(traj.t) else 0.0
-    gc = gait_cycles(traj, t0 + transient_s, min_swing_s)
-    late = traj.t >= t0 + transient_s
-    out = {
-        "status": traj.status,
+    gc = gait_cycles(traj, t0 + transient_s)
+    return {
         "time_walked_s": float(dur),
-        "distance_m": dist,
-        "mean_speed_mps": dist / dur if dur > 0 else math.nan,
+        "distance_m": float(distance_m),
+        "mean_speed_mps": distance_m / dur if dur > 0 else math.nan,
         "gait_cycle_s": _mean(gc["cycle_s"]),
         "gait_cycle_std_s": _std(gc["cycle_s"]),
         "stance_fraction": _mean(gc["stance_fraction"]),
         "n_cycles": int(len(gc["cycle_s"])),
-        "trunk_pitch_max_abs_rad": float(np.max(np.abs(traj.trunk_pitch))) if len(traj.t) else math.nan,
-        "trunk_pitch_mean_rad": exact_mean(traj.trunk_pitch[late]) if late.any() else math.nan,
-        "com_speed_std_mps": exact_std(traj.com_vx[late]) if late.any() else math.nan,
-        "mean_activation_sq": (math.fsum((traj.act ** 2).ravel()) / len(traj.t)) if len(traj.t) else math.nan,
-        "steps_right": int(len(steps(traj, 0, min_swing_s)[0])),
-        "steps_left": int(len(steps(traj, 1, min_swing_s)[0])),
+        "steps_right": int(len(steps(traj, 0)[0])),
+        "steps_left": int(len(steps(traj, 1)[0])),
     }
+
+
+def summarize(traj: Trajectory, transient_s: float = 0.0) -> dict:
+    """The run summary written to ``summary.json``.
+
+    Keys: status, the :data:`GAIT_KEYS` of :func:`gait_summary` (time_walked_s, distance_m, mean_speed_mps,
+    gait_cycle_s, gait_cycle_std_s, stance_fraction, n_cycles, steps_right, steps_left), trunk_pitch_max_abs_rad,
+    trunk_pitch_mean_rad, com_speed_std_mps, mean_activation_sq (effort). NaN (JSON null) where undefined.
+    Cycle-based measures use cycles starting at or after ``start + transient_s``.
+    """
+    t0 = traj.start_time
+    dist = float(traj.com[-1, 0] - traj.com[0, 0]) if len(traj.t) else 0.0
+    late = traj.t >= t0 + transient_s
+    g = gait_summary(traj, dist, transient_s)
+    out = {"status": traj.status, **{k: g[k] for k in GAIT_KEYS[:7]},
+           "trunk_pitch_max_abs_rad": float(np.max(np.abs(traj.trunk_pitch))) if len(traj.t) else math.nan,
+           "trunk_pitch_mean_rad": exact_mean(traj.trunk_pitch[late]) if late.any() else math.nan,
+           "com_speed_std_mps": exact_std(traj.com_vx[late]) if late.any() else math.nan,
+           "mean_activation_sq": (math.fsum((traj.act ** 2).ravel()) / len(traj.t)) if len(traj.t) else math.nan,
+           "steps_right": g["steps_right"], "steps_left": g["steps_left"]}
     return out
 
 

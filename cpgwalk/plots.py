@@ -107,9 +107,10 @@ class Cycles:
         return out
 
 
-def gait_cycles(traj: Trajectory, transient_s: float = 1.0, leg: int = 0, min_swing_s: float = 0.1,
-                fallback: bool = True) -> Cycles:
-    """The complete gait cycles of one foot, heel contact to heel contact.
+def leg_cycles(traj: Trajectory, transient_s: float = 1.0, leg: int = 0, fallback: bool = True) -> Cycles:
+    """The complete gait cycles of one foot, heel contact to heel contact (the core's events,
+    :func:`cpgwalk.measures.steps`), as windows for the Fig. 5 plots; the pooled gait measures are
+    :func:`cpgwalk.measures.gait_cycles`.
 
     Parameters
     ----------
@@ -118,8 +119,6 @@ def gait_cycles(traj: Trajectory, transient_s: float = 1.0, leg: int = 0, min_sw
         Cycles starting before ``traj.start_time + transient_s`` are skipped [s].
     leg : int
         0 right (Fig. 5), 1 left.
-    min_swing_s : float
-        Debouncing of contacts, as in :func:`cpgwalk.measures.steps`.
     fallback : bool
         When no cycle starts after the transient, use all complete cycles (``includes_transient`` set).
 
@@ -127,7 +126,7 @@ def gait_cycles(traj: Trajectory, transient_s: float = 1.0, leg: int = 0, min_sw
     -------
     Cycles
     """
-    c, o = steps(traj, leg, min_swing_s)
+    c, o = steps(traj, leg)
     t_last = float(traj.t[-1]) if len(traj.t) else -math.inf
     pairs = [(a, b) for a, b in zip(c[:-1], c[1:], strict=True) if b <= t_last + 1e-12]
     t_from = traj.start_time + transient_s
@@ -154,7 +153,7 @@ def mean_joint_cycle(traj: Trajectory, transient_s: float = 1.0, leg: int = 0,
     dict with ``pct`` (101,) [%], ``hip``, ``knee``, ``ankle`` (101,) [rad, Aoi signs] (NaN without a cycle),
     ``n_cycles`` and ``includes_transient``.
     """
-    cyc = gait_cycles(traj, transient_s, leg) if cycles is None else cycles
+    cyc = leg_cycles(traj, transient_s, leg) if cycles is None else cycles
     out: dict = {"pct": cyc.pct.copy(), "n_cycles": cyc.n, "includes_transient": cyc.includes_transient}
     for j in JOINTS:
         st = cyc.stack(traj.t, traj.joint(j, leg))
@@ -301,7 +300,7 @@ def plot_joint_angles(traj: Trajectory, path: str | os.PathLike, transient_s: fl
     traj : Trajectory
     path : path of the PNG to write
     transient_s : cycles starting earlier than this after the start are skipped [s]
-    cycles : precomputed :func:`gait_cycles` (optional)
+    cycles : precomputed :func:`leg_cycles` (optional)
     leg : 0 right (default), 1 left
 
     Returns
@@ -313,7 +312,7 @@ def plot_joint_angles(traj: Trajectory, path: str | os.PathLike, transient_s: fl
     Angles in rad with Aoi's signs (hip flexion +, knee flexion -, ankle dorsiflexion +). HC and TO mark the
     simulated heel contact and (mean) toe off; the dotted line is Winter's toe off.
     """
-    cyc = gait_cycles(traj, transient_s, leg) if cycles is None else cycles
+    cyc = leg_cycles(traj, transient_s, leg) if cycles is None else cycles
     ref = winter_cycle("appendixA")
     fig = _figure(6.4, 7.6)
     axes = fig.subplots(3, 1, sharex=True)
@@ -355,7 +354,7 @@ def plot_grf(traj: Trajectory, P: np.ndarray, path: str | os.PathLike, transient
     Force acting on the foot: vertical + up, horizontal + forward (propulsive), - backward (braking), as in
     Winter's Table A.5. Winter's GRF is normalised by his subject's weight (556 N).
     """
-    cyc = gait_cycles(traj, transient_s, leg) if cycles is None else cycles
+    cyc = leg_cycles(traj, transient_s, leg) if cycles is None else cycles
     bw = body_weight_N(P) if body_weight is None else float(body_weight)
     ref = winter_cycle("appendixA")
     fig = _figure(6.4, 5.6)
@@ -523,7 +522,7 @@ def plot_activations(traj: Trajectory, path: str | os.PathLike, transient_s: flo
     """
     from matplotlib.patches import Patch
 
-    cyc = gait_cycles(traj, transient_s, leg) if cycles is None else cycles
+    cyc = leg_cycles(traj, transient_s, leg) if cycles is None else cycles
     emg = emg_onoff()
     fig = _figure(6.4, 10.0)
     axes = fig.subplots(len(MUSCLES), 1, sharex=True)
@@ -574,11 +573,11 @@ def fig5(traj: Trajectory, P: np.ndarray, out_dir: str | os.PathLike, transient_
         The files written, in panel order A-F.
 
     Works for short and failed runs: the time panels and the stick diagram are always drawn, the cycle panels
-    use whatever complete right-foot cycles exist (see :func:`gait_cycles`) or say "no complete gait cycle".
+    use whatever complete right-foot cycles exist (see :func:`leg_cycles`) or say "no complete gait cycle".
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    cyc = gait_cycles(traj, transient_s, 0)
+    cyc = leg_cycles(traj, transient_s, 0)
     f = FIG5_FILES
     return [
         plot_joint_angles(traj, out / f["joint_angles"], transient_s, cyc),

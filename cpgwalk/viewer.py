@@ -12,7 +12,7 @@
   a click on a trace seeks there.
 
 The kinematics are those of the simulator (:func:`cpgwalk.render.landmarks`, i.e. the compiled
-``link_frames``), the gait cycles those of the Fig. 5 plots (:func:`cpgwalk.plots.gait_cycles`) and the
+``link_frames``), the gait cycles those of the Fig. 5 plots (:func:`cpgwalk.plots.leg_cycles`) and the
 reference :func:`cpgwalk.reference.winter_cycle`; this module only samples them and writes them, as integers
 in fixed units, into the page template ``cpgwalk/viewer.html`` (hand-written JavaScript and SVG).
 
@@ -189,7 +189,7 @@ def _num(v: Any, nd: int = 4) -> float | None:
 def reference_cycles(traj: Any, starts_at_heel_contact: bool = False) -> list[tuple[float, float]]:
     """Time intervals over which Winter's right-leg cycle is laid: one per right gait cycle.
 
-    The complete cycles are those of the Fig. 5 plots (:func:`cpgwalk.plots.gait_cycles`, transient included);
+    The complete cycles are those of the Fig. 5 plots (:func:`cpgwalk.plots.leg_cycles`, transient included);
     the part of the run before the first and after the last counted right heel contact gets one cycle of the
     mean cycle time ending / starting there (the page clips it to the run).
 
@@ -205,9 +205,9 @@ def reference_cycles(traj: Any, starts_at_heel_contact: bool = False) -> list[tu
     list of (start, end) [s]
     """
     from .measures import steps
-    from .plots import gait_cycles
+    from .plots import leg_cycles
 
-    cyc = gait_cycles(traj, transient_s=0.0, leg=0)
+    cyc = leg_cycles(traj, transient_s=0.0, leg=0)
     out = [(float(a), float(b)) for a, b in zip(cyc.start, cyc.end, strict=True)]
     contacts, _ = steps(traj, 0)
     if not len(contacts):

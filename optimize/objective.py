@@ -96,13 +96,13 @@ def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
     """Measures of one rollout used by the terms (NaN where undefined)."""
     from cpgwalk.experiments.neutral import reset_jumps
     from cpgwalk.measures import exact_mean, summarize
-    from cpgwalk.plots import gait_cycles, mean_joint_cycle, rms_vs_winter
+    from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
 
-    s = summarize(traj, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
+    s = summarize(traj, transient_s=obj.transient_s)
     late = traj.t >= traj.start_time + obj.transient_s
     speed = exact_mean(traj.com_vx[late]) if late.any() else math.nan
     pitch = traj.trunk_pitch[late] - obj.terms.pitch.target
-    cyc = gait_cycles(traj, obj.transient_s, 0, obj.min_swing_s, fallback=False)
+    cyc = leg_cycles(traj, obj.transient_s, 0, fallback=False)
     rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc)) if cyc.n else {j: math.nan for j in ("hip", "knee",
                                                                                                   "ankle")}
     jumps = reset_jumps(traj, *traj.meta["reset_targets_rad"], t_from=traj.start_time + obj.transient_s)
@@ -232,7 +232,7 @@ def _evaluate_calibrated(job: EvalJob) -> dict:
         return free
     cal = None
     try:
-        cal = calibration_from(holder["traj"], job.config, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
+        cal = calibration_from(holder["traj"], job.config, transient_s=obj.transient_s)
     except ConfigError:
         pass
     runs = []

@@ -141,7 +141,6 @@ class ObjectiveSettings:
 
     seconds: float = _num("s", 0.0, lo_open=True, default=8.0, doc="rollout length T")
     transient_s: float = _num("s", 0.0, default=2.0, doc="gait measures use t >= transient_s")
-    min_swing_s: float = _num("s", 0.0, default=0.1, doc="debounce of gait events (cpgwalk.measures)")
     fallen_terms: str = _choice("cap", "measured", default="cap", doc=(
         "gait terms of a run that fell: cap (their maximum, so only the time survived ranks fallen runs) "
         "or measured (computed on the part walked)"))

@@ -14,7 +14,7 @@ from cpgwalk.cli import main
 from cpgwalk.config import load_config
 from cpgwalk.core import layout as L
 from cpgwalk.params import build_params
-from cpgwalk.plots import FIG5_FILES, fig5, gait_cycles, mean_joint_cycle, rms_vs_winter
+from cpgwalk.plots import FIG5_FILES, fig5, leg_cycles, mean_joint_cycle, rms_vs_winter
 from cpgwalk.reference import winter_cycle
 from cpgwalk.sim.model import body_weight_N
 from cpgwalk.sim.trajectory import Trajectory
@@ -244,7 +244,7 @@ def test_rms_hand_computed_and_nan():
 # ------------------------------------------------------------------------------------------ plots
 def test_cycles_and_rms_of_synthetic_walk(P):
     tr = synthetic_walk(P)
-    cyc = gait_cycles(tr, transient_s=1.0)
+    cyc = leg_cycles(tr, transient_s=1.0)
     assert cyc.n == 2 and not cyc.includes_transient
     np.testing.assert_allclose(cyc.start, [1.0, 2.0])
     np.testing.assert_allclose(cyc.to_pct, [60.9, 60.9], atol=1e-6)
@@ -253,7 +253,7 @@ def test_cycles_and_rms_of_synthetic_walk(P):
     # periodic (ankle: 1.4 deg = 0.024 rad between 0 and 100 %), so RMS <= 0.025 / sqrt(101)
     assert all(v < 2.6e-3 for v in rms.values()), rms
     # no cycle after the transient: all cycles are used and flagged
-    cyc2 = gait_cycles(tr, transient_s=10.0)
+    cyc2 = leg_cycles(tr, transient_s=10.0)
     assert cyc2.n == 3 and cyc2.includes_transient
 
 

@@ -251,7 +251,7 @@ class CPGWalkEnv(gym.Env):
     ## Info
     Every step: `reward_forward`, `reward_alive`, `reward_effort`, `reward_action`, `reward_fall`;
     `time_s`, `x_position` (COM, m), `x_position_hip` (m), `x_velocity` ($\bar v$, m/s), `distance_m` and
-    `mean_speed_m_s` (COM since the reset), `hip_height_m`, `trunk_pitch_rad`, `status`
+    `mean_speed_mps` (COM since the reset), `hip_height_m`, `trunk_pitch_rad`, `status`
     (`"walking"`, `"fell"`, `"diverged"`), `fell`, `diverged`. On the terminating step, and every
     `gait_info_every` steps if that is > 0, also the gait measures of `cpgwalk.measures` over the episode's event
     log: `time_walked_s`, `gait_cycle_s`, `gait_cycle_std_s`, `stance_fraction`, `n_cycles`, `steps_right`,
@@ -576,7 +576,7 @@ class CPGWalkEnv(gym.Env):
             "reward_forward": forward, "reward_alive": alive, "reward_effort": effort,
             "reward_action": action_cost, "reward_fall": fall,
             "time_s": t, "x_position": com_x, "x_position_hip": hip_x,
-            "x_velocity": v, "distance_m": dist, "mean_speed_m_s": dist / t if t > 0 else 0.0,
+            "x_velocity": v, "distance_m": dist, "mean_speed_mps": dist / t if t > 0 else 0.0,
             "hip_height_m": float(obs[0]), "trunk_pitch_rad": float(obs[1]), "status": status,
             "fell": status == "fell", "diverged": diverged,
         }
@@ -650,32 +650,17 @@ class CPGWalkEnv(gym.Env):
 
     # ==================================================================== measures
     def gait_measures(self) -> dict[str, float | int]:
-        """Gait measures of the current episode from its event log (:mod:`cpgwalk.measures` definitions).
-
-        Keys: ``time_walked_s``, ``distance_m``, ``mean_speed_m_s`` (COM), ``gait_cycle_s``,
-        ``gait_cycle_std_s``, ``stance_fraction``, ``n_cycles``, ``steps_right``, ``steps_left``; NaN where
-        undefined (e.g. fewer than two heel contacts of a foot).
+        """Gait measures of the current episode from its event log: :func:`cpgwalk.measures.gait_summary`
+        (keys :data:`cpgwalk.measures.GAIT_KEYS`: ``time_walked_s``, ``distance_m``, ``mean_speed_mps`` (COM),
+        ``gait_cycle_s``, ``gait_cycle_std_s``, ``stance_fraction``, ``n_cycles``, ``steps_right``,
+        ``steps_left``); NaN where undefined (e.g. fewer than two heel contacts of a foot).
         """
-        from ..measures import gait_cycles, steps
+        from ..measures import gait_summary
 
         sim = self.sim
-        traj = Trajectory.from_events(sim.events(), sim.status, sim.time, 0.0)
-        gc = gait_cycles(traj)
-        cyc, stance = gc["cycle_s"], gc["stance_fraction"]
-        t = sim.time
         com_x = float(self._D[_D_COM_X])
         dist = com_x - self._com_x0 if math.isfinite(com_x) else math.nan
-        return {
-            "time_walked_s": t,
-            "distance_m": dist,
-            "mean_speed_m_s": dist / t if t > 0 else math.nan,
-            "gait_cycle_s": float(np.mean(cyc)) if len(cyc) else math.nan,
-            "gait_cycle_std_s": float(np.std(cyc)) if len(cyc) > 1 else math.nan,
-            "stance_fraction": float(np.mean(stance)) if len(stance) else math.nan,
-            "n_cycles": int(len(cyc)),
-            "steps_right": int(len(steps(traj, 0)[0])),
-            "steps_left": int(len(steps(traj, 1)[0])),
-        }
+        return gait_summary(Trajectory.from_events(sim.events(), sim.status, sim.time, 0.0), dist)
 
     # ==================================================================== rendering
     def render(self):

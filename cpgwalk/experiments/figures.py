@@ -276,7 +276,7 @@ def fig10_12(runs: dict[str, tuple[Trajectory | None, Baseline]], config: Config
             if len(tt):
                 ax_d.plot(tt, ph, mk, color=col, ms=3.5, mfc="none" if leg else col,
                           label=f"{m}, {('right', 'left')[leg]}")
-        c, _ = steps(f, protocol.leg, protocol.min_swing_s)
+        c, _ = steps(f, protocol.leg)
         if len(c) > 1:
             ax_e.plot(c[1:], np.diff(c), "o-", color=col, ms=3, lw=0.8, label=m)
         ax_f.plot(f.t, f.joint("hip", 0), color=col, lw=0.7, label=f"hip ({m})")

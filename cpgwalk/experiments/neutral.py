@@ -83,8 +83,8 @@ class ResetCalibration:
         return "\n".join(lines)
 
 
-def calibrate_reset(cfg: Config, seconds: float, transient_s: float = 3.0, min_swing_s: float = 0.1,
-                    fall_margin_s: float = 1.0, min_events: int = 2) -> ResetCalibration:
+def calibrate_reset(cfg: Config, seconds: float, transient_s: float = 3.0, fall_margin_s: float = 1.0,
+                    min_events: int = 2) -> ResetCalibration:
     """Measure phi^Off and phi^Contact on a walk of ``cfg`` without phase resetting (see the module docstring).
 
     Parameters
@@ -109,12 +109,15 @@ def calibrate_reset(cfg: Config, seconds: float, transient_s: float = 3.0, min_s
 
     walk_cfg = replace(cfg, **{"nervous.phase_reset.mode": "none"})
     traj = Simulator(walk_cfg).rollout(seconds)
-    return calibration_from(traj, cfg, transient_s, min_swing_s, fall_margin_s, min_events)
+    return calibration_from(traj, cfg, transient_s, fall_margin_s, min_events)
 
 
-def calibration_from(traj, cfg: Config, transient_s: float = 3.0, min_swing_s: float = 0.1,
-                     fall_margin_s: float = 1.0, min_events: int = 2) -> ResetCalibration:
-    """:func:`calibrate_reset` on an existing walk ``traj`` of ``cfg`` without phase resetting."""
+def calibration_from(traj, cfg: Config, transient_s: float = 3.0, fall_margin_s: float = 1.0,
+                     min_events: int = 2) -> ResetCalibration:
+    """:func:`calibrate_reset` on an existing walk ``traj`` of ``cfg`` without phase resetting.
+
+    A foot-off is used once its swing is confirmed: the walk went on for the config's ``min_swing_s`` after it
+    (a foot-off in the last ``min_swing_s`` of the walk may be the start of a stumble, not of a swing)."""
     from ..measures import steps
 
     tau = cfg.nervous.phase_reset.tau_tactile_s
@@ -123,7 +126,8 @@ def calibration_from(traj, cfg: Config, transient_s: float = 3.0, min_swing_s: f
     phases: dict[str, dict[int, np.ndarray]] = {"off": {}, "contact": {}}
     events: list[tuple[str, int, float, float]] = []
     for leg in (0, 1):
-        contacts, offs = steps(traj, leg, min_swing_s)
+        contacts, offs = steps(traj, leg)
+        offs = offs[traj.end_time - offs >= cfg.nervous.phase_reset.min_swing_s]
         for kind, times in (("contact", contacts), ("off", offs)):
             sel = times[(times >= t_lo) & (times + tau <= t_hi)]
             phases[kind][leg] = phase_at(traj.t, traj.phi[:, leg], sel + tau)

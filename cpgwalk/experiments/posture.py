@@ -63,7 +63,7 @@ def run_posture(ctx: Context, entries: Sequence[ConfigEntry]) -> dict:
             row.update(outcome="walked" if walked else tr.status, status=tr.status,
                        time_walked_s=tr.end_time - t_switch,
                        fall_time_s=None if walked else tr.end_time)
-            strides = stride_means(tr, t_switch + (0.0 if bl.ok else p.warmup_s), p.min_swing_s)
+            strides = stride_means(tr, t_switch + (0.0 if bl.ok else p.warmup_s))
             row["last_stride_speed_mps"] = strides[-1][2] if strides else math.nan
             late = tr.t >= tr.end_time - 2.0
             row["com_vx_mean_last2s_mps"] = float(exact_mean(tr.com_vx[late])) if late.any() else math.nan

@@ -7,8 +7,9 @@ Protocol
 1. **Base config** (:func:`base_config`): the given config with the phase-reset mode of the experiment (and an
    optional K_phi for that mode), no push, no mass change and flat ground.
 2. **Warm-up** (:func:`warm_up`): simulate from the configured initial state for ``warmup_s`` and then up to
-   ``search_s`` more, until the next *counted* heel contact of the reference foot (``leg``, default right;
-   contacts debounced as in :func:`cpgwalk.measures.steps`). The state right after that contact event is the
+   ``search_s`` more, until the next heel contact of the reference foot (``leg``, default right; the core's
+   gait events, debounced once by the config's ``nervous.phase_reset.min_swing_s``,
+   :func:`cpgwalk.measures.steps`). The state right after that contact event is the
    branching state; its time is ``t_contact``.
 3. **Control run**: from the branching state the *unperturbed* model is run for ``window_s`` plus one cycle;
    with ``require_steady`` (default) a baseline whose control run falls is not valid (the base walk fails,
@@ -91,7 +92,6 @@ class Protocol:
     early_s : "fell early" = fell within this time after the perturbation (paper 5 s)
     push_duration_s : duration of a push (paper 0.1 s); force = impulse / duration
     leg : reference foot whose heel contact defines 0 % of the gait cycle (0 right, 1 left)
-    min_swing_s : debounce of heel contacts (:func:`cpgwalk.measures.steps`)
     n_cycles : number of gait cycles averaged for the steady cycle duration
     search_s : how long after ``warmup_s`` to wait for the branching contact
     tail_s : length of the warm-up kept with a baseline for plots (does not change any result)
@@ -112,7 +112,6 @@ class Protocol:
     early_s: float = 5.0
     push_duration_s: float = 0.1
     leg: int = 0
-    min_swing_s: float = 0.1
     n_cycles: int = 3
     search_s: float = 3.0
     tail_s: float = 2.0
@@ -134,8 +133,6 @@ class Protocol:
             raise SpecError(f"protocol n_cycles = {self.n_cycles!r}: must be an integer >= 1")
         if not (math.isfinite(self.tail_s) and self.tail_s >= 0):
             raise SpecError(f"protocol tail_s = {self.tail_s!r}: must be >= 0 s")
-        if not (math.isfinite(self.min_swing_s) and self.min_swing_s >= 0):
-            raise SpecError(f"protocol min_swing_s = {self.min_swing_s!r}: must be >= 0 s")
         if not (isinstance(self.resets_on_s, (int, float)) and 0 <= self.resets_on_s <= self.warmup_s):
             raise SpecError(f"protocol resets_on_s = {self.resets_on_s!r}: allowed range is [0, warmup_s = "
                             f"{self.warmup_s:g}] s")
@@ -150,7 +147,7 @@ class Protocol:
 
     def baseline_key(self) -> dict[str, Any]:
         """The fields a baseline depends on."""
-        keys = ("warmup_s", "leg", "min_swing_s", "n_cycles", "search_s", "require_steady", "fall_check")
+        keys = ("warmup_s", "leg", "n_cycles", "search_s", "require_steady", "fall_check")
         out = {k: getattr(self, k) for k in keys}
         if self.resets_on_s:
             out["resets_on_s"] = self.resets_on_s
@@ -393,7 +390,7 @@ def warm_up(cfg: Config, protocol: Protocol, replicate: Replicate | None = None)
             else first
     else:
         traj = sim.rollout(p.warmup_s + p.search_s)
-    contacts, _ = steps(traj, p.leg, p.min_swing_s)
+    contacts, _ = steps(traj, p.leg)
     after = contacts[contacts >= t0 + p.warmup_s]
     leg_name = ("right", "left")[p.leg]
     t_steady = t0 + max(0.5 * p.warmup_s, p.resets_on_s if switch else 0.0)

@@ -41,11 +41,11 @@ DEFAULT_PUSHES = "2@0,-2@15,7@15,-7@10"
 RECOVERY_MODES = ("none", "both")
 
 
-def stride_means(traj: Trajectory, t_from: float, min_swing_s: float = 0.1) -> list[tuple[float, float, float]]:
+def stride_means(traj: Trajectory, t_from: float) -> list[tuple[float, float, float]]:
     """``[(start, end, mean COM vx), ...]`` of the strides of both feet starting at or after ``t_from``, by end."""
     out = []
     for leg in (0, 1):
-        c, _ = steps(traj, leg, min_swing_s)
+        c, _ = steps(traj, leg)
         c = c[c >= t_from]
         for a, b in zip(c[:-1], c[1:], strict=True):
             sel = (traj.t >= a) & (traj.t < b)
@@ -54,8 +54,8 @@ def stride_means(traj: Trajectory, t_from: float, min_swing_s: float = 0.1) -> l
     return sorted(out, key=lambda s: s[1])
 
 
-def convergence_time(traj: Trajectory, t_push: float, v_steady: float, tol: float = 0.05, min_strides: int = 2,
-                     min_swing_s: float = 0.1) -> dict[str, Any]:
+def convergence_time(traj: Trajectory, t_push: float, v_steady: float, tol: float = 0.05, min_strides: int = 2
+                     ) -> dict[str, Any]:
     """Time from the push onset until the stride-averaged COM velocity stays within ``tol`` of ``v_steady``.
 
     Returns
@@ -63,7 +63,7 @@ def convergence_time(traj: Trajectory, t_push: float, v_steady: float, tol: floa
     dict with ``convergence_s`` (NaN if fell / not converged), ``converged`` (bool), ``n_strides`` and
     ``last_stride_error`` (relative error of the last stride's mean velocity).
     """
-    strides = stride_means(traj, t_push, min_swing_s)
+    strides = stride_means(traj, t_push)
     err = [abs(v - v_steady) / abs(v_steady) if v_steady else math.inf for _, _, v in strides]
     res = {"convergence_s": math.nan, "converged": False, "n_strides": len(strides),
            "last_stride_error": err[-1] if err else math.nan}
@@ -116,7 +116,7 @@ def run_recovery(ctx: Context, entries: Sequence[ConfigEntry], pushes_text: str 
         else:
             row["outcome"] = classify(tr.status, tr.end_time, t_push, p.window_s, p.early_s)
             row["fall_after_push_s"] = tr.end_time - t_push if tr.status != "walking" else None
-            row.update(convergence_time(tr, t_push, bl.v_steady, tol, min_swing_s=p.min_swing_s))
+            row.update(convergence_time(tr, t_push, bl.v_steady, tol))
             row["max_pitch_dev_rad"] = _pitch_dev(tr, t_push, bl.pitch_mean_rad)
             runs.setdefault(e.label, []).append((m, imp, tim, t_push, bl, tr))
         rows.append(row)

@@ -1,0 +1,85 @@
+"""Gait measures take the core's events as they are (one debounce, the config's) and there is one gait summary
+(issue 13)."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cpgwalk import Simulator
+from cpgwalk.measures import GAIT_KEYS, gait_cycles, gait_summary, steps, summarize
+from cpgwalk.sim.model import EV_CONTACT, EV_OFF
+from cpgwalk.sim.trajectory import Trajectory
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _events(rows) -> Trajectory:
+    return Trajectory.from_events(np.array(rows, float).reshape(-1, 4), "walking", 3.0, 0.0)
+
+
+def test_steps_are_the_core_events_without_a_second_debounce():
+    """A 0.05 s swing that the core logged (its debounce, the config's min_swing_s, allowed it) is a step."""
+    tr = _events([(0.0, 0, EV_CONTACT, 0), (0.6, 0, EV_OFF, 0), (0.65, 0, EV_CONTACT, 0), (1.2, 0, EV_OFF, 0),
+                  (1.6, 0, EV_CONTACT, 0), (0.3, 1, EV_CONTACT, 0), (0.7, 1, 2, 0)])
+    c, o = steps(tr, 0)
+    assert c.tolist() == [0.0, 0.65, 1.6] and o.tolist() == [0.6, 1.2]
+    assert steps(tr, 1)[0].tolist() == [0.3] and len(steps(tr, 1)[1]) == 0  # reset events (kind 2) are not steps
+    gc = gait_cycles(tr)
+    assert gc["cycle_s"] == pytest.approx([0.65, 0.95]) and gc["stance_fraction"] == pytest.approx([0.6 / 0.65,
+                                                                                                     0.55 / 0.95])
+
+
+def test_the_debounce_is_the_configs():
+    """The counted steps follow nervous.phase_reset.min_swing_s (it used to be re-applied as a fixed 0.1 s)."""
+    counts = {}
+    for ms in (0.0, 0.1):
+        tr = Simulator.from_config("paper", {"nervous.phase_reset.min_swing_s": ms,
+                                             "nervous.phase_reset.min_stance_s": ms}).rollout(1.5)
+        e = tr.events
+        assert len(steps(tr, 0)[0]) == int(np.sum((e[:, 1] == 0) & (e[:, 2] == EV_CONTACT)))
+        counts[ms] = len(steps(tr, 0)[0]) + len(steps(tr, 1)[0])
+    assert counts[0.0] > counts[0.1]  # the paper model's first steps brush the ground: raw events count more
+
+
+def test_one_gait_summary():
+    """summarize and the env's gait measures are gait_summary (same keys, same numbers)."""
+    gym = pytest.importorskip("gymnasium")
+    import cpgwalk  # noqa: F401
+
+    sim = Simulator.from_config("tuned")
+    tr = sim.rollout(3.0)
+    s = summarize(tr)
+    g = gait_summary(tr, float(tr.com[-1, 0] - tr.com[0, 0]))
+    assert set(GAIT_KEYS) <= set(s) and all(s[k] == g[k] or (math.isnan(s[k]) and math.isnan(g[k]))
+                                            for k in GAIT_KEYS)
+    env = gym.make("cpgwalk/CPGWalk-v0", reset_noise_scale=0.0)
+    env.reset(seed=0)
+    for _ in range(300):
+        env.step(np.zeros(env.action_space.shape, np.float32))
+    gm = env.unwrapped.gait_measures()
+    env.close()
+    assert tuple(gm) == GAIT_KEYS
+    assert gm["steps_right"] == g["steps_right"] and gm["gait_cycle_s"] == pytest.approx(g["gait_cycle_s"])
+
+
+def test_no_second_debounce_in_the_clients():
+    """min_swing_s is a config field (nervous.phase_reset) read by the core only; no client re-applies a debounce
+    constant (measures, plots, experiments, tuner settings and the tune YAMLs had a fixed 0.1)."""
+    allowed = {"cpgwalk/config.py", "cpgwalk/params.py", "cpgwalk/measures.py", "cpgwalk/experiments/neutral.py",
+               "cpgwalk/experiments/protocol.py"}
+    hits = []
+    files = [*(REPO / "cpgwalk").rglob("*.py"), *(REPO / "optimize").rglob("*.py"),
+             *(REPO / "configs").glob("tune*.yaml")]
+    for f in files:
+        rel = f.relative_to(REPO).as_posix()
+        if rel.startswith("cpgwalk/core/") or rel in allowed or rel.startswith("configs/tuned"):
+            continue
+        if re.search(r"min_swing", f.read_text()):
+            hits.append(rel)
+    assert hits == []
+    assert "cfg.nervous.phase_reset.min_swing_s" in (REPO / "cpgwalk/experiments/neutral.py").read_text()
