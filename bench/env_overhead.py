@@ -35,8 +35,8 @@ import numpy as np
 
 import cpgwalk  # noqa: F401  (registers the env)
 from cpgwalk import Simulator
-from cpgwalk.config import atomic_write_text
 from cpgwalk.envs.walk import CPGWalkEnv
+from cpgwalk.io import atomic_write_text
 
 
 def run_bare(sim: Simulator, n: int, frame_skip: int) -> tuple[float, float, int]:

@@ -51,7 +51,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from cpgwalk.config import RESET_MODES, ConfigError, atomic_write_text, json_safe, load_config, replace  # noqa: E402
+from cpgwalk.config import RESET_MODES, ConfigError, load_config, replace  # noqa: E402
+from cpgwalk.io import write_json  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 REF_DT = 1e-4
@@ -410,7 +411,7 @@ def main(argv: list[str] | None = None) -> int:
         out["choice"] = choose(results, steps, a.fig7_gate)
         print(f"fast step: {out['choice']['fast_dt_s']} s", file=sys.stderr)
     out["wall_s"] = time.perf_counter() - t_all
-    atomic_write_text(a.json, json.dumps(json_safe(out), indent=2) + "\n")
+    write_json(a.json, out)
     if not a.no_experiments:
         plot(results, steps, out["choice"]["fast_dt_s"], a.json.with_suffix(".png"))
     print(f"wrote {a.json} ({out['wall_s']:.0f} s)", file=sys.stderr)

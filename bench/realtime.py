@@ -44,7 +44,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpgwalk import Simulator, load_config  # noqa: E402
-from cpgwalk.config import atomic_write_text  # noqa: E402
+from cpgwalk.io import atomic_write_text  # noqa: E402
 from cpgwalk.measures import summarize  # noqa: E402
 from cpgwalk.sim.batch import default_workers  # noqa: E402
 

@@ -34,11 +34,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from cpgwalk.config import RESET_MODES, atomic_write_text, load_config  # noqa: E402
+from cpgwalk.config import RESET_MODES, load_config  # noqa: E402
 from cpgwalk.experiments.cache import CellCache  # noqa: E402
 from cpgwalk.experiments.grid import GridSpec, PushJob, push_key, run_push_cell  # noqa: E402
 from cpgwalk.experiments.protocol import Baseline, Protocol, base_config, disable_fall_check, warm_up  # noqa: E402
 from cpgwalk.experiments.runner import Runner, default_workers  # noqa: E402
+from cpgwalk.io import atomic_write_text  # noqa: E402
 from cpgwalk.sim.simulator import Simulator  # noqa: E402
 
 

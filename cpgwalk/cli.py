@@ -35,7 +35,8 @@ exit code (``None`` means 0). A plugin whose import fails raises (a broken plugi
 Ctrl-C in any command prints one line and returns 130 (a command that can be resumed says how).
 
 ``main(argv)`` returns the exit code instead of raising :class:`SystemExit` (also for argparse errors), so it
-can be called in-process.
+can be called in-process. Handlers find the command line as typed (``["cpgwalk", *argv]``) in ``args.argv``; the
+run records (``run.json`` of ``tune`` and ``robustness``, the header of a calibrated config) store it as it is.
 """
 
 from __future__ import annotations
@@ -139,7 +140,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     moved into place at the end, ``summary.json`` last: an interrupted or failed write leaves no partial run.
     """
     from . import __version__, shipped
-    from .config import ConfigError, dump_config, json_safe, load_config
+    from .config import ConfigError, dump_config, load_config
+    from .io import json_safe
     from .measures import summarize
     from .sim.simulator import Simulator, check_rollout_size
     from .validate import check_out_dir, check_out_file, check_seconds, one_line
@@ -497,11 +499,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     _sigterm_as_interrupt()
     try:
         parser = build_parser()
+        typed = list(sys.argv[1:] if argv is None else argv)
         try:
-            args = parser.parse_args(argv)
+            args = parser.parse_args(typed)
         except SystemExit as exc:  # argparse usage errors (2), --help / --version (0)
             return int(exc.code) if isinstance(exc.code, int) else (0 if exc.code is None else EXIT_USAGE)
         command = f"cpgwalk {args.command}"
+        args.argv = ["cpgwalk", *map(str, typed)]  # the command line as typed, for the run records (provenance)
         rc = args.func(args)
     except KeyboardInterrupt:
         print(f"{command}: interrupted; nothing partial was written", file=sys.stderr)

@@ -24,7 +24,6 @@ import functools
 import math
 import os
 import re
-import tempfile
 import types
 import typing
 from dataclasses import dataclass, field
@@ -32,6 +31,8 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+
+from .io import atomic_write_bytes, atomic_write_text, json_safe  # noqa: F401  (re-exported, see cpgwalk.io)
 
 MUSCLES: tuple[str, ...] = ("IL", "GM", "VA", "BFS", "TA", "SO", "RF", "BFL", "GC")
 """Muscle order of one leg (paper Sect. 2.2)."""
@@ -732,51 +733,30 @@ def replace(cfg: Config, **dotted: Any) -> Config:
     return load_config(to_dict(cfg), overrides=dotted)
 
 
-def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    """Write ``text`` to ``path`` atomically (see :func:`atomic_write_bytes`)."""
-    atomic_write_bytes(path, text.encode())
+def shipped_body_reference(cfg: Config) -> str | None:
+    """``body/<preset>.yaml`` when ``cfg.body`` is exactly the shipped body preset it names (else None)."""
+    from . import shipped
 
-
-def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (temporary file in the same folder, fsync, then rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def json_safe(obj: Any) -> Any:
-    """Nested copy with NaN/inf as ``None`` and NumPy scalars/arrays as Python values (strict JSON)."""
-    import numpy as np
-
-    if isinstance(obj, dict):
-        return {str(k): json_safe(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_safe(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return json_safe(obj.tolist())
-    if isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
+    ref = f"body/{cfg.body.preset}.yaml"
+    hit = shipped.find(ref)
+    if hit is None:
         return None
-    return obj
+    try:
+        same = build_dataclass(Body, read_yaml(hit), "body") == cfg.body
+    except ConfigError:
+        return None
+    return ref if same else None
 
 
-def dump_config(cfg: Config, path: str | os.PathLike, header: str = "") -> None:
-    """Write the resolved config (body inline) as YAML, atomically."""
-    text = yaml.safe_dump(to_dict(cfg), sort_keys=False, width=110)
+def dump_config(cfg: Config, path: str | os.PathLike, header: str = "", reference_body: bool = False) -> None:
+    """Write the resolved config as YAML, atomically: the body inline, or with ``reference_body`` as a reference
+    to its shipped preset (``body: body/winter_h0918.yaml``) when it is exactly that preset, so that a shipped
+    config cannot silently fork from its preset. Loading either gives the same config."""
+    data = to_dict(cfg)
+    ref = shipped_body_reference(cfg) if reference_body else None
+    if ref is not None:
+        data["body"] = ref
+    text = yaml.safe_dump(data, sort_keys=False, width=110)
     if header:
         text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
     atomic_write_text(path, text)

@@ -2,7 +2,7 @@
 
 Every figure is drawn on a :class:`matplotlib.figure.Figure` with the Agg canvas (no pyplot, no global
 state; matplotlib is imported only when a figure is drawn) and written atomically: a temporary file in the
-target folder, then :func:`os.replace`.
+target folder, then a rename (:func:`cpgwalk.io.atomic_file`).
 
 Gait cycles
 -----------
@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -209,27 +208,12 @@ def _figure(w: float, h: float):
 
 def save_figure(fig, path: str | os.PathLike) -> Path:
     """Write ``fig`` as PNG to ``path`` atomically (temporary file in the same folder, then rename)."""
+    from .io import atomic_file
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format="png")
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; give the file the usual permissions
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_file(path) as fh:
+        fig.savefig(fh, format="png")
     return path
-
-
-def _umask() -> int:
-    m = os.umask(0)
-    os.umask(m)
-    return m
 
 
 def _status_text(traj: Trajectory) -> str:

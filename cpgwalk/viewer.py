@@ -364,7 +364,7 @@ def write_view(run: Run, out: str | os.PathLike, max_rate_hz: float = MAX_RATE_H
     -------
     Path of the written file.
     """
-    from .config import atomic_write_text
+    from .io import atomic_write_text
 
     out = Path(out)
     atomic_write_text(out, render_html(view_data(run, max_rate_hz, max_frames)))

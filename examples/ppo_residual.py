@@ -48,7 +48,7 @@ import numpy as np
 import yaml
 
 import cpgwalk  # noqa: F401  (registers cpgwalk/CPGWalk-v0)
-from cpgwalk.config import atomic_write_bytes, atomic_write_text
+from cpgwalk.io import atomic_write_bytes, atomic_write_text
 
 HERE = Path(__file__).resolve().parent
 HYPERPARAMS = HERE / "hyperparams"

@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 from pathlib import Path
 from typing import Any
 
-from cpgwalk.config import ConfigError, json_safe
+from cpgwalk.config import ConfigError
+from cpgwalk.io import json_safe
 
 TUNE_HELP = "tune the nervous-system parameters with CMA-ES (resumable, parallel)"
 CALIBRATE_HELP = "set phi_off and phi_contact from a walk without phase reset (paper App. A.2)"
@@ -98,19 +100,10 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=run_calibrate)
 
 
-def _command(prog: str, args: argparse.Namespace) -> list[str]:
-    """The command, rebuilt from the parsed arguments (the handler does not see argv when called in-process)."""
-    out = prog.split()
-    for key, val in vars(args).items():
-        if key in ("func", "prog_name", "command") or val is None or val is False:
-            continue
-        if key == "config":
-            out.insert(len(prog.split()), str(val))
-            continue
-        flag = "--set" if key == "config_set" else "--" + key.replace("_", "-")
-        for v in (val if isinstance(val, list) else [val]):
-            out += [flag] if v is True else [flag, str(v)]
-    return out
+def _command(args: argparse.Namespace) -> list[str]:
+    """The command line as typed (``args.argv``, set by :func:`cpgwalk.cli.main`, :func:`tune_main` and
+    :func:`calibrate_main`), never rebuilt from the parsed arguments."""
+    return list(args.argv)
 
 
 def _remove_new_run(folder: Path, created: list[Path]) -> None:
@@ -166,7 +159,7 @@ def run_tune(args: argparse.Namespace) -> int:
                           config_overrides=parse_set(getattr(args, "config_set", None)), resume=bool(args.resume),
                           stop_after=args.stop_after, quiet=args.quiet, fast=bool(getattr(args, "fast", False)),
                           confirm_top=getattr(args, "confirm_top", 8),
-                          command=_command(getattr(args, "prog_name", "cpgwalk tune"), args))
+                          command=_command(args))
         tuner = setup(req)
     except KeyboardInterrupt:
         if new_run and out is not None:
@@ -203,7 +196,8 @@ def run_tune(args: argparse.Namespace) -> int:
 
 def run_calibrate(args: argparse.Namespace) -> int:
     """Handler of ``calibrate-reset``: every input is checked before the walk; 2 (one line) on bad input."""
-    from cpgwalk.config import atomic_write_text, dump_config, load_config
+    from cpgwalk.config import dump_config, load_config
+    from cpgwalk.io import atomic_write_text
     from cpgwalk.sim.simulator import check_rollout_size
     from cpgwalk.validate import InputError, check_number, check_out_file, check_seconds, one_line
 
@@ -235,7 +229,7 @@ def run_calibrate(args: argparse.Namespace) -> int:
     except ValueError as exc:
         return fail(one_line(exc))
     report = cal.report()
-    cmd = " ".join(_command(getattr(args, "prog_name", "cpgwalk calibrate-reset"), args))
+    cmd = shlex.join(_command(args))
     dump_config(out_cfg, args.out, f"cpgwalk calibrate-reset (paper App. A.2) of {args.config}\ncommand: {cmd}\n"
                                    + report + f"\nphase_reset.mode: {out_cfg.nervous.phase_reset.mode}")
     if args.report:
@@ -254,13 +248,17 @@ def tune_main(argv: list[str] | None = None) -> int:
     """``python -m optimize.tune``."""
     p = argparse.ArgumentParser(prog="python -m optimize.tune", description=TUNE_HELP)
     add_tune_arguments(p)
-    p.set_defaults(prog_name="python -m optimize.tune")
-    return run_tune(p.parse_args(argv))
+    typed = list(sys.argv[1:] if argv is None else argv)
+    args = p.parse_args(typed)
+    args.argv = ["python", "-m", "optimize.tune", *map(str, typed)]
+    return run_tune(args)
 
 
 def calibrate_main(argv: list[str] | None = None) -> int:
     """``python -m optimize.calibrate``."""
     p = argparse.ArgumentParser(prog="python -m optimize.calibrate", description=CALIBRATE_HELP)
     add_calibrate_arguments(p)
-    p.set_defaults(prog_name="python -m optimize.calibrate")
-    return run_calibrate(p.parse_args(argv))
+    typed = list(sys.argv[1:] if argv is None else argv)
+    args = p.parse_args(typed)
+    args.argv = ["python", "-m", "optimize.calibrate", *map(str, typed)]
+    return run_calibrate(args)

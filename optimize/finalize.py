@@ -15,6 +15,8 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import shlex
+import sys
 from pathlib import Path
 
 from cpgwalk.config import dump_config, load_config
@@ -42,7 +44,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--config", type=Path, default=None, help="config to ship (default: the last run's best.yaml)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="config override (repeatable)")
     ap.add_argument("--note", action="append", default=[], help="extra header line (repeatable)")
-    a = ap.parse_args(argv)
+    typed = list(sys.argv[1:] if argv is None else argv)  # the command line as typed, for the header
+    a = ap.parse_args(typed)
     from cpgwalk.cli import parse_set
 
     best = a.config or a.runs[-1] / "best.yaml"
@@ -56,10 +59,9 @@ def main(argv: list[str] | None = None) -> int:
     header = ("Produced by cpgwalk tune (CMA-ES) from configs/paper.yaml, in these stages (README: tuning pipeline):\n"
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"
-              + f"\nthen: python -m optimize.finalize {' '.join(map(str, a.runs))} --out {a.out} --dt {a.dt}"
-              + (f" --config {a.config}" if a.config else "") + "".join(f" --set {x}" for x in a.set)
+              + f"\nthen: {shlex.join(['python', '-m', 'optimize.finalize', *typed])}"
               + "".join(f"\n{n}" for n in a.note))
-    dump_config(cfg, a.out, header)
+    dump_config(cfg, a.out, header, reference_body=True)
     print(header)
     print(f"wrote {a.out}")
     return 0

@@ -31,7 +31,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from cpgwalk.config import ConfigError, atomic_write_text, read_yaml
+from cpgwalk.config import ConfigError, read_yaml
+from cpgwalk.io import atomic_write_text
 
 KINDS = ("tune", "calibrate", "verify", "finalize")
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_config", "generations", "popsize", "seed"},

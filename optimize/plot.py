@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from .records import atomic_write_bytes
+from cpgwalk.io import atomic_write_bytes
 
 
 def plot_convergence(rows: list[dict], path: Path, title: str = "") -> None:

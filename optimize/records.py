@@ -36,7 +36,8 @@ import subprocess
 from pathlib import Path
 from typing import Any, Iterable
 
-from cpgwalk.config import Config, ConfigError, atomic_write_bytes, atomic_write_text, dump_config, json_safe, to_dict
+from cpgwalk.config import Config, ConfigError, dump_config, to_dict
+from cpgwalk.io import atomic_write_bytes, atomic_write_text, write_json
 
 CHECKPOINT_FORMAT = 1
 META_KEYS = ("config_path", "seed", "popsize", "config_hash", "tune_hash", "sessions")
@@ -235,7 +236,7 @@ class RunFolder:
     # ------------------------------------------------------------------ best
     def write_best(self, cfg: Config, header: str, info: dict) -> None:
         dump_config(cfg, self.best_yaml, header)
-        atomic_write_text(self.best_json, json.dumps(json_safe(info), indent=2) + "\n")
+        write_json(self.best_json, info)
 
 
 def _as_int(s: Any) -> float:

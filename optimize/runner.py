@@ -29,7 +29,8 @@ from typing import Any, Callable
 
 import numpy as np
 
-from cpgwalk.config import Config, ConfigError, atomic_write_text, dump_config, load_config, read_yaml, to_dict
+from cpgwalk.config import Config, ConfigError, dump_config, load_config, read_yaml, to_dict
+from cpgwalk.io import atomic_write_text
 from cpgwalk.shipped import resolve as resolve_path  # a file, else a shipped config name
 
 from .executors import EvalPool, Outcome

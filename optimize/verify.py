@@ -137,8 +137,8 @@ def confirm_fast(tuner, pool, eval_fn, top: int = 8) -> dict:
     import json
     import shutil
 
-    from cpgwalk.config import atomic_write_text, json_safe
     from cpgwalk.fast import REFERENCE_DT_S
+    from cpgwalk.io import json_safe, write_json
 
     from .objective import EvalJob
 
@@ -201,7 +201,7 @@ def confirm_fast(tuner, pool, eval_fn, top: int = 8) -> dict:
             except json.JSONDecodeError:
                 info = {}
         info["confirmation"] = rec
-        atomic_write_text(folder.best_json, json.dumps(json_safe(info), indent=2) + "\n")
+        write_json(folder.best_json, info)
     else:
         rec["summary"] = "nothing to confirm (no finished evaluation)"
     tuner.meta["confirmation"] = json_safe({k: v for k, v in rec.items() if k != "candidates"})

@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -451,6 +452,7 @@ def test_cli_all_on_the_paper_config_reports_honestly(tmp_path, capsys):
     assert main(args) == 0
     run = json.loads((out / "run.json").read_text())
     assert run["stats"]["computed"] == 0 and run["stats"]["cached"] > 0 and len(run["history"]) == 2
+    assert run["history"][-1]["command"] == shlex.join(["cpgwalk", *args])  # as typed (issue 13)
     assert len(CellCache(out / "cells.jsonl")) == n_cells
 
 

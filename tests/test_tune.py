@@ -15,9 +15,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from faults import FaultInjector
 
 from cpgwalk.config import MUSCLES, ConfigError, load_config, to_dict
-from optimize.executors import EvalPool, FaultInjector, SerialExecutor, open_pool
+from optimize.executors import EvalPool, SerialExecutor, open_pool
 from optimize.objective import TERM_NAMES, EvalJob, evaluate, penalty_result, total_cost, worst_terms
 from optimize.records import RunFolder
 from optimize.runner import DETERMINISTIC_LOG_COLUMNS, TuneRequest, setup
@@ -227,14 +228,15 @@ def test_robustness_term_runs_the_push_set(paper):
 
 
 # ===================================================================================== run + resume
-def test_run_folder_contents(serial_run, paper):
+def test_run_folder_contents(serial_run, paper, tiny_tune):
     f = RunFolder(serial_run)
     for p in (f.run_json, f.config, f.tune, f.space, f.checkpoint, f.log, f.evals, f.best_yaml, f.best_json, f.plot):
         assert p.exists(), p
     meta = f.read_meta()
     assert meta["status"] == "finished" and meta["seed"] == 7 and meta["popsize"] == 5
-    assert meta["sessions"][0]["command"][:3] == ["cpgwalk", "tune", PAPER]
-    assert "--workers 1" in " ".join(meta["sessions"][0]["command"])
+    # the command line as typed (issue 13: it used to be rebuilt from the argparse dests, e.g. --config-set)
+    assert meta["sessions"][0]["command"] == ["cpgwalk", "tune", PAPER, "--tune-config", tiny_tune, "--out",
+                                              str(serial_run), "--workers", "1", "--quiet"]
     assert "commit" in meta["sessions"][0]["git"]
     log = _log(serial_run)
     assert [int(r[0]) for r in log] == [1, 2, 3]

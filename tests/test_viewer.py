@@ -300,6 +300,6 @@ def test_in_a_headless_browser(browser, run_dir):
     png = drv.get_screenshot_as_png()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
     if os.access(SCREENSHOT.parent, os.W_OK):
-        from cpgwalk.config import atomic_write_bytes
+        from cpgwalk.io import atomic_write_bytes
 
         atomic_write_bytes(SCREENSHOT, png)

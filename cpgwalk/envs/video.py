@@ -85,9 +85,9 @@ def write_video(frames: Sequence[np.ndarray], path: str | os.PathLike, fps: floa
     suffix = path.suffix.lower()
     if suffix not in (".gif", ".mp4"):
         raise ValueError(f"unsupported video format {path.suffix!r}: use .gif or .mp4")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
-    try:
+    from ..io import atomic_path
+
+    with atomic_path(path) as tmp:
         if suffix == ".gif":
             iio.mimsave(tmp, list(frames), format="GIF", duration=1000.0 / fps, loop=0)
         else:
@@ -98,10 +98,6 @@ def write_video(frames: Sequence[np.ndarray], path: str | os.PathLike, fps: floa
                                   "(or save a .gif)") from None
             # even frame sizes for H.264; macro_block_size=1 keeps the size as rendered
             iio.mimsave(tmp, list(frames), format="FFMPEG", fps=fps, macro_block_size=1)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
     return path
 
 

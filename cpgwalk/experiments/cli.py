@@ -181,7 +181,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         return _error(str(exc))
     except (FileNotFoundError, ValueError) as exc:
         return _error(str(exc))
-    command = "cpgwalk robustness " + " ".join(shlex.quote(a) for a in _argv(args))
+    command = shlex.join(args.argv)  # as typed (cpgwalk.cli.main)
     try:
         res = run_experiments(args.configs, name, args.out, settings, command=command)
     except KeyboardInterrupt:
@@ -233,20 +233,3 @@ def _confirm(args, name: str, settings, user_overrides: dict, report: str | None
 
         return str(build_report(args.out))
     return report
-
-
-def _argv(args: argparse.Namespace) -> list[str]:
-    out = list(map(str, args.configs)) + ["--experiment", args.experiment, "--out", str(args.out)]
-    for flag, val in (("--modes", args.modes), ("--grid", args.grid), ("--seconds", args.seconds),
-                      ("--warmup", args.warmup), ("--leg", args.leg), ("--workers", args.workers),
-                      ("--max-cells", args.max_cells), ("--kphi", args.kphi), ("--kphi-values", args.kphi_values),
-                      ("--kphi-grid", args.kphi_grid), ("--reset-phases", args.reset_phases),
-                      ("--seeds", args.seeds), ("--seed", args.seed), ("--noise", args.noise),
-                      ("--widen", args.widen), ("--interval", args.interval), ("--resets-on", args.resets_on)):
-        if val is not None:
-            out += [flag, str(val)]
-    for o in args.overrides:
-        out += ["--set", o]
-    if getattr(args, "fast", False):
-        out += ["--fast", "--confirm-cells", str(args.confirm_cells)]
-    return out

@@ -195,12 +195,12 @@ def _confirm_thresholds(ctx: Context, entries, out: Path, rows_out: list[dict], 
 
 def record(out: str | Path, info: dict, confirmation: dict | None) -> None:
     """Add ``integration`` (:func:`cpgwalk.fast.fast_info`) and ``confirmation`` to ``DIR/run.json``."""
-    from ..config import atomic_write_text, json_safe
+    from ..io import write_json
 
     p = Path(out) / "run.json"
     run = _json(p)
     run["integration"] = info
     if confirmation is not None:
         run["confirmation"] = confirmation
-    atomic_write_text(p, json.dumps(json_safe(run), indent=2) + "\n")
+    write_json(p, run)
 

@@ -16,7 +16,8 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..config import Config, atomic_write_text, json_safe, replace
+from ..config import Config, replace
+from ..io import atomic_write_text, json_safe
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
 from .cache import BaselineStore, CellCache, cell_key

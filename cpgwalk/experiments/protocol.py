@@ -65,7 +65,8 @@ from typing import Any
 
 import numpy as np
 
-from ..config import RESET_MODES, Config, json_safe, replace, to_dict
+from ..config import RESET_MODES, Config, replace, to_dict
+from ..io import atomic_file, json_safe
 from ..measures import exact_mean, exact_std, posture_share, steps
 from ..sim.simulator import Simulator
 from ..sim.state import SimState
@@ -505,12 +506,8 @@ def save_baseline(b: Baseline, path: str | os.PathLike) -> None:
     if b.tail is not None:
         arrays.update({f"tail_{k}": getattr(b.tail, k) for k in _SERIES})
         arrays["tail_events"] = b.tail.events
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as fh:
+    with atomic_file(path) as fh:
         np.savez(fh, **arrays)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
 
 
 def load_baseline(path: str | os.PathLike) -> Baseline:

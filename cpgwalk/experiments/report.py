@@ -36,7 +36,7 @@ import math
 from pathlib import Path
 from typing import Any, Sequence
 
-from ..config import atomic_write_text
+from ..io import atomic_write_text
 from ..params import paper_k_phi
 from .stats import ordering_with_intervals
 

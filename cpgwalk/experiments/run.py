@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from ..config import RESET_MODES, atomic_write_text, load_config
+from ..config import RESET_MODES, load_config
+from ..io import atomic_write_text
 from ..params import PARAM_BY_NAME, paper_k_phi
 from . import EXPERIMENTS
 from .cache import code_digest

@@ -13,20 +13,15 @@ returned in their stored (JSON round-tripped) form, exactly as a later run reads
 from __future__ import annotations
 
 import multiprocessing
-import os
 import sys
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
+from ..sim.batch import default_workers
 from .cache import CellCache
 
 __all__ = ["Runner", "MapStats", "default_workers"]
-
-
-def default_workers() -> int:
-    """Cores this process may use."""
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
 @dataclass

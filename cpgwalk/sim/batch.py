@@ -42,6 +42,7 @@ def run_job(job: RolloutJob) -> dict:
 
 
 def default_workers() -> int:
+    """Cores this process may use (the default worker count of batches, the tuner and the experiments)."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config import atomic_write_bytes
 from ..core import layout as L
+from ..io import atomic_write_bytes
 from ..validate import InputError, one_line
 
 FORMAT_VERSION = 2  # 2: tactile debounce state in D

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config import atomic_write_bytes
 from ..core import layout as L
+from ..io import atomic_write_bytes
 
 
 @dataclass
