@@ -45,3 +45,10 @@ def test_the_check_sees_every_import_form(tmp_path):
     (ok / "x.py").write_text("from cpgwalk.sim import model\n# from cpgwalk.core import layout (a comment)\n"
                              '"""mentions cpgwalk.core.layout in prose"""\n')
     assert kernel_importers(tmp_path / "ok") == []
+
+
+def test_the_env_task_holds_no_renderer():
+    """The env class is the task; drawing lives in cpgwalk/envs/renderer.py (issue 13)."""
+    task = (REPO / "cpgwalk" / "envs" / "walk.py").read_text()
+    assert "import matplotlib" not in task and "from matplotlib" not in task and "draw_stick" not in task
+    assert "class Renderer" in (REPO / "cpgwalk" / "envs" / "renderer.py").read_text()

@@ -482,3 +482,81 @@ def test_default_config_is_the_tuned_gait_and_walks_with_zero_action():
         _, _, terminated, truncated, info = env.step(zero)
         assert not terminated and not truncated
     assert env.unwrapped.sim.time == pytest.approx(2.0)
+
+
+# ------------------------------------------------------------------ docstring true to the code (issue 13)
+def _table(doc: str, header_start: str) -> list[list[str]]:
+    """The rows (cells stripped) of the Markdown table whose header line starts with ``header_start``."""
+    lines = doc.splitlines()
+    i = next(k for k, ln in enumerate(lines) if ln.strip().startswith(header_start))
+    rows = []
+    for ln in lines[i + 2:]:
+        if not ln.strip().startswith("|"):
+            break
+        rows.append([c.strip() for c in ln.strip().strip("|").split("|")])
+    return rows
+
+
+def _num(text: str) -> float:
+    return {"pi": math.pi, "-pi": -math.pi}.get(text, None) or float(text)
+
+
+def test_docstring_tables_are_the_actual_spaces_and_defaults():
+    """The class docstring's tables and default claims, read against the code and the shipped configs."""
+    import inspect
+
+    from cpgwalk import ENV_MAX_EPISODE_STEPS
+    from cpgwalk.config import load_config
+    from cpgwalk.envs.walk import DEFAULT_REWARD_WEIGHTS
+    from cpgwalk.params import PARAM_BY_NAME, paper_k_phi
+
+    doc = CPGWalkEnv.__doc__
+    # observation table: every index once, bounds equal to the Box
+    env = CPGWalkEnv(DEFAULT_CONFIG)
+    lo, hi = env.observation_space.low, env.observation_space.high
+    seen = []
+    for num, _, mn, mx, _ in _table(doc, "| Num   | Observation"):
+        a, _, b = num.partition("-")
+        idx = range(int(a), int(b or a) + 1)
+        seen += list(idx)
+        for i in idx:
+            assert lo[i] == np.float32(_num(mn)) and hi[i] == np.float32(_num(mx)), (i, mn, mx)
+    assert seen == list(range(env.observation_space.shape[0]))
+    # action sizes
+    assert "**`\"residual\"`** (n = 18)" in doc and CPGWalkEnv(DEFAULT_CONFIG).action_space.shape == (18,)
+    assert "**`\"posture_gains\"`** (n = 8)" in doc
+    assert CPGWalkEnv(DEFAULT_CONFIG, action_mode="posture_gains").action_space.shape == (8,)
+    # the weights table: the paper config's non-zero weights, their paper values and order
+    rows = _table(doc, "| Num | Action (`weight_set=\"nonzero\"`, paper config)")
+    wenv = CPGWalkEnv(DEFAULT_CONFIG, action_mode="weights")
+    assert wenv.action_space.shape == (len(rows),) and "the paper's 12 (n = 12" in doc
+    from cpgwalk.config import MUSCLES
+
+    for k, (num, action, *_rest) in enumerate(rows):
+        m, i = action.split("$w_{")[1].split("}$")[0].split(",")
+        assert int(num) == k and wenv._w_index[k] == 5 * MUSCLES.index(m) + int(i) - 1
+        assert float(action.split("(")[1].split(")")[0].replace("paper ", "")) == PARAM_BY_NAME[
+            f"weights.{m}[{int(i) - 1}]"].paper
+    # the default config: its reset mode and its non-zero weights as the docstring says
+    tuned = load_config(TUNED_CONFIG)
+    assert f"`phase_reset.mode: {tuned.nervous.phase_reset.mode}`" in doc
+    n_tuned = CPGWalkEnv(action_mode="weights").action_space.shape[0]
+    assert f"in the\n    default `configs/tuned.yaml` all {n_tuned} are non-zero (n = {n_tuned})" in doc
+    # paper K_phi of footnote (1), reward weights, truncation
+    k = paper_k_phi()
+    assert (f'pairs "off" with K_phi = {k["off"]:.1f}, "contact"\n    with {k["contact"]:.1f} and "both" with '
+            f'{k["both"]:.1f}') in doc
+    weights = ", ".join(f"{t}={v:g}" for t, v in DEFAULT_REWARD_WEIGHTS.items())
+    assert f"Default weights: `{weights}`" in doc
+    assert f"{ENV_MAX_EPISODE_STEPS} control steps by default" in doc
+    # the Arguments table: each simple default as in the signature
+    sig = inspect.signature(CPGWalkEnv.__init__).parameters
+    for name, _, default, *_ in _table(doc, "| Parameter"):
+        for n, d in zip([x.strip("` ") for x in name.split(",")], [x.strip("` ") for x in default.split(",")],
+                        strict=True):
+            want = sig[n].default
+            if isinstance(want, (int, float, str)) and not isinstance(want, bool) or want is None:
+                if d in ("Rewards",):
+                    continue
+                assert d == (repr(want).replace("'", '"') if isinstance(want, str) else str(want)) or \
+                    _num(d) == want, (n, d, want)

@@ -4,6 +4,7 @@
 ``cpgwalk.envs.walk:CPGWalkEnv``; this package is imported only when the environment is made.
 
 * :class:`~cpgwalk.envs.walk.CPGWalkEnv` -- the walking task (observation, action modes, reward, termination).
+* :mod:`cpgwalk.envs.renderer` -- the env's frames (``rgb_array`` and ``human``), separate from the task.
 * :mod:`cpgwalk.envs.video` -- run an episode and save it as a GIF or MP4.
 """
 

@@ -19,10 +19,10 @@ from gymnasium import spaces
 
 from .. import shipped
 from ..config import MUSCLES, Config, ConfigError, Scenario, build_dataclass, load_config, to_dict
-from ..params import total_mass
 from ..sim import model as M
 from ..sim.simulator import Simulator
 from ..sim.trajectory import Trajectory
+from .renderer import Renderer
 
 DEFAULT_CONFIG = shipped.path("tuned")
 """The shipped tuned walking configuration (``configs/tuned.yaml``; :mod:`cpgwalk.shipped` finds it in a wheel
@@ -80,23 +80,6 @@ _OVERRIDE_SECTIONS = ("push", "ground", "mass", "fall")
 _POSTURE_FLOOR = 0.1  # minimum action half-range of a posture parameter, in its own unit (see docstring)
 
 
-def _interactive_backend() -> tuple[bool, str]:
-    """(is the matplotlib backend interactive, its name); resolves the backend like pyplot does."""
-    import matplotlib
-    import matplotlib.pyplot as plt  # noqa: F401  (resolves the automatic backend choice)
-
-    name = matplotlib.get_backend()
-    try:
-        from matplotlib.backends import BackendFilter, backend_registry
-
-        interactive = {b.lower() for b in backend_registry.list_builtin(BackendFilter.INTERACTIVE)}
-    except ImportError:  # matplotlib < 3.9
-        from matplotlib import rcsetup
-
-        interactive = {b.lower() for b in rcsetup.interactive_bk}
-    return name.lower() in interactive, name
-
-
 class CPGWalkEnv(gym.Env):
     r"""
     ## Description
@@ -112,9 +95,10 @@ class CPGWalkEnv(gym.Env):
     the paper's controller unchanged; in `"residual"` mode it reproduces `Simulator.step` exactly.
 
     The default config is `configs/tuned.yaml` (the paper's model with CMA-tuned nervous-system parameters for
-    our substitute body, no phase resetting), which walks for over 60 s with a zero action. With the paper's
-    own values (`configs/paper.yaml`) the model falls within about 1 s. A fall ends the episode
-    (`terminated=True`).
+    our substitute body; phase resetting at foot off and foot contact, `phase_reset.mode: both`, with reset
+    phases calibrated for the gait), which walks for over 60 s with a zero action. With the paper's own values
+    (`configs/paper.yaml`) the model falls within about 1 s. A fall ends the episode (`terminated=True`).
+    (tests/test_env.py checks this docstring against the shipped defaults and the actual spaces.)
 
     ## Action Space
     A `Box(-1, 1, (n,), float32)`, the concatenation of the segments named in `action_mode`, always in the
@@ -131,11 +115,12 @@ class CPGWalkEnv(gym.Env):
     | 9-17  | residual of the left IL, GM, VA, BFS, TA, SO, RF, BFL, GC   | -1  | 1   | `residual_scale` (u, -) |
 
     **`"weights"`**: CPG weights $w_{mi} = \max(0, w^0_{mi} + $ `weight_scale` $\times a)$, shared by both legs
-    ($w^0$ from the config). `weight_set="nonzero"` (default) acts on the config's non-zero weights, the
-    paper's 12 (n = 12, rows in muscle order, then pulse order); `weight_set="all"` acts on all 45
+    ($w^0$ from the config). `weight_set="nonzero"` (default) acts on the config's non-zero weights (rows in
+    muscle order, then pulse order): with `configs/paper.yaml` the paper's 12 (n = 12, the table below); in the
+    default `configs/tuned.yaml` all 45 are non-zero (n = 45). `weight_set="all"` acts on all 45
     (n = 45, index $5 m + (i - 1)$ for muscle $m$ = IL, GM, VA, BFS, TA, SO, RF, BFL, GC = 0..8, pulse i = 1..5).
 
-    | Num | Action (`weight_set="nonzero"`, paper config) | Min | Max | Unit (range at the defaults)         |
+    | Num | Action (`weight_set="nonzero"`, paper config) | Min | Max | Unit (range with the paper config)   |
     |-----|-----------------------------------------------|-----|-----|--------------------------------------|
     | 0   | $w_{IL,3}$  (paper 1.04)                      | -1  | 1   | `weight_scale` (-): w in [0.54, 1.54] |
     | 1   | $w_{GM,5}$  (0.61)                            | -1  | 1   | `weight_scale` (-): [0.11, 1.11]      |
@@ -153,7 +138,7 @@ class CPGWalkEnv(gym.Env):
     **`"posture_gains"`** (n = 8): posture parameter $g = g^0 + s\,a$ with half-range
     $s = $ `posture_scale` $\times \max(|g^0|, 0.1)$ (in the parameter's unit; $g^0$ from the config).
 
-    | Num | Action                                     | Min | Max | Unit  | range at the defaults (paper values) |
+    | Num | Action                                     | Min | Max | Unit  | range with the paper config          |
     |-----|--------------------------------------------|-----|-----|-------|--------------------------------------|
     | 0   | trunk pitch reference $\hat\theta^{Trunk}$ | -1  | 1   | rad   | -0.012 +- 0.05                       |
     | 1   | COM velocity reference $\hat v^{COM}$      | -1  | 1   | m/s   | 1.4 +- 0.7                           |
@@ -260,7 +245,7 @@ class CPGWalkEnv(gym.Env):
     `x_position_hip` and `schedule` (the episode's push, ground and mass settings).
 
     ## Rendering
-    `render_mode="rgb_array"`: a `(height, width, 3)` uint8 stick figure (`cpgwalk.render.render_rgb`), the
+    `render_mode="rgb_array"`: a `(height, width, 3)` uint8 stick figure (`cpgwalk.envs.renderer.Renderer`), the
     view following the hip. `render_mode="human"`: the same figure in a matplotlib (pyplot) window, redrawn at
     every reset and step and paced to real time (`plt.pause(dt)`). **Without a display** (matplotlib falls back
     to its non-interactive Agg backend, as on a server or CI) no window can open: `"human"` then draws the same
@@ -353,7 +338,24 @@ class CPGWalkEnv(gym.Env):
         self.dt = self.frame_skip * self.config.integrator.dt_s
         """Control period [s]."""
 
-        # ---------------------------------------------------------------- actions
+        self._setup_actions(action_mode, weight_set, residual_scale, weight_scale, posture_scale, reset_noise_scale)
+        self._setup_observations()
+        self._setup_task(reward_weights, target_speed_m_s, speed_tolerance_m_s, reset_noise_scale, push_randomization,
+                         gait_info_every)
+
+        # ---------------------------------------------------------------- rendering (cpgwalk.envs.renderer)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
+                             f"got {render_mode!r}")
+        self.render_mode = render_mode
+        self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.dt))}
+        self._renderer = Renderer(render_mode or "rgb_array", width, height, self.dt)
+        self.width, self.height = self._renderer.width, self._renderer.height
+
+    # ==================================================================== construction (task)
+    def _setup_actions(self, action_mode: str, weight_set: str, residual_scale: float, weight_scale: float,
+                       posture_scale: float, reset_noise_scale: float) -> None:
+        """The action components, their slices and the action space (see the ``Action Space`` section)."""
         parts = [p.strip() for p in str(action_mode).split("+")]
         bad = [p for p in parts if p not in ACTION_COMPONENTS]
         if bad or len(set(parts)) != len(parts):
@@ -399,7 +401,8 @@ class CPGWalkEnv(gym.Env):
         self._make_views()
         self.action_space = spaces.Box(-np.ones(n, np.float32), np.ones(n, np.float32), dtype=np.float32)
 
-        # ---------------------------------------------------------------- observations
+    def _setup_observations(self) -> None:
+        """The observation space and its clip bounds and scaling (see the ``Observation Space`` section)."""
         self._obs_lo = np.array([f[2] for f in _OBS_FIELDS])
         self._obs_hi = np.array([f[3] for f in _OBS_FIELDS])
         self.observation_space = spaces.Box(self._obs_lo.astype(np.float32), self._obs_hi.astype(np.float32),
@@ -407,9 +410,12 @@ class CPGWalkEnv(gym.Env):
         self._obs = np.zeros(len(_OBS_FIELDS))
         self._last_obs = np.zeros(len(_OBS_FIELDS), np.float32)
         self._obs_scale = np.ones(len(_OBS_FIELDS))
-        self._obs_scale[_O_GRF] = 1.0 / (total_mass(self.config) * self.config.body.gravity_m_s2)
+        self._obs_scale[_O_GRF] = 1.0 / self.sim.body_weight_N
 
-        # ---------------------------------------------------------------- reward, termination, resets
+    def _setup_task(self, reward_weights: Mapping[str, float] | None, target_speed_m_s: float | None,
+                    speed_tolerance_m_s: float, reset_noise_scale: float,
+                    push_randomization: Mapping[str, tuple[float, float]] | None, gait_info_every: int) -> None:
+        """Reward weights, speed target, start noise, push randomisation and the episode counters."""
         unknown = sorted(set(reward_weights or {}) - set(DEFAULT_REWARD_WEIGHTS))
         if unknown:
             raise ValueError(f"reward_weights: unknown term(s) {', '.join(unknown)}; "
@@ -433,22 +439,6 @@ class CPGWalkEnv(gym.Env):
         self._steps = 0
         self._com_x0 = 0.0
         self._hip_x = 0.0
-
-        # ---------------------------------------------------------------- rendering
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
-                             f"got {render_mode!r}")
-        self.render_mode = render_mode
-        for name, val in (("width", width), ("height", height)):
-            if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 1:
-                raise ValueError(f"{name} must be an integer >= 1 [pixels], got {val!r}")
-        self.width, self.height = int(width), int(height)
-        self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.dt))}
-        self._fig = None
-        self._ax = None
-        self._window = False  # human mode: True = a pyplot window, False = off-screen (no display)
-        if render_mode == "human":
-            self._window = _interactive_backend()[0]
 
     # ==================================================================== construction helpers
     def _make_views(self) -> None:
@@ -668,70 +658,17 @@ class CPGWalkEnv(gym.Env):
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human' "
                             "to gym.make")
             return None
-        title = f"t = {self.sim.time:.2f} s"
-        if self.render_mode == "rgb_array":
-            from ..render import render_rgb
-
-            return render_rgb(self.sim.q, self.sim.P, self.width, self.height, title=title)
-        self._render_human(title)
-        return None
-
-    def _render_human(self, title: str) -> None:
-        from ..render import draw_ground, draw_stick
-
-        if self._window:
-            import matplotlib.pyplot as plt
-
-            if self._fig is None or not plt.fignum_exists(self._fig.number):
-                plt.ion()
-                self._fig, self._ax = plt.subplots(figsize=(self.width / 100, self.height / 100))
-        elif self._fig is None:  # no display: the same figure, drawn off-screen
-            from matplotlib.backends.backend_agg import FigureCanvasAgg
-            from matplotlib.figure import Figure
-
-            self._fig = Figure(figsize=(self.width / 100, self.height / 100))
-            FigureCanvasAgg(self._fig)
-            self._ax = self._fig.add_subplot()
-        ax = self._ax
-        ax.clear()
-        q = self.sim.q
-        span = 2.4
-        cx = float(q[0])  # hip x
-        draw_ground(ax, self.sim.P, cx - span / 2, cx + span / 2)
-        draw_stick(ax, q, self.sim.P, lw=2.5)
-        ax.set_xlim(cx - span / 2, cx + span / 2)
-        ax.set_ylim(-0.1, -0.1 + span * self.height / self.width)
-        ax.set_aspect("equal")
-        ax.set_title(title, fontsize=9)
-        if self._window:
-            import matplotlib.pyplot as plt
-
-            self._fig.canvas.draw_idle()
-            plt.pause(self.dt)  # processes window events and paces playback to real time
-        else:
-            self._fig.canvas.draw()
+        return self._renderer.render(self.sim)
 
     @property
     def human_figure(self):
         """The matplotlib figure of ``render_mode="human"`` (None before the first frame)."""
-        return self._fig
+        return self._renderer.figure if self.render_mode == "human" else None
 
     def close(self) -> None:
-        if self._fig is not None:
-            if self._window:
-                import matplotlib.pyplot as plt
-
-                plt.close(self._fig)
-            self._fig = None
-            self._ax = None
+        self._renderer.close()
 
     # ==================================================================== pickling (full state)
-    def __getstate__(self) -> dict:
-        state = self.__dict__.copy()
-        state["_fig"] = None
-        state["_ax"] = None
-        return state
-
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         self._make_views()  # views do not survive pickling as views
