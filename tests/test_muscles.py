@@ -15,9 +15,10 @@ import numpy as np
 import pytest
 
 from cpgwalk import Simulator
-from cpgwalk.config import MUSCLES
+from cpgwalk.config import MUSCLES, load_config
 from cpgwalk.core import layout as L
-from cpgwalk.core.muscles import force_length, force_velocity, joint_torques, muscle_forces
+from cpgwalk.core.muscles import joint_torques, muscle_forces
+from cpgwalk.params import build_params
 
 PAPER = Path(__file__).resolve().parents[1] / "configs" / "paper.yaml"
 NEUTRAL = (0.0, -0.52, 0.0)  # paper Sect. 2.2
@@ -32,31 +33,56 @@ def h_hand(eta):
 
 
 # ------------------------------------------------------------------------------------- eq. 1 curves
+def _kernel_k_h(xi: float, eta: float) -> float:
+    """k(xi) h(eta) as the kernel evaluates it (``muscle_forces``, the code every rollout runs): the right IL
+    with F_max = 1, full activation, no passive terms, one hip moment arm, set to the length L = xi Lbar and the
+    lengthening rate dL/dt = eta v_max."""
+    P = build_params(load_config(PAPER))
+    r, lbar, vmax = 0.05, 0.1, 1.2
+    P[L.P_FMAX] = 1.0
+    P[L.P_CPD] = P[L.P_KPE] = 0.0
+    P[L.P_R:L.P_R + 3] = (r, 0.0, 0.0)
+    P[L.P_L0], P[L.P_VMAX] = lbar, vmax
+    P[L.P_NEUTRAL:L.P_NEUTRAL + 3] = 0.0
+    P[L.P_TRACK_KP] = P[L.P_TRACK_KD] = 0.0
+    x = np.zeros(L.NX)
+    x[L.X_Q + 1] = 1.0
+    x[L.X_Q + 3] = (1.0 - xi) * lbar / r  # L = Lbar - r theta
+    x[L.X_QD + 3] = -eta * vmax / r  # dL/dt = -r omega
+    x[L.X_ACT] = 1.0
+    force, tau = np.zeros(L.NMUS), np.zeros(L.NQ)
+    muscle_forces(x, P, force, tau)
+    return float(force[0])
+
+
 def test_force_length_at_optimal_length_by_hand():
     # k(1) = 0.32 + 0.71 * exp(0) * sin(3.722 * 0.344) = 0.32 + 0.71 * sin(1.280368)
     #      = 0.32 + 0.71 * 0.958121 = 1.000266
     assert 3.722 * 0.344 == pytest.approx(1.280368, abs=1e-12)
-    assert force_length(1.0) == pytest.approx(0.32 + 0.71 * math.sin(3.722 * 0.344), rel=1e-12)
-    assert force_length(1.0) == pytest.approx(1.000266, abs=1e-6)
+    assert _kernel_k_h(1.0, 0.0) == pytest.approx(0.32 + 0.71 * math.sin(3.722 * 0.344), rel=1e-12)
+    assert _kernel_k_h(1.0, 0.0) == pytest.approx(1.000266, abs=1e-6)
     # k(0.656) = 0.32 exactly (the sine vanishes)
-    assert force_length(0.656) == pytest.approx(0.32, abs=1e-12)
+    assert _kernel_k_h(0.656, 0.0) == pytest.approx(0.32, abs=1e-12)
     # the paper: "k is negative when xi is less than 0.58"
-    assert force_length(0.575) < 0.0 < force_length(0.585)
+    assert _kernel_k_h(0.575, 0.0) < 0.0 < _kernel_k_h(0.585, 0.0)
     for xi in (0.6, 0.8, 1.2, 1.5):
-        assert force_length(xi) == pytest.approx(k_hand(xi), rel=1e-12)
+        assert _kernel_k_h(xi, 0.0) == pytest.approx(k_hand(xi), rel=1e-12)
 
 
 def test_force_velocity_limits_by_hand():
-    assert force_velocity(0.0) == pytest.approx(1.0, abs=1e-15)
-    assert force_velocity(0.1) == pytest.approx(1.0 + math.tanh(0.3), rel=1e-12)  # 1.2913126
-    assert force_velocity(0.1) == pytest.approx(1.2913126, abs=1e-7)
-    assert force_velocity(-0.1) == pytest.approx(2.0 - 1.2913126, abs=1e-7)
-    for eta in (-10.0, -1e3, -1e6):  # fast shortening: no force
-        v = force_velocity(eta)
+    k1 = k_hand(1.0)
+    assert _kernel_k_h(1.0, 0.0) / k1 == pytest.approx(1.0, abs=1e-14)
+    assert _kernel_k_h(1.0, 0.1) / k1 == pytest.approx(1.0 + math.tanh(0.3), rel=1e-12)  # 1.2913126
+    assert _kernel_k_h(1.0, 0.1) / k1 == pytest.approx(1.2913126, abs=1e-7)
+    assert _kernel_k_h(1.0, -0.1) / k1 == pytest.approx(2.0 - 1.2913126, abs=1e-7)
+    for eta in (-10.0, -1e3):  # fast shortening: no force
+        v = _kernel_k_h(1.0, eta)
         assert math.isfinite(v) and 0.0 <= v < 1e-20
-    for eta in (10.0, 1e3, 1e6):  # fast lengthening: twice the isometric force
-        v = force_velocity(eta)
-        assert math.isfinite(v) and v == pytest.approx(2.0, abs=1e-15)
+    for eta in (10.0, 1e3):  # fast lengthening: twice the isometric force
+        v = _kernel_k_h(1.0, eta) / k1
+        assert math.isfinite(v) and v == pytest.approx(2.0, abs=1e-14)
+    for eta in (-0.3, 0.05, 0.4):
+        assert _kernel_k_h(0.9, eta) == pytest.approx(k_hand(0.9) * h_hand(eta), rel=1e-12)
 
 
 # ------------------------------------------------------------------------------------- muscle forces

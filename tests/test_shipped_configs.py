@@ -253,3 +253,11 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     r = subprocess.run([str(venv / "bin" / "cpgwalk"), "configs"], env=env, cwd=empty, capture_output=True,
                        text=True)
     assert r.returncode == 0 and "body/winter_h0918" in r.stdout and str(Path(site[1]).resolve()) in r.stdout
+
+    # the plugin subcommands come from the wheel's entry points (cpgwalk.commands), the tuned config's body
+    # preset reference resolves inside the installed package
+    r = subprocess.run([str(venv / "bin" / "cpgwalk"), "--help"], env=env, cwd=empty, capture_output=True,
+                       text=True)
+    assert r.returncode == 0 and all(c in r.stdout for c in ("tune", "calibrate-reset", "robustness")), r.stdout
+    assert "cpgwalk.commands" in zipfile.ZipFile(wheel).read(
+        next(m for m in members if m.endswith("entry_points.txt"))).decode()

@@ -78,18 +78,6 @@ JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 
 
 @nb.njit(**JIT)
-def force_length(xi):
-    """k(xi) of eq. 1."""
-    return 0.32 + 0.71 * math.exp(-1.112 * (xi - 1.0)) * math.sin(3.722 * (xi - 0.656))
-
-
-@nb.njit(**JIT)
-def force_velocity(eta):
-    """h(eta) of eq. 1: 1 + tanh(3 eta), evaluated as the identical 2 / (1 + exp(-6 eta)) (one exp)."""
-    return 2.0 / (1.0 + math.exp(-6.0 * eta))
-
-
-@nb.njit(**JIT)
 def _track_ref(phi, P, j):
     """Reference angle [rad] and rate [rad/s] of joint ``j`` (0 hip, 1 knee, 2 ankle) at phase ``phi`` (linear
     interpolation of the periodic table ``P_TRACK_REF`` of :mod:`.layout`)."""
