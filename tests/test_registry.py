@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import re
 
 import numpy as np
 import pytest
@@ -75,3 +76,25 @@ def test_get_reads_the_config(name):
     cfg = load_config("tuned")
     p = PARAM_BY_NAME[name]
     assert p.get(cfg.nervous) == build_params(cfg)[p.kernel]
+
+
+def test_docstring_tables_match_the_registry():
+    """The tuner's parameter table (optimize/space.py) and the env's posture table list the registry's kinds,
+    counts and units."""
+    from cpgwalk.envs.walk import CPGWalkEnv
+    from optimize import space
+
+    lines = space.__doc__.splitlines()
+    rules = [i for i, ln in enumerate(lines) if ln.startswith("=====")]
+    counts: dict[str, int] = {}
+    for line in lines[rules[1] + 1:rules[2]]:  # the table body
+        left, n, kind = re.match(r"^(.*?)\s{2,}(\d+)\s+(\S+)", line).groups()
+        counts[kind] = counts.get(kind, 0) + int(n)
+    want: dict[str, int] = {}
+    for p in NERVOUS_PARAMS:
+        want[p.kind] = want.get(p.kind, 0) + 1
+    assert counts == want
+    doc = CPGWalkEnv.__doc__
+    rows = [ln for ln in doc.splitlines() if ln.strip().startswith("| ") and "$K^{" in ln or "$D^{" in ln]
+    units = [r.split("|")[5].strip() for r in rows]
+    assert units == [p.unit for p in NERVOUS_PARAMS if p.kind in ("K_trunk", "D_trunk", "K_com")]
