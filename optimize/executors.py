@@ -14,35 +14,21 @@ and survives failing workers:
 Dask itself reschedules a task whose worker died (up to ``distributed.scheduler.allowed-failures``) before
 it reports ``KilledWorker``; that retry is invisible here.
 
-The local pool uses the ``spawn`` start method: the tuner may hold threads (a dask client, progress bars)
-and forking a threaded process can deadlock.
+The executor itself comes from :func:`cpgwalk.executors.open_executor` (serial, a local ``spawn`` pool, or
+dask with ``pure=False``), the one executor factory of the experiments and the tuner.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import traceback
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from concurrent.futures import Executor, Future, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
-from cpgwalk.sim.batch import default_workers
+from cpgwalk.executors import SerialExecutor, open_executor
 
-
-class SerialExecutor(Executor):
-    """Runs each submitted call immediately in this process (``--workers 1``).
-
-    An exception is delivered through the future (and retried like any); a call that ends the process
-    (``os._exit``) ends the tuner too -- use a pool to be protected from that."""
-
-    def submit(self, fn: Callable, /, *args: Any, **kwargs: Any) -> Future:
-        f: Future = Future()
-        try:
-            f.set_result(fn(*args, **kwargs))
-        except BaseException as exc:  # noqa: BLE001 - delivered through the future like any executor
-            f.set_exception(exc)
-        return f
+__all__ = ["EvalPool", "Outcome", "SerialExecutor", "open_pool"]
 
 
 @dataclass
@@ -176,19 +162,5 @@ def open_pool(workers: int | None = None, scheduler: str | None = None, retries:
     retries : int
         See :class:`EvalPool`.
     """
-    if scheduler:
-        try:
-            from distributed import Client
-        except ImportError as exc:  # pragma: no cover - a core dependency
-            raise RuntimeError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
-        client = Client(scheduler, set_as_default=False)
-        n = len(client.scheduler_info().get("workers", {}))
-        # pure=False: a resubmitted job gets a new key (dask would otherwise return the cached failure)
-        return EvalPool(lambda: client.get_executor(pure=False), retries, close=client.close,
-                        description=f"dask scheduler {scheduler} ({n} workers)")
-    workers = workers or default_workers()
-    if workers <= 1:
-        return EvalPool(SerialExecutor, retries, description="serial (this process)")
-    ctx = multiprocessing.get_context("spawn")
-    return EvalPool(lambda: ProcessPoolExecutor(max_workers=workers, mp_context=ctx), retries,
-                    description=f"process pool ({workers} workers)")
+    h = open_executor(workers, scheduler)
+    return EvalPool(h.factory, retries, close=h.close, description=h.description)

@@ -1,10 +1,11 @@
 """Parallel execution of experiment jobs with the cell cache (one executor for a whole run).
 
 :class:`Runner` maps a picklable top-level function over jobs on a :class:`concurrent.futures.Executor`: a
-local process pool (``spawn``; default all cores), a dask cluster (``distributed.Client(address)
-.get_executor()``) or, with one worker, the current process. :meth:`Runner.map_cached` stores each finished
-cell in the :class:`~cpgwalk.experiments.cache.CellCache` the moment it finishes, skips cells the cache holds
-and can stop after a budget of new cells (``max_new``), which is how a long sweep is run in chunks.
+local process pool (``spawn``; default all cores) or a dask cluster, both from
+:func:`cpgwalk.executors.open_executor`, or, with one worker, the current process. :meth:`Runner.map_cached`
+stores each finished cell in the :class:`~cpgwalk.experiments.cache.CellCache` the moment it finishes, skips
+cells the cache holds and can stop after a budget of new cells (``max_new``), which is how a long sweep is run
+in chunks.
 
 Results are independent of the executor: every job is a pure function of its inputs, and fresh results are
 returned in their stored (JSON round-tripped) form, exactly as a later run reads them from the cache.
@@ -12,12 +13,12 @@ returned in their stored (JSON round-tripped) form, exactly as a later run reads
 
 from __future__ import annotations
 
-import multiprocessing
 import sys
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from concurrent.futures import Executor, Future, as_completed
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
+from ..executors import open_executor
 from ..sim.batch import default_workers
 from .cache import CellCache
 
@@ -83,16 +84,9 @@ class Runner:
         """The executor (created on first use); None when jobs run in this process."""
         if self._executor is not None or self.serial:
             return self._executor
-        if self.scheduler:
-            try:
-                from distributed import Client
-            except ImportError as exc:  # pragma: no cover - dask is a core dependency
-                raise RuntimeError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
-            self._client = Client(self.scheduler)
-            self._executor = self._client.get_executor()
-        else:
-            self._executor = ProcessPoolExecutor(max_workers=self.workers,
-                                                 mp_context=multiprocessing.get_context("spawn"))
+        handle = open_executor(self.workers, self.scheduler)  # spawn pool or dask (pure=False)
+        self._client = handle.close
+        self._executor = handle.factory()
         return self._executor
 
     def close(self, cancel: bool = False) -> None:
@@ -104,7 +98,7 @@ class Runner:
                 self._executor.shutdown(wait=not cancel)
             self._executor = None
         if self._client is not None:
-            self._client.close()
+            self._client()
             self._client = None
 
     def __enter__(self) -> "Runner":
