@@ -8,7 +8,9 @@ pins, from the code before those refactors:
   referencing its body preset instead of inlining it, must load to the identical vector);
 * the sha256 of every array of a few short rollouts at 0.1 ms (shipped configs, every reset mode, a push);
 * the outcomes of a few robustness push cells (short protocol, fast step) and their baselines' branching contact
-  and cycle.
+  and cycle;
+* (slow, ``-m slow``) 144 push cells of the default protocol in every reset mode, nominal and a seed replicate,
+  with their baselines and App. A.2 calibrations, as one digest.
 
 A deliberate change of the physics or of a shipped config changes these values: re-record them with
 ``python3 tests/test_pinned.py`` (prints the new tables) and say why in the commit.
@@ -144,6 +146,45 @@ def test_env_episode_is_pinned():
         h.update(np.float64(rew).tobytes())
     env.close()
     assert h.hexdigest()[:16] == "69a2d2a7d98f5472"
+
+
+def full_protocol_cells() -> dict:
+    """The default protocol (5 s warm-up, 10 s window, steady control run) on ``tuned`` at the fast step: the App.
+    A.2 calibration, the baseline and 18 push cells (+-5, 10, 22.5 N s at 0, 30, 60 %) per reset mode, nominal
+    and seed replicate 2 (144 cells, ~1 min)."""
+    from cpgwalk.config import load_config
+    from cpgwalk.experiments.context import run_calibration
+    from cpgwalk.experiments.grid import PushCell, PushJob, run_push_cell
+    from cpgwalk.experiments.protocol import Protocol, base_config, replicates, warm_up
+
+    cfg = load_config("tuned", {"integrator.dt_s": 2.5e-4})
+    p = Protocol()
+    out: dict = {}
+    for mode in ("none", "off", "contact", "both"):
+        base = base_config(cfg, mode)
+        cal = run_calibration((base_config(cfg, "none"), 10.0, 3.0))
+        out[f"cal_{mode}"] = {k: cal.get(k) for k in ("ok", "phi_off_rad", "phi_contact_rad", "n_off", "n_contact")}
+        for r in (None, replicates(3, seed=0)[2]):
+            b = warm_up(base, p, r)
+            key = f"{mode}_{'nominal' if r is None else 'rep2'}"
+            out[key + "_baseline"] = [b.ok, b.reason, b.t_contact, b.cycle_s, b.v_steady]
+            out[key] = [[imp, tim, *(lambda o: (o["outcome"], o["end_time_s"]))(
+                run_push_cell(PushJob(base, b, PushCell(imp, tim), p, r)))]
+                for imp in (-22.5, -10.0, -5.0, 5.0, 10.0, 22.5) for tim in (0.0, 30.0, 60.0)]
+    return out
+
+
+FULL_PROTOCOL_DIGEST = "d6fc352bbd0e2499"
+"""sha256 of the JSON of :func:`full_protocol_cells`, recorded on the code before issue 13 (commit 4429025):
+78 walked, 62 fell early, 4 fell late."""
+
+
+@pytest.mark.slow
+def test_full_protocol_cells_are_pinned():
+    import json
+
+    res = json.loads(json.dumps(full_protocol_cells(), default=str))
+    assert hashlib.sha256(json.dumps(res, sort_keys=True).encode()).hexdigest()[:16] == FULL_PROTOCOL_DIGEST
 
 
 def test_pins_can_fail():
