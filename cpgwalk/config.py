@@ -237,6 +237,25 @@ class Posture:
 
 
 @dataclass(frozen=True)
+class Support:
+    """Body-weight support of the step-1 scaffold (our choice; not in the paper, whose step 1 is described in
+    Aoi et al. 2008, which we do not have). Tracking Winter's angles alone has no balance (the model falls in
+    under 1 s), so step 1 walks in a harness, like body-weight-supported treadmill training: a lift at the hip
+    that only pushes up, a horizontal damper towards the target speed and a pitch spring-damper on the HAT
+    (towards the posture reference). The homotopy of step 2 lowers these gains to 0 with the tracking gains.
+    All zero (the default) switches it off and the model is exactly the paper's. See ``cpgwalk/core/dynamics.py``.
+    """
+
+    damping_x_N_s_m: float = _f("N s/m", 0, 1e5, default=0.0, doc="horizontal damper towards speed_m_s")
+    speed_m_s: float = _f("m/s", -5, 5, default=1.3, doc="target forward speed of the hip")
+    stiffness_y_N_m: float = _f("N/m", 0, 1e6, default=0.0, doc="lift per metre of hip height below height_m")
+    damping_y_N_s_m: float = _f("N s/m", 0, 1e5, default=0.0, doc="vertical damper of the lift")
+    height_m: float = _f("m", 0, 3, default=0.9, doc="hip height above which the lift is 0")
+    stiffness_pitch_N_m_rad: float = _f("N m/rad", 0, 1e5, default=0.0, doc="HAT pitch spring to the posture reference")
+    damping_pitch_N_m_s_rad: float = _f("N m s/rad", 0, 1e5, default=0.0, doc="HAT pitch damper")
+
+
+@dataclass(frozen=True)
 class Tracking:
     """Muscle-length tracking (paper Sect. 2.4): the scaffold of the paper's two-step parameter search.
 
@@ -254,6 +273,7 @@ class Tracking:
         "Winter) or off (no tracking in stance: only the swing leg is shaped)"))
     reference: str = _choice("appendixA", "normative", default="appendixA", doc=(
         "Winter's joint-angle cycle: the App. A trial (Winter 2009) or the 1991 normative means"))
+    support: Support = field(default_factory=Support)
 
 
 @dataclass(frozen=True)

@@ -141,3 +141,40 @@ def posture_share(traj: Trajectory, muscles: tuple[str, ...] = ("IL", "GM", "TA"
         mov = math.fsum(np.abs(traj.mov[sel, i]))
         out[m] = float(pos / (pos + mov)) if pos + mov > 0 else math.nan
     return out
+
+
+def support_load(traj: Trajectory, cfg, t_from: float = 0.0) -> dict[str, float]:
+    """How much the step-1 body-weight support (``nervous.tracking.support``, our scaffold) carried.
+
+    The same forces as the kernel (``cpgwalk.core.dynamics.support_force``), from the recorded hip state.
+
+    Parameters
+    ----------
+    traj : Trajectory
+    cfg : Config
+        The config the trajectory was run with (its support gains and body mass).
+    t_from : float
+        Start of the averaging window [s].
+
+    Returns
+    -------
+    dict
+        ``fx_bw`` mean |F_x|, ``fy_bw`` mean lift F_y (both in body weights), ``torque_bw_m`` mean |pitch
+        torque| / (m g) [m], ``total_bw`` their sum; 0 when the support is off, NaN with no sample after ``t_from``.
+    """
+    from .params import total_mass
+
+    su = cfg.nervous.tracking.support
+    sel = traj.t >= t_from
+    if not sel.any():
+        return {"fx_bw": math.nan, "fy_bw": math.nan, "torque_bw_m": math.nan, "total_bw": math.nan}
+    q, qd = traj.q[sel], traj.qd[sel]
+    fx = -su.damping_x_N_s_m * (qd[:, 0] - su.speed_m_s)
+    fy = np.maximum(0.0, su.stiffness_y_N_m * (su.height_m - q[:, 1]) - su.damping_y_N_s_m * qd[:, 1])
+    tq = (-su.stiffness_pitch_N_m_rad * (q[:, 2] - cfg.nervous.posture.theta_trunk_ref_rad)
+          - su.damping_pitch_N_m_s_rad * qd[:, 2])
+    w = total_mass(cfg) * cfg.body.gravity_m_s2
+    out = {"fx_bw": float(np.mean(np.abs(fx))) / w, "fy_bw": float(np.mean(fy)) / w,
+           "torque_bw_m": float(np.mean(np.abs(tq))) / w}
+    out["total_bw"] = out["fx_bw"] + out["fy_bw"] + out["torque_bw_m"]
+    return out

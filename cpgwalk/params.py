@@ -101,6 +101,10 @@ def build_params(cfg: Config) -> np.ndarray:
     tr = nv.tracking
     P[L.P_TRACK_KP], P[L.P_TRACK_KD] = tr.kp_per_m, tr.kd_s_per_m
     P[L.P_TRACK_STANCE] = 1.0 if tr.stance == "trunk" else 0.0
+    su = tr.support
+    P[L.P_SUP_DX], P[L.P_SUP_V] = su.damping_x_N_s_m, su.speed_m_s
+    P[L.P_SUP_KY], P[L.P_SUP_DY], P[L.P_SUP_H] = su.stiffness_y_N_m, su.damping_y_N_s_m, su.height_m
+    P[L.P_SUP_KTH], P[L.P_SUP_DTH] = su.stiffness_pitch_N_m_rad, su.damping_pitch_N_m_s_rad
     ref, dref = tracking_reference(tr.reference)
     P[L.P_TRACK_REF:L.P_TRACK_REF + 3 * L.NTRACK] = ref.ravel()
     P[L.P_TRACK_DREF:L.P_TRACK_DREF + 3 * L.NTRACK] = dref.ravel()

@@ -26,6 +26,9 @@ reset_       ``(j / tol)^2``, j = mean |phase jump| of the resets after the     
 neutrality   transient (the phase reset to minus the phase just before, wrapped;
              :func:`cpgwalk.experiments.neutral.reset_jumps`) [rad]; 0 without
              resets. Neutral resets (App. A.2) give about 0
+assist       ``(A / tol)^2``, A = mean load of the step-1 body-weight support after the     [0, cap]
+             transient (``nervous.tracking.support``; :func:`cpgwalk.measures.support_load`,
+             ``total_bw``) [body weights]; 0 when the support is off
 ============ ======================================================================= ===========
 
 With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
@@ -55,12 +58,12 @@ from cpgwalk.config import Config, ConfigError
 from .settings import ObjectiveSettings
 
 TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness",
-                               "kinematics", "reset_neutrality")
-GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality")
+                               "kinematics", "reset_neutrality", "assist")
+GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality", "assist")
 MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
                                   "stance_fraction", "pitch_rms_rad", "effort", "rms_hip_rad", "rms_knee_rad",
                                   "rms_ankle_rad", "knee_min_rad", "reset_jump_rad", "phi_off_rad", "phi_contact_rad",
-                                  "push_survived")
+                                  "assist_bw", "push_survived")
 
 
 @dataclass(frozen=True)
@@ -92,10 +95,11 @@ def _sq(value: float, target: float, tol: float, cap: float) -> float:
     return min(cap, ((value - target) / tol) ** 2)
 
 
-def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
-    """Measures of one rollout used by the terms (NaN where undefined)."""
+def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) -> dict[str, float]:
+    """Measures of one rollout used by the terms (NaN where undefined); ``cfg`` (the rollout's config) is
+    needed for the support load (``assist_bw``, 0 without it)."""
     from cpgwalk.experiments.neutral import reset_jumps
-    from cpgwalk.measures import exact_mean, summarize
+    from cpgwalk.measures import exact_mean, summarize, support_load
     from cpgwalk.plots import gait_cycles, mean_joint_cycle, rms_vs_winter
 
     s = summarize(traj, transient_s=obj.transient_s, min_swing_s=obj.min_swing_s)
@@ -122,6 +126,8 @@ def gait_measures(traj: Any, obj: ObjectiveSettings) -> dict[str, float]:
         "reset_jump_rad": jumps["mean_abs_rad"] if jumps["n"] else 0.0,
         "phi_off_rad": math.nan,
         "phi_contact_rad": math.nan,
+        "assist_bw": (support_load(traj, cfg, traj.start_time + obj.transient_s)["total_bw"]
+                      if cfg is not None else 0.0),
     }
 
 
@@ -144,6 +150,7 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "kinematics": _sq((m["rms_hip_rad"] + m["rms_knee_rad"] + m["rms_ankle_rad"]) / 3.0, 0.0,
                           t.kinematics.tol, t.kinematics.cap),
         "reset_neutrality": _sq(m["reset_jump_rad"], 0.0, t.reset_neutrality.tol, t.reset_neutrality.cap),
+        "assist": _sq(m.get("assist_bw", 0.0), 0.0, t.assist.tol, t.assist.cap),
     }
     if fell and obj.fallen_terms == "cap":
         for k in GAIT_TERMS:
@@ -201,6 +208,8 @@ def evaluate(job: EvalJob) -> dict:
     ``time_walked_s`` the shorter of the two.
     """
     obj = job.objective
+    if obj.unassisted_weight > 0 and _support_on(job.config):
+        return _evaluate_with_unassisted(job)
     if obj.calibrate_resets and obj.also_mode == "none" and job.config.nervous.phase_reset.mode != "none":
         return _evaluate_calibrated(job)
     first = _evaluate_one(job)
@@ -211,6 +220,41 @@ def evaluate(job: EvalJob) -> dict:
         nv, phase_reset=dataclasses.replace(nv.phase_reset, mode=obj.also_mode)))
     second = _evaluate_one(EvalJob(cfg2, obj, job.tag))
     return _combine(job, first, second)
+
+
+def _support_on(cfg: Config) -> bool:
+    su = cfg.nervous.tracking.support
+    return any(v != 0.0 for v in (su.damping_x_N_s_m, su.stiffness_y_N_m, su.damping_y_N_s_m,
+                                  su.stiffness_pitch_N_m_rad, su.damping_pitch_N_m_s_rad))
+
+
+def without_support(cfg: Config) -> Config:
+    """``cfg`` with every gain of the step-1 support (``nervous.tracking.support``) set to 0."""
+    nv = cfg.nervous
+    su = dataclasses.replace(nv.tracking.support, damping_x_N_s_m=0.0, stiffness_y_N_m=0.0, damping_y_N_s_m=0.0,
+                             stiffness_pitch_N_m_rad=0.0, damping_pitch_N_m_s_rad=0.0)
+    return dataclasses.replace(cfg, nervous=dataclasses.replace(
+        nv, tracking=dataclasses.replace(nv.tracking, support=su)))
+
+
+def _evaluate_with_unassisted(job: EvalJob) -> dict:
+    """``objective.unassisted_weight``: the candidate with its support, then without; the term values are
+    averaged with weights ``1 - w`` and ``w``. Status and measures are those of the supported run, with
+    ``time_walked_s`` the unassisted run's (how long the pattern walks alone)."""
+    obj = job.objective
+    w = obj.unassisted_weight
+    inner = dataclasses.replace(obj, unassisted_weight=0.0)
+    held = evaluate(EvalJob(job.config, inner, job.tag))
+    if held["status"] == "error":
+        return held
+    alone = evaluate(EvalJob(without_support(job.config), inner, job.tag))
+    if alone["status"] == "error":
+        return alone
+    terms = {k: (1.0 - w) * held["terms"][k] + w * alone["terms"][k] for k in held["terms"]}
+    m = dict(held["measures"])
+    m["time_walked_s"] = alone["measures"]["time_walked_s"]
+    return {"tag": tuple(job.tag), "cost": total_cost(terms, obj), "status": held["status"], "error": "",
+            "terms": terms, "measures": m}
 
 
 def _evaluate_calibrated(job: EvalJob) -> dict:
@@ -289,7 +333,7 @@ def _evaluate_one(job: EvalJob, keep: dict | None = None) -> dict:
         traj = _rollout(job.config, obj.seconds)
         if keep is not None:
             keep["traj"] = traj
-        m = gait_measures(traj, obj)
+        m = gait_measures(traj, obj, job.config)
         status = traj.status
         push_times: list[float] = []
         if status == "walking" and uses_pushes(obj):

@@ -133,6 +133,7 @@ class Terms:
     robustness: Term = _term(weight=0.0, cap=1.0)
     kinematics: Term = _term(weight=0.0, target=0.0, tol=0.1)
     reset_neutrality: Term = _term(weight=0.0, target=0.0, tol=0.05)
+    assist: Term = _term(weight=0.0, target=0.0, tol=0.05)
 
 
 @dataclass(frozen=True)
@@ -156,6 +157,10 @@ class ObjectiveSettings:
     calibrated_modes: tuple[str, ...] = field(default=(), metadata={"kind": "strlist", "doc": (
         "with calibrate_resets: the reset modes walked with the calibrated phases (default: the config's mode); "
         "the costs of the reset-free walk and of every listed mode are averaged")})
+    unassisted_weight: float = _num("", 0.0, 1.0, default=0.0, doc=(
+        "with the step-1 support on (nervous.tracking.support): also walk every candidate without it and "
+        "weight that run's term values by this (the supported run's by 1 - this), so that the homotopy of "
+        "Sect. 2.4 rewards patterns that keep walking when the scaffold goes; 0: off"))
     push_seconds: float = _num("s", 0.0, default=0.0, doc="rollout length of push runs; 0: same as seconds")
     pushes: dict[str, Push] = field(default_factory=lambda: {
         "forward_small": Push(force_N=100.0, start_s=4.0, duration_s=0.1),

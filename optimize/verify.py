@@ -84,15 +84,26 @@ def calibrated_job(args: tuple[Config, str, float, float]) -> dict:
     return {"summary": s, "config": cc}
 
 
-def candidates(run: Path, top: int, walking_only: bool = True) -> list[tuple[int, int, float, Config]]:
+def candidates(run: Path, top: int, walking_only: bool = True,
+               unassisted: bool = False) -> list[tuple[int, int, float, Config]]:
     """The ``top`` lowest-cost evaluations of ``run`` (walking ones only unless ``walking_only`` is False) as
-    (generation, index, cost, config); duplicates of the same parameter values are skipped."""
+    (generation, index, cost, config); duplicates of the same parameter values are skipped. ``unassisted``:
+    the configs without the step-1 support, and "walking" means that the run without it walked the whole
+    rollout (the ``time_walked_s`` an ``objective.unassisted_weight`` evaluation records)."""
+    from .objective import without_support
+
     base = load_config(run / "config.yaml")
     settings = load_settings(run / "tune.yaml")
     space = ParamSpace.from_settings(settings.space, base)
+    T = settings.objective.seconds
+
+    def walked(r: dict) -> bool:
+        if unassisted:
+            return r["status"] == "walking" and float(r["m_time_walked_s"]) >= T - 1e-9
+        return r["status"] == "walking"
+
     with open(run / "evals.csv", newline="") as fh:
-        rows = [r for r in csv.DictReader(fh) if (r["status"] == "walking" or not walking_only)
-                and r["failed"] == "0"]
+        rows = [r for r in csv.DictReader(fh) if (walked(r) or not walking_only) and r["failed"] == "0"]
     rows.sort(key=lambda r: (float(r["cost"]), int(r["generation"]), int(r["index"])))
     out, seen = [], set()
     for r in rows:
@@ -101,7 +112,8 @@ def candidates(run: Path, top: int, walking_only: bool = True) -> list[tuple[int
         if key in seen:
             continue
         seen.add(key)
-        out.append((int(r["generation"]), int(r["index"]), float(r["cost"]), space.decode(space.to_unit(values))))
+        cfg = space.decode(space.to_unit(values))
+        out.append((int(r["generation"]), int(r["index"]), float(r["cost"]), without_support(cfg) if unassisted else cfg))
         if len(out) == top:
             break
     return out
@@ -228,9 +240,12 @@ def main(argv: list[str] | None = None) -> int:
                     help="accepted mean speed [m/s] (1.2 1.6)")
     ap.add_argument("--max-jump", type=float, default=NEUTRAL_JUMP_RAD,
                     help="with --calibrate: largest mean |phase jump| of a reset mode [rad] (0.05)")
+    ap.add_argument("--unassisted", action="store_true",
+                    help="check each candidate with the step-1 support (nervous.tracking.support) removed, "
+                         "ranked by the evaluations that walked without it (objective.unassisted_weight runs)")
     a = ap.parse_args(argv)
     try:
-        cands = candidates(a.run, a.top)
+        cands = candidates(a.run, a.top, unassisted=a.unassisted)
         if not cands:
             raise ConfigError(f"{a.run}/evals.csv: no walking evaluation to check")
         jobs = [RolloutJob(with_mode(cfg, m, a.dt), a.seconds, tag=(i, m))

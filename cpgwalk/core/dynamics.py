@@ -58,6 +58,14 @@ from .layout import (
     P_PUSH_F,
     P_PUSH_T0,
     P_PUSH_T1,
+    P_SUP_DTH,
+    P_SUP_DX,
+    P_SUP_DY,
+    P_SUP_H,
+    P_SUP_KTH,
+    P_SUP_KY,
+    P_SUP_V,
+    P_THETA_REF,
     X_Q,
     X_QD,
 )
@@ -70,6 +78,19 @@ JIT = dict(cache=True, nogil=True, fastmath={"contract"}, error_model="numpy")
 def hat_mass(t, P):
     """HAT mass [kg] at time ``t`` (sudden increase of Sect. 3.3.3)."""
     return P[P_M_HAT] + (P[P_MASS_DELTA] if t >= P[P_MASS_T] else 0.0)
+
+
+@nb.njit(**JIT)
+def support_force(x, P):
+    """Generalised force of the step-1 body-weight support (our scaffold, not in the paper; see layout).
+
+    Returns (F_x [N], F_y [N] at the hip joint, torque on the HAT [N m]); F_y only lifts.
+    """
+    fx = -P[P_SUP_DX] * (x[X_QD] - P[P_SUP_V])
+    fy = P[P_SUP_KY] * (P[P_SUP_H] - x[X_Q + 1]) - P[P_SUP_DY] * x[X_QD + 1]
+    fy = fy if fy > 0.0 else 0.0
+    tq = -P[P_SUP_KTH] * (x[X_Q + 2] - P[P_THETA_REF]) - P[P_SUP_DTH] * x[X_QD + 2]
+    return fx, fy, tq
 
 
 @nb.njit(**JIT)
@@ -128,6 +149,11 @@ def assemble(x, P, t, D, tau, M, h, grf, T):
     h[0] += gx
     h[1] += gy
     h[2] += hx * gy - hy * gx
+    if P[P_SUP_DX] != 0.0 or P[P_SUP_KY] != 0.0 or P[P_SUP_DY] != 0.0 or P[P_SUP_KTH] != 0.0 or P[P_SUP_DTH] != 0.0:
+        sx, sy, st = support_force(x, P)  # the step-1 scaffold's harness (layout), zero gains = off
+        h[0] += sx
+        h[1] += sy
+        h[2] += st
 
     m1 = P[P_M_TH]
     m2 = P[P_M_SH]

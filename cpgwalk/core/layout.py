@@ -190,6 +190,16 @@ P_TRACK_KD = _alloc()  # s/m
 P_TRACK_STANCE = _alloc()  # tracking of a stance leg: 1 = trunk-holding hip term (default), 0 = none
 P_TRACK_REF = _alloc(3 * NTRACK)  # reference hip, knee, ankle angles [rad], row-major [sample, joint]
 P_TRACK_DREF = _alloc(3 * NTRACK)  # their derivatives d theta / d phi [rad/rad]
+# body-weight support of the step-1 scaffold (our choice, not in the paper; zero gains by default = off): a
+# harness at the hip that only lifts, F_y = max(0, ky (h_ref - y_hip) - dy vy_hip); a horizontal damper towards
+# the target speed, F_x = -dx (vx_hip - v_ref); a pitch spring-damper on the HAT, tau = -k (th - th_ref) - d w.
+P_SUP_DX = _alloc()  # N s/m
+P_SUP_V = _alloc()  # m/s
+P_SUP_KY = _alloc()  # N/m
+P_SUP_DY = _alloc()  # N s/m
+P_SUP_H = _alloc()  # m
+P_SUP_KTH = _alloc()  # N m/rad
+P_SUP_DTH = _alloc()  # N m s/rad
 # diagnostic joint servo (not part of Aoi's model; zero by default; used by the static-standing test)
 P_SERVO_KP = _alloc()
 P_SERVO_KD = _alloc()

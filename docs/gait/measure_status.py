@@ -1,6 +1,8 @@
 """The README status table of a gait: 60 s from the shipped initial state at the config's step, in every reset
 mode, one JSON line per mode (speed, cycle, stance, pitch, RMS vs Winter, effort, swing knee, reset jumps,
-posture shares of eq. 11).
+posture shares of eq. 11), and what a gait scientist looks at first: the swing knee's peak flexion, the ankle
+at heel contact, and the vertical GRF of the right foot over stance (first peak, valley, second peak, in body
+weights; Winter: about 1.1 / 0.75 / 1.1).
 
     python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
 """
@@ -15,6 +17,41 @@ from cpgwalk import load_config
 from cpgwalk.sim.batch import map_jobs
 
 MODES = ("both", "none", "off", "contact")
+
+
+def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
+    """Right foot, steady cycles after ``t_from``: peak swing knee flexion [rad] (most negative knee angle
+    between foot off and the next contact), ankle angle at heel contact [rad], and the mean vertical GRF over
+    stance (normalised to 0..100 % of stance) as (first peak in 0-50 %, valley between the peaks, second
+    peak in 50-100 %) in body weights."""
+    import numpy as np
+
+    from cpgwalk.measures import steps
+    from cpgwalk.params import total_mass
+
+    c, o = steps(t, 0)
+    w = total_mass(cfg) * cfg.body.gravity_m_s2
+    c = c[c >= t_from]
+    knee, ankle, prof = [], [], []
+    for a, b in zip(c[:-1], c[1:]):
+        off = o[(o > a) & (o < b)]
+        if len(off) == 0:
+            continue
+        ankle.append(float(np.interp(a, t.t, t.q[:, 5])))
+        sw = (t.t >= off[0]) & (t.t < b)
+        knee.append(float(t.q[sw, 4].min()))
+        st = (t.t >= a) & (t.t < off[0])
+        if st.sum() > 10:
+            u = np.linspace(0.0, 1.0, 101)
+            prof.append(np.interp(u, np.linspace(0.0, 1.0, int(st.sum())), t.grf[st, 0, 1]) / w)
+    if not prof:
+        return {"swing_knee_peak": math.nan, "ankle_contact": math.nan, "grf_peak1": math.nan,
+                "grf_valley": math.nan, "grf_peak2": math.nan}
+    m = np.mean(prof, axis=0)
+    i1 = int(np.argmax(m[:50]))
+    i2 = 50 + int(np.argmax(m[50:]))
+    return {"swing_knee_peak": float(np.mean(knee)), "ankle_contact": float(np.mean(ankle)),
+            "grf_peak1": float(m[i1]), "grf_valley": float(m[i1:i2 + 1].min()), "grf_peak2": float(m[i2])}
 
 
 def walk(args: tuple[str, str]) -> dict:
@@ -36,7 +73,7 @@ def walk(args: tuple[str, str]) -> dict:
             "rms": rms_vs_winter(mean_joint_cycle(t, 3.0)), "effort": s["mean_activation_sq"],
             "knee_min": float(t.q[late, 4].min()) if late.any() else math.nan, "jump": j["mean_abs_rad"],
             "jump_off": j["off"]["mean_rad"], "jump_contact": j["contact"]["mean_rad"],
-            "posture_share": posture_share(t)}
+            "posture_share": posture_share(t), **stance_profile(t, cfg)}
 
 
 if __name__ == "__main__":
