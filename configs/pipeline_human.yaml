@@ -61,7 +61,8 @@ stages:
     seconds: 60
     modes: [both, none, 'off', contact]
     calibrate: true
+    speed: [1.0, 1.6]             # the tuned speed is about 1.1 m/s (the goal of 1.3-1.5 is not reached)
   - name: finalize
     kind: finalize
-    out: configs/tuned_human.yaml
+    out: configs/tuned_knee.yaml
     set: {nervous.phase_reset.mode: both}

@@ -33,12 +33,27 @@ def run_summary(run: Path) -> str:
     return "\n".join(lines)
 
 
+def _start_config(run: Path) -> str:
+    """The config the first tuning run started from (its ``run.json``), relative to the working folder when
+    it lies below it."""
+    import json
+
+    try:
+        p = Path(json.loads((run / "run.json").read_text())["config_path"])
+    except (OSError, ValueError, KeyError):
+        return "an unrecorded config"
+    try:
+        return str(p.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(p)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m optimize.finalize", description=__doc__.split("\n\n")[0])
     ap.add_argument("runs", nargs="+", type=Path, help="tuning run folders in pipeline order")
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--dt", type=float, default=1e-4, help="integration step of the shipped config [s]")
-    ap.add_argument("--name", default="tuned")
+    ap.add_argument("--name", default=None, help="the config's name (default: the stem of --out)")
     ap.add_argument("--config", type=Path, default=None, help="config to ship (default: the last run's best.yaml)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="config override (repeatable)")
     ap.add_argument("--note", action="append", default=[], help="extra header line (repeatable)")
@@ -46,14 +61,16 @@ def main(argv: list[str] | None = None) -> int:
     from cpgwalk.cli import parse_set
 
     best = a.config or a.runs[-1] / "best.yaml"
-    cfg = load_config(best, overrides={**parse_set(a.set), "integrator.dt_s": a.dt, "name": a.name})
+    name = a.name or a.out.stem
+    cfg = load_config(best, overrides={**parse_set(a.set), "integrator.dt_s": a.dt, "name": name})
+    start = _start_config(a.runs[0])
     total = 0.0
     parts = []
     for r in a.runs:
         parts.append(run_summary(r))
         rows = list(csv.DictReader(open(r / "log.csv")))
         total += float(rows[-1]["elapsed_s"]) if rows else 0.0
-    header = ("Produced by cpgwalk tune (CMA-ES) from configs/paper.yaml, in these stages (README: tuning pipeline):\n"
+    header = (f"Produced by cpgwalk tune (CMA-ES) from {start}, in these stages (README: tuning pipeline):\n"
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"
               + f"\nthen: python -m optimize.finalize {' '.join(map(str, a.runs))} --out {a.out} --dt {a.dt}"

@@ -10,7 +10,7 @@ tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [
              [--seed S]``; hands on ``DIR/NAME/best.yaml``
 calibrate    ``cpgwalk calibrate-reset BASE --out DIR/NAME.yaml [--mode M] [--seconds S] [--dt DT]`` (App. A.2)
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
-             --write DIR/NAME.yaml``
+             [--speed LO HI] --write DIR/NAME.yaml``
              where RUN is the last tune stage's folder; hands on the first candidate that passes
 finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages: the
              shipped config, its header listing every stage's command and wall time
@@ -37,7 +37,7 @@ from cpgwalk.config import ConfigError, atomic_write_text, read_yaml
 KINDS = ("tune", "calibrate", "verify", "finalize")
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
-        "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted"},
+        "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed"},
         "finalize": {"name", "kind", "out", "set", "note"}}
 
 
@@ -109,6 +109,8 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
             cmd += ["--calibrate"]
         if st.get("unassisted"):
             cmd += ["--unassisted"]
+        if st.get("speed"):
+            cmd += ["--speed", *map(str, st["speed"])]
         return cmd, dest
     dest = Path(st["out"])
     cmd = py + ["optimize.finalize", *map(str, tune_runs), "--out", str(dest)]
