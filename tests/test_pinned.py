@@ -26,7 +26,10 @@ import pytest
 
 FIELDS = ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com", "track", "events")
 
-PARAM_HASHES = {"paper": "4a30d61491f7be98", "tuned": "1e0fde0a6ac4237c", "tuned_nonneutral": "5c5be73583e12b1e"}
+# re-recorded after the body-weight-support scaffold of issue 14 added 7 kernel parameters (P_SUP_*, gains 0 in
+# every shipped config: the rollout hashes below did not change); tuned_knee added when it shipped
+PARAM_HASHES = {"paper": "5eea7f348c9442b6", "tuned": "fd9a4971cfc0e580", "tuned_nonneutral": "3644c0874794e04e",
+                "tuned_knee": "7df21992e4b21530"}
 
 ROLLOUTS: dict[str, tuple[str, dict]] = {
     "tuned": ("tuned", {}),
