@@ -46,7 +46,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from cpgwalk import Simulator, load_config  # noqa: E402
 from cpgwalk.io import atomic_write_text  # noqa: E402
 from cpgwalk.measures import summarize  # noqa: E402
-from cpgwalk.sim.batch import default_workers  # noqa: E402
+from cpgwalk.pools import default_workers  # noqa: E402
 
 
 def _sim(path: str, overrides: dict) -> Simulator:

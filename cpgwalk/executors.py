@@ -1,4 +1,4 @@
-"""Where parallel jobs run: the one place that makes executors for the experiments and the tuner.
+"""Where parallel jobs run: the executors of the experiments and the tuner (local ones from :mod:`cpgwalk.pools`).
 
 Every job function is a pure, picklable top-level function of its job, so results are identical whatever runs
 them. :func:`open_executor` gives one of
@@ -12,34 +12,19 @@ them. :func:`open_executor` gives one of
 
 On top of it, :class:`cpgwalk.experiments.runner.Runner` adds the cell cache and a budget, and
 :class:`optimize.executors.EvalPool` adds retries. Batches of rollouts (:func:`cpgwalk.sim.batch.map_jobs`) take
-any executor made here (``executor=``); without one they use a shared local pool that lives for the process.
+any executor made here (``executor=``); without one they use :func:`cpgwalk.pools.shared_pool`, a local pool
+of the same module that lives for the process.
 """
 
 from __future__ import annotations
 
-import multiprocessing
-from concurrent.futures import Executor, Future, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Callable
 
-from .sim.batch import default_workers
+from .pools import SerialExecutor, default_workers, local_pool
 
 __all__ = ["SerialExecutor", "ExecutorHandle", "open_executor", "default_workers"]
-
-
-class SerialExecutor(Executor):
-    """Runs each submitted call immediately in this process (``--workers 1``).
-
-    An exception is delivered through the future (and retried like any); a call that ends the process
-    (``os._exit``) ends the caller too -- use a pool to be protected from that."""
-
-    def submit(self, fn: Callable, /, *args: Any, **kwargs: Any) -> Future:
-        f: Future = Future()
-        try:
-            f.set_result(fn(*args, **kwargs))
-        except BaseException as exc:  # noqa: BLE001 - delivered through the future like any executor
-            f.set_exception(exc)
-        return f
 
 
 @dataclass
@@ -69,6 +54,4 @@ def open_executor(workers: int | None = None, scheduler: str | None = None) -> E
         raise ValueError(f"workers = {workers}: must be >= 1")
     if workers == 1:
         return ExecutorHandle(SerialExecutor, "serial (this process)", serial=True)
-    ctx = multiprocessing.get_context("spawn")
-    return ExecutorHandle(lambda: ProcessPoolExecutor(max_workers=workers, mp_context=ctx),
-                          f"process pool ({workers} workers)")
+    return ExecutorHandle(lambda: local_pool(workers, "spawn"), f"process pool ({workers} workers)")

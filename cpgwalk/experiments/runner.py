@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
 from ..executors import open_executor
-from ..sim.batch import default_workers
+from ..pools import default_workers
 from .cache import CellCache
 
 __all__ = ["Runner", "MapStats", "default_workers"]

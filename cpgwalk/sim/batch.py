@@ -6,14 +6,16 @@ pure functions of their inputs, so results are identical serially, in a process 
 
 from __future__ import annotations
 
-import atexit
-import os
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Sequence
 
 from ..config import Config
+from ..pools import default_workers, drop_shared_pool, shared_pool, shutdown_pools
+
+__all__ = ["RolloutJob", "run_job", "map_jobs", "rollout_batch", "default_workers", "shared_pool",
+           "shutdown_pools"]
 
 
 @dataclass(frozen=True)
@@ -41,41 +43,9 @@ def run_job(job: RolloutJob) -> dict:
     return out
 
 
-def default_workers() -> int:
-    """Cores this process may use (the default worker count of batches, the tuner and the experiments)."""
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-
-
-_POOLS: dict[int, ProcessPoolExecutor] = {}
-"""Process pools kept between :func:`map_jobs` calls, by worker count (see :func:`shared_pool`)."""
-
-
-def shared_pool(workers: int) -> ProcessPoolExecutor:
-    """A process pool of ``workers`` kept alive between batches (shut down at interpreter exit).
-
-    Starting a pool costs each worker a fresh import of the package and a load of the compiled core from numba's
-    cache: measured 3.9 s for a batch of two 0.5 s rollouts on a fresh 2-worker pool on this machine, against
-    0.2 s for one such rollout in-process (issue 9). Reusing the pool pays that once per process, not per batch.
-    """
-    ex = _POOLS.get(workers)
-    if ex is None:
-        ex = _POOLS[workers] = ProcessPoolExecutor(max_workers=workers)
-    return ex
-
-
-def shutdown_pools() -> None:
-    """Shut down the pools of :func:`shared_pool` (also run at interpreter exit)."""
-    while _POOLS:
-        _, ex = _POOLS.popitem()
-        ex.shutdown(wait=True, cancel_futures=True)
-
-
-atexit.register(shutdown_pools)
-
-
 def map_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], executor: Executor | None = None,
              workers: int | None = None, progress: bool = False, desc: str = "rollouts") -> list[Any]:
-    """``[fn(j) for j in jobs]`` on ``executor`` (default: the :func:`shared_pool` of ``workers``), in order.
+    """``[fn(j) for j in jobs]`` on ``executor`` (default: :func:`cpgwalk.pools.shared_pool` of ``workers``), in order.
 
     With one worker (``workers=1``, or one core) the jobs run in this process. A pool that broke (a worker died)
     is dropped, so the next call starts a fresh one; the error is raised.
@@ -94,7 +64,7 @@ def map_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], executor: Executor |
         return results
     except BrokenProcessPool:
         if executor is None:
-            _POOLS.pop(n, None)
+            drop_shared_pool(n)
         raise
 
 
