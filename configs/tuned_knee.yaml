@@ -1,25 +1,25 @@
 # Produced by cpgwalk tune (CMA-ES) from configs/tuned.yaml, in these stages (README: tuning pipeline):
-# runs/pipeline_human/harness1: 64 parameters, popsize 24, seed 1, dt 0.00025 s; 40 generations, 960 evaluations, 180 s wall, best cost 228.4
-#   command: cpgwalk tune configs/tuned.yaml --out runs/pipeline_human/harness1 --tune-config configs/tune_gait_assist.yaml --set nervous.phase_reset.mode=none --set nervous.weights.RF=[0.015046, 0.047519, 1.269227, 0.176289, 0.064262] --set nervous.tracking.support.damping_x_N_s_m=300.0 --set nervous.tracking.support.speed_m_s=1.4 --set nervous.tracking.support.stiffness_y_N_m=10000.0 --set nervous.tracking.support.damping_y_N_s_m=1000.0 --set nervous.tracking.support.height_m=0.92 --set nervous.tracking.support.stiffness_pitch_N_m_rad=300.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=30.0 --generations 40 --popsize 24 --seed 1 --workers 2 --confirm-top 8
-# runs/pipeline_human/harness2: 64 parameters, popsize 24, seed 2, dt 0.00025 s; 30 generations, 720 evaluations, 256 s wall, best cost 168.4
-#   command: cpgwalk tune runs/pipeline_human/harness1/best.yaml --out runs/pipeline_human/harness2 --tune-config configs/tune_gait_assist_fine.yaml --set nervous.tracking.support.damping_x_N_s_m=150.0 --set nervous.tracking.support.stiffness_y_N_m=5000.0 --set nervous.tracking.support.damping_y_N_s_m=500.0 --set nervous.tracking.support.stiffness_pitch_N_m_rad=150.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=15.0 --generations 30 --popsize 24 --seed 2 --workers 2 --confirm-top 8
-# runs/pipeline_human/harness3: 64 parameters, popsize 24, seed 3, dt 0.00025 s; 30 generations, 720 evaluations, 174 s wall, best cost 178.4
-#   command: cpgwalk tune runs/pipeline_human/harness2/best.yaml --out runs/pipeline_human/harness3 --tune-config configs/tune_gait_assist_fine.yaml --set nervous.tracking.support.damping_x_N_s_m=60.0 --set nervous.tracking.support.stiffness_y_N_m=2000.0 --set nervous.tracking.support.damping_y_N_s_m=200.0 --set nervous.tracking.support.stiffness_pitch_N_m_rad=60.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=6.0 --generations 30 --popsize 24 --seed 3 --workers 2 --confirm-top 8
-# runs/pipeline_human/wean1: 64 parameters, popsize 24, seed 11, dt 0.00025 s; 30 generations, 720 evaluations, 180 s wall, best cost 249.1
-#   command: cpgwalk tune runs/pipeline_human/harness3/best.yaml --out runs/pipeline_human/wean1 --tune-config configs/tune_harness_wean.yaml --set nervous.tracking.support.damping_x_N_s_m=60 --set nervous.tracking.support.stiffness_y_N_m=2000 --set nervous.tracking.support.damping_y_N_s_m=200 --set nervous.tracking.support.stiffness_pitch_N_m_rad=60 --set nervous.tracking.support.damping_pitch_N_m_s_rad=6 --generations 30 --popsize 24 --seed 11 --workers 2 --confirm-top 8
-# runs/pipeline_human/unassisted: 64 parameters, popsize 24, seed 4, dt 0.00025 s; 60 generations, 1440 evaluations, 518 s wall, best cost 288.6
-#   command: cpgwalk tune runs/pipeline_human/wean1/best.yaml --out runs/pipeline_human/unassisted --tune-config configs/tune_unassisted.yaml --set nervous.phase_reset.mode=both --set nervous.tracking.support.damping_x_N_s_m=0.0 --set nervous.tracking.support.stiffness_y_N_m=0.0 --set nervous.tracking.support.damping_y_N_s_m=0.0 --set nervous.tracking.support.stiffness_pitch_N_m_rad=0.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=0.0 --generations 60 --popsize 24 --seed 4 --workers 2 --confirm-top 8
-# total tuning wall time: 1307 s (21.8 min) on this 2-core machine
-# then: python -m optimize.finalize runs/pipeline_human/harness1 runs/pipeline_human/harness2 runs/pipeline_human/harness3 runs/pipeline_human/wean1 runs/pipeline_human/unassisted --out configs/tuned_human.yaml --dt 0.0001 --config runs/pipeline_human/verify.yaml --set nervous.phase_reset.mode=both
-# pipeline stage harness1 (tune): 186 s wall
-# pipeline stage harness2 (tune): 263 s wall
-# pipeline stage harness3 (tune): 182 s wall
-# pipeline stage wean1 (tune): 186 s wall
-# pipeline stage unassisted (tune): 528 s wall
-# pipeline stage verify (verify): 332 s wall
-# pipeline: python -m optimize.pipeline configs/pipeline_human.yaml --out runs/pipeline_human; 28.0 min before this stage
+# runs/pipeline_human_repro/harness1: 64 parameters, popsize 24, seed 1, dt 0.00025 s; 40 generations, 960 evaluations, 313 s wall, best cost 228.4
+#   command: cpgwalk tune configs/tuned.yaml --tune-config configs/tune_harness.yaml --out runs/pipeline_human_repro/harness1 --set nervous.phase_reset.mode=none --set nervous.weights.RF=[0.015046, 0.047519, 1.269227, 0.176289, 0.064262] --set nervous.tracking.support.damping_x_N_s_m=300.0 --set nervous.tracking.support.speed_m_s=1.4 --set nervous.tracking.support.stiffness_y_N_m=10000.0 --set nervous.tracking.support.damping_y_N_s_m=1000.0 --set nervous.tracking.support.height_m=0.92 --set nervous.tracking.support.stiffness_pitch_N_m_rad=300.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=30.0 --workers 2 --generations 40 --popsize 24 --seed 1
+# runs/pipeline_human_repro/harness2: 64 parameters, popsize 24, seed 2, dt 0.00025 s; 30 generations, 720 evaluations, 215 s wall, best cost 168.4
+#   command: cpgwalk tune runs/pipeline_human_repro/harness1/best.yaml --tune-config configs/tune_harness_fine.yaml --out runs/pipeline_human_repro/harness2 --set nervous.tracking.support.damping_x_N_s_m=150.0 --set nervous.tracking.support.stiffness_y_N_m=5000.0 --set nervous.tracking.support.damping_y_N_s_m=500.0 --set nervous.tracking.support.stiffness_pitch_N_m_rad=150.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=15.0 --workers 2 --generations 30 --popsize 24 --seed 2
+# runs/pipeline_human_repro/harness3: 64 parameters, popsize 24, seed 3, dt 0.00025 s; 30 generations, 720 evaluations, 97 s wall, best cost 178.4
+#   command: cpgwalk tune runs/pipeline_human_repro/harness2/best.yaml --tune-config configs/tune_harness_fine.yaml --out runs/pipeline_human_repro/harness3 --set nervous.tracking.support.damping_x_N_s_m=60.0 --set nervous.tracking.support.stiffness_y_N_m=2000.0 --set nervous.tracking.support.damping_y_N_s_m=200.0 --set nervous.tracking.support.stiffness_pitch_N_m_rad=60.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=6.0 --workers 2 --generations 30 --popsize 24 --seed 3
+# runs/pipeline_human_repro/wean1: 64 parameters, popsize 24, seed 11, dt 0.00025 s; 30 generations, 720 evaluations, 150 s wall, best cost 249.1
+#   command: cpgwalk tune runs/pipeline_human_repro/harness3/best.yaml --tune-config configs/tune_harness_wean.yaml --out runs/pipeline_human_repro/wean1 --set nervous.tracking.support.damping_x_N_s_m=60 --set nervous.tracking.support.stiffness_y_N_m=2000 --set nervous.tracking.support.damping_y_N_s_m=200 --set nervous.tracking.support.stiffness_pitch_N_m_rad=60 --set nervous.tracking.support.damping_pitch_N_m_s_rad=6 --workers 2 --generations 30 --popsize 24 --seed 11
+# runs/pipeline_human_repro/unassisted: 64 parameters, popsize 24, seed 4, dt 0.00025 s; 60 generations, 1440 evaluations, 265 s wall, best cost 288.6
+#   command: cpgwalk tune runs/pipeline_human_repro/wean1/best.yaml --tune-config configs/tune_unassisted.yaml --out runs/pipeline_human_repro/unassisted --set nervous.phase_reset.mode=both --set nervous.tracking.support.damping_x_N_s_m=0.0 --set nervous.tracking.support.stiffness_y_N_m=0.0 --set nervous.tracking.support.damping_y_N_s_m=0.0 --set nervous.tracking.support.stiffness_pitch_N_m_rad=0.0 --set nervous.tracking.support.damping_pitch_N_m_s_rad=0.0 --workers 2 --generations 60 --popsize 24 --seed 4
+# total tuning wall time: 1040 s (17.3 min) on this 2-core machine
+# then: python -m optimize.finalize runs/pipeline_human_repro/harness1 runs/pipeline_human_repro/harness2 runs/pipeline_human_repro/harness3 runs/pipeline_human_repro/wean1 runs/pipeline_human_repro/unassisted --out configs/tuned_knee.yaml --config runs/pipeline_human_repro/verify.yaml --set nervous.phase_reset.mode=both --note 'pipeline stage harness1 (tune): 321 s wall' --note 'pipeline stage harness2 (tune): 223 s wall' --note 'pipeline stage harness3 (tune): 103 s wall' --note 'pipeline stage wean1 (tune): 156 s wall' --note 'pipeline stage unassisted (tune): 272 s wall' --note 'pipeline stage verify (verify): 204 s wall' --note 'pipeline: python -m optimize.pipeline configs/pipeline_human.yaml --out runs/pipeline_human_repro; 21.3 min before this stage'
+# pipeline stage harness1 (tune): 321 s wall
+# pipeline stage harness2 (tune): 223 s wall
+# pipeline stage harness3 (tune): 103 s wall
+# pipeline stage wean1 (tune): 156 s wall
+# pipeline stage unassisted (tune): 272 s wall
+# pipeline stage verify (verify): 204 s wall
+# pipeline: python -m optimize.pipeline configs/pipeline_human.yaml --out runs/pipeline_human_repro; 21.3 min before this stage
 name: tuned_knee
-body: body/winter_h0918.yaml  # the shipped body preset (configs/body/), referenced, not inlined
+body: body/winter_h0918.yaml
 nervous:
   omega_rad_s: 6.283185307179586
   K_phi: 4.845138756872481
