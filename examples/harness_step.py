@@ -8,9 +8,11 @@ effort (sum a^2) and how much the harness carried (mean load in body weights, ``
 * ``tracking``: the CPG silent, muscle-length tracking of Winter's angles (``nervous.tracking``, kp 150 1/m);
 * ``paper``: the paper's App. A nervous system (``configs/paper.yaml``) in mode both;
 * ``paper-balance``: the same with only the horizontal damper (3000 N s/m) and the pitch spring, no lift;
-* ``shipped``: the shipped default gait.
+* ``shipped``: the shipped default gait;
+* with ``--substitutes``, the paper's nervous system in the harness on changed substitute muscle values:
+  ``mtu`` (``body.muscles.length_model: mtu``), ``vmax3`` (v_max x 3), ``fmax2`` (F_max x 2) and both.
 
-    python examples/harness_step.py [--workers 2]
+    python examples/harness_step.py [--workers 2] [--substitutes]
 """
 
 from __future__ import annotations
@@ -45,10 +47,25 @@ CASES = {
 }
 
 
+def substitutes(name: str) -> dict:
+    """Overrides of the substitute muscle values named in ``name`` (mtu, vmax3, fmax2, joined by +)."""
+    over: dict = {}
+    if "mtu" in name:
+        over["body.muscles.length_model"] = "mtu"
+    body = load_config(CONFIGS / "paper.yaml").body.muscles
+    for m in MUSCLES:
+        mm = body.get(m)
+        if "vmax3" in name:
+            over[f"body.muscles.{m}.v_max_lopt_per_s"] = 3.0 * mm.v_max_lopt_per_s
+        if "fmax2" in name:
+            over[f"body.muscles.{m}.f_max_N"] = 2.0 * mm.f_max_N
+    return over
+
+
 def walk(args: tuple[str, str, float, bool]) -> dict:
     name, base, strength, lift = args
     over = {**CASES.get(name, CASES["paper"])[1], "integrator.dt_s": 2.5e-4,
-            **harness(strength, lift, 300.0 if lift else 3000.0)}
+            **harness(strength, lift, 300.0 if lift else 3000.0), **substitutes(name)}
     cfg = load_config(CONFIGS / base, over)
     t = Simulator(cfg).rollout(8.0)
     s = summarize(t, 2.0)
@@ -62,14 +79,17 @@ def walk(args: tuple[str, str, float, bool]) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--substitutes", action="store_true", help="also the paper in the harness on changed muscles")
     a = ap.parse_args()
     jobs = [(n, CASES[n][0], f, True) for n in ("tracking", "paper", "shipped") for f in (0.0, 1.0)]
     jobs += [("paper-balance", "paper.yaml", 1.0, False)]
-    print(f"{'case':>14} {'harness':>7} {'status':>8} {'walked s':>8} {'speed':>6} {'sum a^2':>7} "
+    if a.substitutes:
+        jobs += [(n, "paper.yaml", 1.0, True) for n in ("mtu", "vmax3", "fmax2", "vmax3+fmax2", "mtu+vmax3+fmax2")]
+    print(f"{'case':>15} {'harness':>7} {'status':>8} {'walked s':>8} {'speed':>6} {'sum a^2':>7} "
           f"{'RMS hip/knee/ankle':>18} {'load BW':>7}")
     with ProcessPoolExecutor(a.workers) as ex:
         for r in ex.map(walk, jobs):
-            print(f"{r['case']:>14} {r['harness']:7.1f} {r['status']:>8} {r['walked']:8.2f} {r['speed']:6.2f} "
+            print(f"{r['case']:>15} {r['harness']:7.1f} {r['status']:>8} {r['walked']:8.2f} {r['speed']:6.2f} "
                   f"{r['effort']:7.2f} {r['rms']:>18} {r['load']:7.2f}")
 
 
