@@ -338,8 +338,11 @@ def test_failed_start_leaves_no_run_folder(assets, tmp_path, monkeypatch, capsys
 
 # ================================================================================================ Ctrl-C
 def _interrupt(args: list[str], cwd: Path, ready, timeout: float = 90) -> subprocess.CompletedProcess:
+    # SIGINT back to its default in the child: a suite started as a background job of a non-interactive shell
+    # (``cmd &``) inherits SIGINT ignored, and Python then keeps ignoring it (no KeyboardInterrupt at all)
     p = subprocess.Popen([sys.executable, "-m", "cpgwalk.cli", *args], cwd=cwd, stdout=subprocess.DEVNULL,
-                         stderr=subprocess.PIPE, text=True, env={**os.environ, "MPLBACKEND": "Agg"})
+                         stderr=subprocess.PIPE, text=True, env={**os.environ, "MPLBACKEND": "Agg"},
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     t_end = time.time() + timeout
     try:
         while time.time() < t_end and p.poll() is None and not ready():
