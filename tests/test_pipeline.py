@@ -123,7 +123,11 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
                           "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
     t0 = time.time()
-    while not (run / "checkpoint.pkl").exists() and time.time() - t0 < 120 and p.poll() is None:
+    def one_generation_done() -> bool:  # both pool workers started and computed (none is still spawning)
+        log = run / "log.csv"
+        return log.exists() and len(log.read_text().splitlines()) >= 2
+
+    while not one_generation_done() and time.time() - t0 < 120 and p.poll() is None:
         time.sleep(0.2)
     workers = _children(p.pid)
     assert workers, "the run should have a worker pool"
