@@ -28,7 +28,7 @@ import types
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import yaml
 
@@ -264,6 +264,19 @@ class Support:
     height_m: float = _f("m", 0, 3, default=0.9, doc="hip height above which the lift is 0")
     stiffness_pitch_N_m_rad: float = _f("N m/rad", 0, 1e5, default=0.0, doc="HAT pitch spring to the posture reference")
     damping_pitch_N_m_s_rad: float = _f("N m s/rad", 0, 1e5, default=0.0, doc="HAT pitch damper")
+
+    GAINS: ClassVar[tuple[str, ...]] = ("damping_x_N_s_m", "stiffness_y_N_m", "damping_y_N_s_m",
+                                        "stiffness_pitch_N_m_rad", "damping_pitch_N_m_s_rad")
+    """The gains; the support acts when any of them is non-zero (the targets alone do nothing)."""
+
+    @property
+    def active(self) -> bool:
+        """Whether the support acts (any gain non-zero)."""
+        return any(getattr(self, g) != 0.0 for g in self.GAINS)
+
+    def off(self) -> Support:
+        """The same support with every gain 0 (the targets kept)."""
+        return dataclasses.replace(self, **{g: 0.0 for g in self.GAINS})
 
 
 @dataclass(frozen=True)

@@ -145,6 +145,25 @@ def posture_share(traj: Trajectory, muscles: tuple[str, ...] = ("IL", "GM", "TA"
     return out
 
 
+def swing_knee_peaks(traj: Trajectory, leg: int = 0, t_from: float = 0.0) -> np.ndarray:
+    """Peak swing knee flexion of each full gait cycle of ``leg`` (0 right, 1 left) that starts at or after
+    ``t_from``: the most negative knee angle between the cycle's first foot off and its next heel contact.
+
+    Returns
+    -------
+    (n,) rad (flexion is negative); empty without a full cycle with a foot off
+    """
+    c, o = steps(traj, leg)
+    c = c[c >= t_from]
+    knee = traj.joint("knee", leg)
+    peaks = []
+    for a, b in zip(c[:-1], c[1:]):
+        off = o[(o > a) & (o < b)]
+        if len(off):
+            peaks.append(float(knee[(traj.t >= off[0]) & (traj.t < b)].min()))
+    return np.asarray(peaks)
+
+
 def support_load(traj: Trajectory, cfg, t_from: float = 0.0) -> dict[str, float]:
     """How much the step-1 body-weight support (``nervous.tracking.support``, our scaffold) carried.
 

@@ -112,14 +112,14 @@ def not_found_message(source: str | os.PathLike, what: str = "config file", cont
     """
     import difflib
 
-    avail = [n for n in names() if n.startswith(prefix)]
     root = configs_dir()
+    kinds = {n: kind(root / f"{n}.yaml") for n in names() if n.startswith(prefix)}
     order = {"model": 0, "body": 1, "tune": 2, "pipeline": 3}
-    avail.sort(key=lambda n: order.get(kind(root / f"{n}.yaml"), 4))  # the simulable configs first (stable)
+    avail = sorted(kinds, key=lambda n: order.get(kinds[n], 4))  # the simulable configs first (stable)
     listing = ", ".join(avail) if avail else f"none found in {configs_dir()}"
     where = f" ({context})" if context else ""
     asked = _normalize(source) or os.fspath(source)
-    models = [n for n in avail if kind(root / f"{n}.yaml") == "model"]
+    models = [n for n in avail if kinds[n] == "model"]
     close = difflib.get_close_matches(asked, models, n=1) or difflib.get_close_matches(asked, avail, n=1)
     hint = f"did you mean {close[0]!r}? " if close else ""
     return (f"{what} not found: {os.fspath(source)}{where}; it is neither a file nor a shipped config name "

@@ -208,7 +208,7 @@ def evaluate(job: EvalJob) -> dict:
     ``time_walked_s`` the shorter of the two.
     """
     obj = job.objective
-    if obj.unassisted_weight > 0 and _support_on(job.config):
+    if obj.unassisted_weight > 0 and job.config.nervous.tracking.support.active:
         return _evaluate_with_unassisted(job)
     if obj.calibrate_resets and obj.also_mode == "none" and job.config.nervous.phase_reset.mode != "none":
         return _evaluate_calibrated(job)
@@ -222,19 +222,11 @@ def evaluate(job: EvalJob) -> dict:
     return _combine(job, first, second)
 
 
-def _support_on(cfg: Config) -> bool:
-    su = cfg.nervous.tracking.support
-    return any(v != 0.0 for v in (su.damping_x_N_s_m, su.stiffness_y_N_m, su.damping_y_N_s_m,
-                                  su.stiffness_pitch_N_m_rad, su.damping_pitch_N_m_s_rad))
-
-
 def without_support(cfg: Config) -> Config:
     """``cfg`` with every gain of the step-1 support (``nervous.tracking.support``) set to 0."""
     nv = cfg.nervous
-    su = dataclasses.replace(nv.tracking.support, damping_x_N_s_m=0.0, stiffness_y_N_m=0.0, damping_y_N_s_m=0.0,
-                             stiffness_pitch_N_m_rad=0.0, damping_pitch_N_m_s_rad=0.0)
     return dataclasses.replace(cfg, nervous=dataclasses.replace(
-        nv, tracking=dataclasses.replace(nv.tracking, support=su)))
+        nv, tracking=dataclasses.replace(nv.tracking, support=nv.tracking.support.off())))
 
 
 def _evaluate_with_unassisted(job: EvalJob) -> dict:

@@ -28,50 +28,40 @@ KNEE = TUNED.with_name("tuned_knee.yaml")
 MODES = ("none", "off", "contact", "both")
 
 
-def _swing_knee_peak(traj, t_from: float = 3.0) -> float:
-    """Mean over the right leg's steady swings of the most negative knee angle [rad] (flexion is negative)."""
+def _walk(job: tuple[Path, str]) -> dict:
     import numpy as np
 
-    from cpgwalk.measures import steps
-
-    c, o = steps(traj, 0)
-    peaks = []
-    for off in o[o >= t_from]:
-        nxt = c[c > off]
-        if len(nxt):
-            sw = (traj.t >= off) & (traj.t < nxt[0])
-            peaks.append(float(traj.q[sw, 4].min()))
-    return float(np.mean(peaks)) if peaks else float("nan")
-
-
-def _walk(mode: str, path: Path = TUNED) -> dict:
     from cpgwalk.experiments.neutral import reset_jumps
-    from cpgwalk.measures import summarize
+    from cpgwalk.measures import summarize, swing_knee_peaks
     from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
     from cpgwalk.sim.simulator import Simulator
 
+    path, mode = job
     cfg = load_config(path, {"nervous.phase_reset.mode": mode})
     traj = Simulator(cfg).rollout(60.0)
     s = summarize(traj, transient_s=3.0)
     pr = cfg.nervous.phase_reset
     s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=3.0)["mean_abs_rad"]
     s["rms"] = rms_vs_winter(mean_joint_cycle(traj, 3.0))
-    s["swing_knee_peak_rad"] = _swing_knee_peak(traj)
+    s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, 3.0)))
     return s
 
 
-def _walk_knee(mode: str) -> dict:
-    return _walk(mode, KNEE)
+@pytest.fixture(scope="module")
+def walks() -> dict:
+    """Both shipped gaits in every mode, in one batch: {(path, mode): summary}."""
+    jobs = [(path, mode) for path in (TUNED, KNEE) for mode in MODES]
+    return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
 @pytest.fixture(scope="module")
-def summaries() -> dict:
-    return dict(zip(MODES, map_jobs(_walk, MODES, workers=2), strict=True))
+def summaries(walks) -> dict:
+    return {mode: walks[(TUNED, mode)] for mode in MODES}
 
 
 @pytest.fixture(scope="module")
-def knee_summaries() -> dict:
-    return dict(zip(MODES, map_jobs(_walk_knee, MODES, workers=2), strict=True))
+def knee_summaries(walks) -> dict:
+    return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
 def test_the_shipped_config_is_the_reference_step_and_flat_ground():
@@ -98,16 +88,6 @@ def test_the_shipped_resets_are_neutral(summaries, mode):
     assert summaries[mode]["reset_jump_rad"] <= 0.05
 
 
-@pytest.mark.xfail(strict=True, reason="issue 14 open: the shipped gait is stiff-kneed (README, status)")
-@pytest.mark.parametrize("mode", ("none", "both"))
-def test_issue14_kinematics_effort_and_speed(summaries, mode):
-    s = summaries[mode]
-    rms = s["rms"]
-    assert rms["hip"] <= 0.12 and rms["knee"] <= 0.20 and rms["ankle"] <= 0.15
-    assert s["mean_activation_sq"] <= 2.0
-    assert 1.3 <= s["mean_speed_mps"] <= 1.5
-
-
 @pytest.mark.parametrize("mode", MODES)
 def test_the_knee_flexing_gait_walks_60_s_with_neutral_resets(knee_summaries, mode):
     s = knee_summaries[mode]
@@ -127,10 +107,13 @@ def test_the_knee_flexing_gait_flexes_its_swing_knee_and_tracks_the_hip(summarie
         assert knee_summaries[mode]["rms"]["knee"] < summaries[mode]["rms"]["knee"]
 
 
-@pytest.mark.xfail(strict=True, reason="issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4")
-@pytest.mark.parametrize("mode", ("none", "both"))
-def test_issue14_bounds_on_the_knee_flexing_gait(knee_summaries, mode):
-    s = knee_summaries[mode]
+@pytest.mark.parametrize("path, mode", [
+    pytest.param(path, mode, marks=pytest.mark.xfail(strict=True, reason=reason), id=f"{path.stem}-{mode}")
+    for path, reason in ((TUNED, "issue 14 open: the shipped gait is stiff-kneed (README, status)"),
+                         (KNEE, "issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4"))
+    for mode in ("none", "both")])
+def test_issue14_kinematics_effort_and_speed(walks, path, mode):
+    s = walks[(path, mode)]
     rms = s["rms"]
     assert rms["hip"] <= 0.12 and rms["knee"] <= 0.20 and rms["ankle"] <= 0.15
     assert s["mean_activation_sq"] <= 2.0

@@ -26,20 +26,18 @@ def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
     peak in 50-100 %) in body weights."""
     import numpy as np
 
-    from cpgwalk.measures import steps
+    from cpgwalk.measures import steps, swing_knee_peaks
     from cpgwalk.params import total_mass
 
     c, o = steps(t, 0)
     w = total_mass(cfg) * cfg.body.gravity_m_s2
     c = c[c >= t_from]
-    knee, ankle, prof = [], [], []
+    ankle, prof = [], []
     for a, b in zip(c[:-1], c[1:]):
         off = o[(o > a) & (o < b)]
         if len(off) == 0:
             continue
         ankle.append(float(np.interp(a, t.t, t.q[:, 5])))
-        sw = (t.t >= off[0]) & (t.t < b)
-        knee.append(float(t.q[sw, 4].min()))
         st = (t.t >= a) & (t.t < off[0])
         if st.sum() > 10:
             u = np.linspace(0.0, 1.0, 101)
@@ -50,7 +48,7 @@ def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
     m = np.mean(prof, axis=0)
     i1 = int(np.argmax(m[:50]))
     i2 = 50 + int(np.argmax(m[50:]))
-    return {"swing_knee_peak": float(np.mean(knee)), "ankle_contact": float(np.mean(ankle)),
+    return {"swing_knee_peak": float(np.mean(swing_knee_peaks(t, 0, t_from))), "ankle_contact": float(np.mean(ankle)),
             "grf_peak1": float(m[i1]), "grf_valley": float(m[i1:i2 + 1].min()), "grf_peak2": float(m[i2])}
 
 
