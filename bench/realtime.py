@@ -11,6 +11,11 @@ Prints, and writes to ``--json FILE``:
 * ``rtf_fast`` and ``fast_dt_s``: the single-core factor at the fast step (``integrator.fast_dt_s`` of the config,
   ``--fast``; chosen by ``bench/fidelity.py``), timed in the same repeats right beside ``rtf_single_core``, and
   ``fast_speedup``, the median of the per-repeat ratios rtf_fast / rtf_single_core;
+* ``rtf_free_aggregate`` and ``free_speedup``: the same batch run by ``cores`` free-running processes (no pool,
+  no task messages: each process loads the core, waits at a barrier, then runs its two rollouts), timed in the
+  same repeats; ``free_speedup`` is the machine's own ceiling for ``cores`` simultaneous simulations, and
+  ``batch_efficiency`` = ``batch_speedup / free_speedup`` (median of the per-repeat ratios) is what the pool
+  keeps of it (issue 9, "batch throughput");
 * ``cores``: the workers used;
 * ``overhead_*``: what a batch pays besides simulating (issue 9): ``overhead_config_load_ms`` (YAML load and
   validation of a config), ``overhead_job_unpickle_ms`` (a pickled :class:`~cpgwalk.sim.batch.RolloutJob`),
@@ -87,16 +92,43 @@ def _batch_once(ex: ProcessPoolExecutor, path: str, seconds: float, workers: int
     return sum(r[0] for r in results) / wall
 
 
-def single_and_batch(path: str, seconds: float, repeats: int, workers: int, fast_dt: float
-                     ) -> tuple[float, float, float, float, float]:
-    """(single-core factor, batch aggregate factor, batch speed-up, fast-step factor, fast speed-up), each the
-    median over ``repeats``.
+def _free_worker(path: str, seconds: float, n: int, barrier, queue) -> None:
+    """One free-running process of :func:`free_once`: warm up, wait for the others, run ``n`` rollouts."""
+    _warm(path)
+    barrier.wait()
+    t0 = time.perf_counter()
+    simulated = sum(_timed_rollout((path, seconds, {"integrator.dt_s": 1e-4}))[0] for _ in range(n))
+    queue.put((simulated, t0, time.perf_counter()))
 
-    Each repeat measures one single-core rollout at 0.1 ms, one at the fast step and then one batch right after
-    them, so the speed-ups are medians of ratios taken side by side (this machine's speed drifts by tens of
-    percent from minute to minute).
+
+def free_once(path: str, seconds: float, workers: int) -> float:
+    """Aggregate factor of ``2 * workers`` rollouts run by ``workers`` independent processes (two each) that
+    start together at a barrier: total simulated seconds / (last end - first start). ``time.perf_counter`` is
+    the system-wide monotonic clock on Linux, so the processes' times are comparable."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    barrier, queue = ctx.Barrier(workers), ctx.Queue()
+    procs = [ctx.Process(target=_free_worker, args=(path, seconds, 2, barrier, queue)) for _ in range(workers)]
+    for p in procs:
+        p.start()
+    results = [queue.get() for _ in procs]
+    for p in procs:
+        p.join()
+    return sum(r[0] for r in results) / (max(r[2] for r in results) - min(r[1] for r in results))
+
+
+def single_and_batch(path: str, seconds: float, repeats: int, workers: int, fast_dt: float
+                     ) -> dict[str, float]:
+    """Single-core factor, batch aggregate factor and speed-up, fast-step factor and speed-up, and the
+    free-running processes' aggregate factor and speed-up, each the median over ``repeats`` (keys as in the
+    module docstring).
+
+    Each repeat measures one single-core rollout at 0.1 ms, one at the fast step, then one batch and one run of
+    free processes right after them, so the speed-ups are medians of ratios taken side by side (this machine's
+    speed drifts by tens of percent from minute to minute).
     """
-    singles, batches, ratios, fasts, fratios = [], [], [], [], []
+    singles, batches, ratios, fasts, fratios, frees, free_ratios, eff = [], [], [], [], [], [], [], []
     _timed_rollout((path, 0.01, {"integrator.dt_s": fast_dt}))
     with ProcessPoolExecutor(max_workers=workers) as ex:
         list(ex.map(_warm, [path] * workers))  # import + load the compiled cache in every worker first
@@ -108,8 +140,16 @@ def single_and_batch(path: str, seconds: float, repeats: int, workers: int, fast
             fratios.append(fasts[-1] / singles[-1])
             batches.append(_batch_once(ex, path, seconds, workers))
             ratios.append(batches[-1] / singles[-1])
-    return (statistics.median(singles), statistics.median(batches), statistics.median(ratios),
-            statistics.median(fasts), statistics.median(fratios))
+            if workers > 1:
+                frees.append(free_once(path, seconds, workers))
+                free_ratios.append(frees[-1] / singles[-1])
+                eff.append(ratios[-1] / free_ratios[-1])
+    med = statistics.median
+    out = {"rtf_single_core": med(singles), "rtf_fast": med(fasts), "fast_speedup": med(fratios),
+           "rtf_batch_aggregate": med(batches), "batch_speedup": med(ratios)}
+    if frees:
+        out.update(rtf_free_aggregate=med(frees), free_speedup=med(free_ratios), batch_efficiency=med(eff))
+    return out
 
 
 def overheads(path: str, workers: int) -> dict[str, float]:
@@ -168,14 +208,13 @@ def main(argv: list[str] | None = None) -> dict:
                  "status_reference": ref_with_fall["status"],
                  "time_walked_reference_s": ref_with_fall["time_walked_s"]}
     fast_dt = cfg.integrator.fast_dt_s
-    single, agg, speedup, fast, fast_speedup = single_and_batch(a.config, a.seconds, a.repeats, a.workers, fast_dt)
-    out["rtf_single_core"] = single
-    out["rtf_fast"] = fast
+    timed = single_and_batch(a.config, a.seconds, a.repeats, a.workers, fast_dt)
+    out["rtf_single_core"] = timed.pop("rtf_single_core")
+    out["rtf_fast"] = timed.pop("rtf_fast")
     out["fast_dt_s"] = fast_dt
-    out["fast_speedup"] = fast_speedup
+    out["fast_speedup"] = timed.pop("fast_speedup")
     out["cores"] = a.workers
-    out["rtf_batch_aggregate"] = agg
-    out["batch_speedup"] = speedup
+    out.update(timed)
     for dt, key in ((5e-4, "rtf_dt_0p5ms"), (1e-3, "rtf_dt_1ms")):
         _timed_rollout((a.config, 0.01, {"integrator.dt_s": dt}))
         out[key] = single_core(a.config, a.seconds, a.repeats, {"integrator.dt_s": dt})

@@ -20,6 +20,7 @@ effort       ``(E - target) / tol`` (0 below target), E = mean over time of     
 robustness   mean over the push set of ``1 - t_walked / T_push``; each push run      [0, 1]
              is the same rollout with ``scenario.push`` set (paper Sect. 3.3.1)
 kinematics   ``(e / tol)^2``, e = mean over hip, knee, ankle of the RMS error of the   [0, cap]
+             (weighted by ``objective.kinematics_joints``, all 1 by default)
              right leg's mean gait cycle after the transient against Winter App. A
              (:func:`cpgwalk.plots.rms_vs_winter`) [rad]
 reset_       ``(j / tol)^2``, j = mean |phase jump| of the resets after the          [0, cap]
@@ -131,6 +132,14 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
     }
 
 
+def _joint_mean(m: dict[str, float], w: Any) -> float:
+    """The weighted mean of the hip, knee and ankle RMS errors (``objective.kinematics_joints``) [rad]."""
+    total = w.hip + w.knee + w.ankle
+    if total <= 0.0:
+        return 0.0
+    return (w.hip * m["rms_hip_rad"] + w.knee * m["rms_knee_rad"] + w.ankle * m["rms_ankle_rad"]) / total
+
+
 def term_values(status: str, m: dict[str, float], push_times: list[float], obj: ObjectiveSettings) -> dict:
     """The value of every term (before weighting) from the measures of a run."""
     t = obj.terms
@@ -147,8 +156,7 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "effort": (min(t.effort.cap, max(0.0, (m["effort"] - t.effort.target) / t.effort.tol))
                    if math.isfinite(m["effort"]) else t.effort.cap),
         "robustness": 0.0,
-        "kinematics": _sq((m["rms_hip_rad"] + m["rms_knee_rad"] + m["rms_ankle_rad"]) / 3.0, 0.0,
-                          t.kinematics.tol, t.kinematics.cap),
+        "kinematics": _sq(_joint_mean(m, obj.kinematics_joints), 0.0, t.kinematics.tol, t.kinematics.cap),
         "reset_neutrality": _sq(m["reset_jump_rad"], 0.0, t.reset_neutrality.tol, t.reset_neutrality.cap),
         "assist": _sq(m.get("assist_bw", 0.0), 0.0, t.assist.tol, t.assist.cap),
     }

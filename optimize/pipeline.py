@@ -6,8 +6,9 @@ existing tool, so the pipeline adds no tuning logic of its own:
 ============ =================================================================================================
 kind         what the stage runs, and what it hands on (``base: previous`` in the next stage)
 ============ =================================================================================================
-tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [--generations G] [--popsize N]
-             [--seed S]``; hands on ``DIR/NAME/best.yaml``
+tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [--tune-set K=V] [--generations G]
+             [--popsize N] [--seed S]`` (``set``: base-config keys, ``tune_set``: tuning-config keys); hands on
+             ``DIR/NAME/best.yaml``
 calibrate    ``cpgwalk calibrate-reset BASE --out DIR/NAME.yaml [--mode M] [--seconds S] [--dt DT]`` (App. A.2)
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
              [--speed LO HI] --write DIR/NAME.yaml``
@@ -36,9 +37,10 @@ from cpgwalk.config import ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
 KINDS = ("tune", "calibrate", "verify", "finalize")
-KEYS = {"tune": {"name", "kind", "base", "set", "tune_config", "generations", "popsize", "seed"},
+KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
-        "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed"},
+        "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
+                   "pitch"},
         "finalize": {"name", "kind", "out", "set", "note"}}
 
 
@@ -67,10 +69,10 @@ def load_stages(path: Path) -> list[dict]:
     return stages
 
 
-def _sets(d: dict | None) -> list[str]:
+def _sets(d: dict | None, option: str = "--set") -> list[str]:
     out = []
     for k, v in (d or {}).items():
-        out += ["--set", f"{k}={json.dumps(v) if isinstance(v, (list, dict)) else v}"]
+        out += [option, f"{k}={json.dumps(v) if isinstance(v, (list, dict)) else v}"]
     return out
 
 
@@ -84,7 +86,7 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
     if kind == "tune":
         run = out / name
         cmd = py + ["cpgwalk.cli", "tune", base, "--tune-config", str(st["tune_config"]), "--out", str(run)]
-        cmd += _sets(st.get("set")) + wk
+        cmd += _sets(st.get("set")) + _sets(st.get("tune_set"), "--tune-set") + wk
         for key in ("generations", "popsize", "seed"):
             if key in st:
                 cmd += [f"--{key}", str(st[key])]
@@ -101,7 +103,7 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
             raise ConfigError(f"stage {name}: verify needs a tune stage before it")
         dest = out / f"{name}.yaml"
         cmd = py + ["optimize.verify", str(tune_runs[-1]), "--write", str(dest)] + wk
-        for key in ("top", "seconds", "dt"):
+        for key in ("top", "seconds", "dt", "pitch"):
             if key in st:
                 cmd += [f"--{key}", str(st[key])]
         if st.get("modes"):

@@ -137,6 +137,16 @@ class Terms:
 
 
 @dataclass(frozen=True)
+class JointWeights:
+    """Weights of hip, knee and ankle in the ``kinematics`` term's mean RMS error (our choice; all 1: the plain
+    mean). Raising one steers the search towards Winter's curve at that joint."""
+
+    hip: float = _num(lo=0.0, default=1.0)
+    knee: float = _num(lo=0.0, default=1.0)
+    ankle: float = _num(lo=0.0, default=1.0)
+
+
+@dataclass(frozen=True)
 class ObjectiveSettings:
     """Rollout and cost definition. The evaluation is a pure function of (config, these settings)."""
 
@@ -146,6 +156,7 @@ class ObjectiveSettings:
         "gait terms of a run that fell: cap (their maximum, so only the time survived ranks fallen runs) "
         "or measured (computed on the part walked)"))
     terms: Terms = field(default_factory=Terms)
+    kinematics_joints: JointWeights = field(default_factory=JointWeights)
     also_mode: str = _choice("", "none", "off", "contact", "both", default="", doc=(
         "if set, every candidate is also evaluated with this phase-reset mode and the term values of the two "
         "runs are averaged (a candidate counts as walking only if both runs walk)"))

@@ -113,7 +113,8 @@ def candidates(run: Path, top: int, walking_only: bool = True,
             continue
         seen.add(key)
         cfg = space.decode(space.to_unit(values))
-        out.append((int(r["generation"]), int(r["index"]), float(r["cost"]), without_support(cfg) if unassisted else cfg))
+        out.append((int(r["generation"]), int(r["index"]), float(r["cost"]),
+                    without_support(cfg) if unassisted else cfg))
         if len(out) == top:
             break
     return out
@@ -238,6 +239,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="calibrate each candidate's reset phases at the check's step first (App. A.2)")
     ap.add_argument("--speed", type=float, nargs=2, default=(1.2, 1.6), metavar=("LO", "HI"),
                     help="accepted mean speed [m/s] (1.2 1.6)")
+    ap.add_argument("--pitch", type=float, default=Box.pitch_max_abs_rad, metavar="RAD",
+                    help="largest accepted |trunk pitch| [rad] (0.2)")
     ap.add_argument("--max-jump", type=float, default=NEUTRAL_JUMP_RAD,
                     help="with --calibrate: largest mean |phase jump| of a reset mode [rad] (0.05)")
     ap.add_argument("--unassisted", action="store_true",
@@ -261,10 +264,10 @@ def main(argv: list[str] | None = None) -> int:
                        workers=a.workers, progress=True, desc="calibrate + walk")
         res = {j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)}
         calibrated = {j.tag: o["config"] for j, o in zip(jobs, out, strict=True)}
-        box = Box(speed_mps=tuple(a.speed), reset_jump_max_rad=a.max_jump)
+        box = Box(speed_mps=tuple(a.speed), pitch_max_abs_rad=a.pitch, reset_jump_max_rad=a.max_jump)
     else:
         res = {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)}
-        box = Box(speed_mps=tuple(a.speed))
+        box = Box(speed_mps=tuple(a.speed), pitch_max_abs_rad=a.pitch)
     chosen = None
     print(f"{'gen':>4} {'idx':>3} {'cost':>8}  " + "  ".join(f"{m:>28}" for m in a.modes) + "  verdict")
     for i, (g, k, cost, cfg) in enumerate(cands):

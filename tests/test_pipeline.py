@@ -49,6 +49,17 @@ def test_shipped_stage_file_is_valid_and_chains_the_stages(tmp_path):
     assert not (tmp_path / "p").exists()  # a dry run writes nothing
 
 
+def test_tune_set_becomes_tune_set_options():
+    from optimize.pipeline import stage_command
+
+    st = {"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t.yaml", "set": {"a.b": 1},
+          "tune_set": {"objective.kinematics_joints.ankle": 2.0, "objective.seconds": 4}}
+    cmd, _ = stage_command(st, Path("out"), None, [], None)
+    i = cmd.index("--tune-set")
+    assert cmd[i:i + 4] == ["--tune-set", "objective.kinematics_joints.ankle=2.0", "--tune-set", "objective.seconds=4"]
+    assert cmd[cmd.index("--set") + 1] == "a.b=1"
+
+
 def test_two_stage_pipeline_runs_records_wall_times_and_resumes(tmp_path):
     out_cfg = tmp_path / "final.yaml"
     stages = _write(tmp_path, [

@@ -191,6 +191,12 @@ def test_kinematics_and_neutrality_terms_by_hand():
     assert t["reset_neutrality"] == pytest.approx((0.1 / 0.05) ** 2)  # tol 0.05 rad
     assert term_values("walking", {**m, "rms_knee_rad": math.nan}, [], obj)["kinematics"] == \
         obj.terms.kinematics.cap
+    ankle2 = load_settings(None, {"objective.terms.kinematics": {"weight": 1.0, "tol": 0.1},
+                                  "objective.kinematics_joints": {"ankle": 2.0}}).objective
+    m3 = {**m, "rms_ankle_rad": 0.3}
+    assert term_values("walking", m3, [], obj)["kinematics"] == pytest.approx((0.2 / 0.1) ** 2)  # plain mean
+    assert term_values("walking", m3, [], ankle2)["kinematics"] == pytest.approx(
+        ((0.1 + 0.2 + 2 * 0.3) / 4 / 0.1) ** 2)  # the ankle counted twice
 
 
 def test_stance_off_tracks_only_the_swing_leg():
