@@ -157,7 +157,7 @@ def swing_knee_peaks(traj: Trajectory, leg: int = 0, t_from: float = 0.0) -> np.
     c = c[c >= t_from]
     knee = traj.joint("knee", leg)
     peaks = []
-    for a, b in zip(c[:-1], c[1:]):
+    for a, b in zip(c[:-1], c[1:], strict=True):
         off = o[(o > a) & (o < b)]
         if len(off):
             peaks.append(float(knee[(traj.t >= off[0]) & (traj.t < b)].min()))

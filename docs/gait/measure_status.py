@@ -33,7 +33,7 @@ def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
     w = total_mass(cfg) * cfg.body.gravity_m_s2
     c = c[c >= t_from]
     ankle, prof = [], []
-    for a, b in zip(c[:-1], c[1:]):
+    for a, b in zip(c[:-1], c[1:], strict=True):
         off = o[(o > a) & (o < b)]
         if len(off) == 0:
             continue
