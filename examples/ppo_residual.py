@@ -10,12 +10,16 @@ termination are the registered env's (``help(cpgwalk.envs.walk.CPGWalkEnv)``), s
 Sub-commands
 ------------
 ``train``     train PPO or SAC (hyper-parameters in RL Zoo YAML: ``examples/hyperparams/{ppo,sac}.yml``) on
-              ``SubprocVecEnv`` workers; writes ``OUT/policy.zip``, ``OUT/vecnormalize.pkl``, ``OUT/run.json``,
-              ``OUT/logs/`` (SB3 ``progress.csv`` + TensorBoard, ``monitor_*.csv``), ``OUT/learning_curve.png``.
+              ``--workers`` processes that each step a group of the envs per message (``--vec batched``,
+              :class:`cpgwalk.envs.batched_vec_env.BatchedSubprocVecEnv`; or ``--vec subproc``, SB3's
+              ``SubprocVecEnv`` with a process per env; or ``--vec dummy``); writes ``OUT/policy.zip``,
+              ``OUT/vecnormalize.pkl``, ``OUT/run.json``, ``OUT/logs/`` (SB3 ``progress.csv`` + TensorBoard,
+              ``monitor_*.csv``), ``OUT/learning_curve.png``.
 ``evaluate``  N held-out push episodes drawn from ``--seed`` (``np.random.Generator``) for the policy and for
               the zero-residual baseline on the *same* pushes and reset seeds; writes a JSON with success rates
               (Wilson 95 % intervals), returns and every push.
-``bench``     env steps/s: one env in-process and the vectorised setup (``SubprocVecEnv``, 2 and 4 workers).
+``bench``     env steps/s: one env in-process and the vectorised setups (``SubprocVecEnv`` with 2 and 4 envs;
+              ``BatchedSubprocVecEnv`` with 2 workers x 2 and 2 x 4 envs).
 ``video``     one held-out push as a GIF, for the policy (or the baseline with ``--baseline``).
 ``plot``      redraw ``learning_curve.png`` of a training folder.
 
@@ -489,13 +493,51 @@ def _callbacks(task: Task, total: int, max_minutes: float | None, val_fn):
     return Curriculum(), Progress(), Validation()
 
 
+VEC_CHOICES = ("batched", "subproc", "dummy")
+
+
+def check_vec_args(kind: str, workers: int | None, n_envs: int) -> None:
+    """Raise :class:`UsageError` (one line) for an unknown ``--vec`` or a ``--workers`` outside ``[1, n_envs]``."""
+    if kind not in VEC_CHOICES:
+        raise UsageError(f"--vec {kind!r}: choose one of {', '.join(VEC_CHOICES)}")
+    if workers is not None and kind != "batched":
+        raise UsageError(f"--workers applies to --vec batched only (got --vec {kind})")
+    if workers is not None and not 1 <= workers <= n_envs:
+        raise UsageError(f"--workers must be from 1 to the number of envs ({n_envs}), got {workers}")
+
+
+def make_vec_env(kind: str, env_fns: list[Callable[[], gym.Env]], workers: int | None = None):
+    """The vectorised env of ``--vec``: ``batched`` (``workers`` processes, each stepping a contiguous group of the
+    envs per message; default ``min(len(env_fns), os.cpu_count())`` processes), ``subproc`` (SB3's
+    ``SubprocVecEnv``, one process per env) or ``dummy`` (all envs in this process). One env is always a
+    ``DummyVecEnv``: a worker process could only add a round trip per step.
+
+    Returns
+    -------
+    (VecEnv, int)
+        The vectorised env and its number of worker processes (0: the envs run in this process).
+    """
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+
+    n = len(env_fns)
+    check_vec_args(kind, workers, n)
+    if n == 1 or kind == "dummy":
+        return DummyVecEnv(env_fns), 0
+    if kind == "subproc":
+        return SubprocVecEnv(env_fns), n
+    from cpgwalk.envs.batched_vec_env import BatchedSubprocVecEnv
+
+    venv = BatchedSubprocVecEnv(env_fns, n_workers=workers)
+    return venv, venv.n_workers
+
+
 def cmd_train(args: argparse.Namespace) -> int:
     task = Task.load(args.task)
     sb3 = _import_sb3()
     torch = sb3["torch"]
     from stable_baselines3.common.logger import configure
     from stable_baselines3.common.monitor import Monitor
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
+    from stable_baselines3.common.vec_env import VecNormalize
 
     hp_path = args.hyperparams or HYPERPARAMS / f"{args.algo}.yml"
     hp = load_hyperparams(hp_path, torch.nn)
@@ -503,6 +545,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     total = int(args.timesteps or hp.get("n_timesteps", 100_000))
     if n_envs < 1 or total < 1:
         raise UsageError("--n-envs and --timesteps must be >= 1")
+    check_vec_args(args.vec, args.workers, n_envs)
     if args.max_minutes is not None and not args.max_minutes > 0:
         raise UsageError("--max-minutes must be > 0")
     normalize = hp.get("normalize", False)
@@ -545,8 +588,8 @@ def cmd_train(args: argparse.Namespace) -> int:
             return Monitor(env, str(logs / f"monitor_{rank}"), info_keywords=("is_success", "push_force_N"))
         return make
 
-    vec_cls = SubprocVecEnv if args.vec == "subproc" and n_envs > 1 else DummyVecEnv
-    venv = vec_cls([thunk(i) for i in range(n_envs)])
+    venv, vec_workers = make_vec_env(args.vec, [thunk(i) for i in range(n_envs)], args.workers)
+    vec_name = type(venv).__name__
     venv.seed(args.seed)
     algo_cls = sb3[args.algo.upper()]
     if prev is not None:
@@ -592,7 +635,8 @@ def cmd_train(args: argparse.Namespace) -> int:
         val.history = list(prev.get("validation") or [])
         if val.history and val.history[-1].get("timesteps") == model.num_timesteps:
             val.history.pop()  # measured again at the start of this stage
-    print(f"training {args.algo.upper()} for up to {total} steps on {n_envs} {vec_cls.__name__} envs "
+    procs = f" in {vec_workers} worker processes" if vec_workers else ""
+    print(f"training {args.algo.upper()} for up to {total} steps on {n_envs} {vec_name} envs{procs} "
           f"({hp_path}); logs in {logs}", file=sys.stderr)
     t0 = time.perf_counter()
     try:
@@ -631,7 +675,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         "max_episode_steps": task.max_steps(dt),
         "vecnormalize": "vecnormalize.pkl" if norm_kwargs is not None else None,
         "hyperparams_file": str(hp_path), "hyperparams": _jsonable(hp), "overrides": args.set or [],
-        "seed": args.seed, "n_envs": n_envs, "vec_env": vec_cls.__name__,
+        "seed": args.seed, "n_envs": n_envs, "vec_env": vec_name, "vec_workers": vec_workers,
         "timesteps": steps, "timesteps_requested": total, "train_wall_s": train_s,
         "train_steps_per_s": steps / train_s if train_s > 0 else None,
         "validation": val.history, "validation_baseline": zero_val, "stages": stages,
@@ -803,12 +847,29 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 # ============================================================================================ bench
+def _workers_x_envs(text: str) -> tuple[int, int]:
+    """``"2x4"`` -> ``(2, 4)``: 2 worker processes with 4 envs each (``bench --batched``)."""
+    w, sep, k = text.lower().partition("x")
+    try:
+        if not sep:
+            raise ValueError
+        w, k = int(w), int(k)
+    except ValueError:
+        raise UsageError(f"--batched {text!r}: use WORKERSxENVS, e.g. 2x4") from None
+    if w < 1 or k < 1:
+        raise UsageError(f"--batched {text!r}: workers and envs per worker must be >= 1")
+    return w, k
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     task = Task.load(args.task)
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
     if args.seconds <= 0:
         raise UsageError("--seconds must be > 0")
+    if any(n < 1 for n in args.n_envs):
+        raise UsageError(f"--n-envs must be >= 1, got {args.n_envs}")
+    batched = [_workers_x_envs(wk) for wk in args.batched]
     results: dict[str, Any] = {"task": task.to_dict(), "cpu_count": os.cpu_count()}
 
     def timed(step_fn, n_per_call: int) -> float:
@@ -832,9 +893,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     results["single_env_steps_per_s"] = timed(one, 1)
     env.close()
     print(f"1 env (in-process): {results['single_env_steps_per_s']:.0f} env steps/s")
-    for n in args.n_envs:
-        venv = SubprocVecEnv([lambda: PushTask(task.make_env(), task) for _ in range(n)]) if n > 1 else \
-            DummyVecEnv([lambda: PushTask(task.make_env(), task)])
+    results["setups"] = [{"vec_env": "none (1 env in-process)", "workers": 0, "n_envs": 1,
+                          "steps_per_s": results["single_env_steps_per_s"], "ratio_to_single": 1.0}]
+
+    def bench_vec(venv, n: int, key: str, label: str, workers: int) -> float:
         venv.seed(0)
         venv.reset()
         za = np.zeros((n, *zero.shape), np.float32)
@@ -842,11 +904,30 @@ def cmd_bench(args: argparse.Namespace) -> int:
             venv.step(za)
         sps = timed(lambda v=venv, a=za: v.step(a), n)
         venv.close()
-        results[f"vec_{n}_steps_per_s"] = sps
-        print(f"{n} envs ({'SubprocVecEnv' if n > 1 else 'DummyVecEnv'}): {sps:.0f} env steps/s "
-              f"({sps / results['single_env_steps_per_s']:.2f}x)")
-    best = max(results[f"vec_{n}_steps_per_s"] for n in args.n_envs)
-    results["best_scaling"] = best / results["single_env_steps_per_s"]
+        ratio = sps / results["single_env_steps_per_s"]
+        results[key] = sps
+        results["setups"].append({"vec_env": type(venv).__name__, "workers": workers, "n_envs": n,
+                                  "steps_per_s": sps, "ratio_to_single": ratio})
+        print(f"{label}: {sps:.0f} env steps/s ({ratio:.2f}x)")
+        return sps
+
+    for n in args.n_envs:
+        venv = SubprocVecEnv([lambda: PushTask(task.make_env(), task) for _ in range(n)]) if n > 1 else \
+            DummyVecEnv([lambda: PushTask(task.make_env(), task)])
+        bench_vec(venv, n, f"vec_{n}_steps_per_s", f"{n} envs ({'SubprocVecEnv' if n > 1 else 'DummyVecEnv'})",
+                  n if n > 1 else 0)
+    if args.n_envs:
+        best = max(results[f"vec_{n}_steps_per_s"] for n in args.n_envs)
+        results["best_scaling"] = best / results["single_env_steps_per_s"]  # SubprocVecEnv rows, as before
+    from cpgwalk.envs.batched_vec_env import BatchedSubprocVecEnv
+
+    for w, k in batched:
+        venv = BatchedSubprocVecEnv([lambda: PushTask(task.make_env(), task) for _ in range(w * k)], n_workers=w)
+        bench_vec(venv, w * k, f"batched_{w}x{k}_steps_per_s",
+                  f"{w} workers x {k} envs (BatchedSubprocVecEnv)", w)
+    if batched:
+        best = max(results[f"batched_{w}x{k}_steps_per_s"] for w, k in batched)
+        results["best_batched_scaling"] = best / results["single_env_steps_per_s"]
     if args.json:
         atomic_write_text(args.json, json.dumps(results, indent=2) + "\n")
     return 0
@@ -887,7 +968,8 @@ def cmd_summarize(args: argparse.Namespace) -> int:
                                        "success_difference_ci95", "paired_outcomes", "wall_s")}
         out[key].update(evaluation_file=str(f), policy_file=ev["policy_file"], command=ev["command"],
                          train={k: run.get(k) for k in ("timesteps", "timesteps_requested", "train_wall_s",
-                                                        "train_steps_per_s", "n_envs", "vec_env", "command")})
+                                                        "train_steps_per_s", "n_envs", "vec_env", "vec_workers",
+                                                        "command")})
     for algo in ALGOS:  # several seeds of one policy: pooled success rates (the pushes are independent draws)
         runs = [v for k, v in out.items() if k == algo or k.startswith(f"{algo}_seed")]
         if len(runs) > 1:
@@ -923,7 +1005,11 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     t.add_argument("--max-minutes", type=float, default=None, help="stop (and save) after this wall time")
     t.add_argument("--n-envs", type=int, default=None, help="parallel envs (default: n_envs of the YAML)")
     t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--vec", choices=("subproc", "dummy"), default="subproc")
+    t.add_argument("--vec", choices=VEC_CHOICES, default="batched",
+                   help="vectorised env: batched (default; --workers processes, each stepping a group of the envs "
+                        "per message), subproc (SB3's SubprocVecEnv, a process per env) or dummy (in-process)")
+    t.add_argument("--workers", type=int, default=None,
+                   help="worker processes of --vec batched (default min(n_envs, CPU count))")
     t.add_argument("--hyperparams", type=Path, default=None, help="RL Zoo YAML (default hyperparams/ALGO.yml)")
     t.add_argument("--task", type=Path, default=HYPERPARAMS / "task.yml", help=task_help)
     t.add_argument("--set", action="append", metavar="KEY=VALUE", help="override one hyper-parameter (YAML value)")
@@ -941,7 +1027,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
     b = sub.add_parser("bench", help="env steps/s, 1 env and vectorised")
     b.add_argument("--task", type=Path, default=HYPERPARAMS / "task.yml", help=task_help)
-    b.add_argument("--n-envs", type=int, nargs="+", default=[2, 4])
+    b.add_argument("--n-envs", type=int, nargs="*", default=[2, 4], help="SubprocVecEnv sizes (default 2 4)")
+    b.add_argument("--batched", nargs="*", default=["2x2", "2x4"], metavar="WxK",
+                   help="BatchedSubprocVecEnv setups: W workers with K envs each (default 2x2 2x4)")
     b.add_argument("--seconds", type=float, default=10.0, help="measuring time per setup (default 10)")
     b.add_argument("--json", type=Path, default=None)
 

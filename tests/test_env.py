@@ -84,6 +84,13 @@ def test_import_cpgwalk_registers_the_env_but_loads_nothing_of_it(import_probe):
     assert not {"numba", "cma", "dask", "torch", "stable_baselines3"} & mods
 
 
+def test_env_and_vec_worker_do_not_import_sb3_or_torch(import_probe):
+    """The env package and the worker of ``BatchedSubprocVecEnv`` run with stable-baselines3 and PyTorch
+    unimportable (a worker process starts without them); only ``cpgwalk.envs.batched_vec_env`` needs SB3."""
+    mods = import_probe(["cpgwalk.envs", "cpgwalk.envs.vec_worker"], blocked=("stable_baselines3", "torch"))
+    assert "cpgwalk.envs.vec_worker" in mods and "cpgwalk.envs.batched_vec_env" not in mods
+
+
 def test_import_config_is_lean(import_probe):
     """``import cpgwalk.config`` compiles and imports nothing heavy (issue 13)."""
     mods = import_probe(["cpgwalk.config"])

@@ -158,3 +158,126 @@ def test_short_training_improves_over_its_initial_policy(tmp_path):
     assert last["return_mean"] > first["return_mean"] + 1.0, (first, last)
     assert (out / "policy.zip").exists() and (out / "vecnormalize.pkl").exists()
     assert (out / "learning_curve.png").stat().st_size > 10_000
+
+
+# --------------------------------------------------------------------------------- batched vectorised env
+def _short_env():
+    """The residual env with 25-step episodes (and random actions that sometimes fell it): resets happen often."""
+    import gymnasium as gym
+
+    import cpgwalk  # noqa: F401  (registers the env)
+
+    return gym.make("cpgwalk/CPGWalk-v0", action_mode="residual", max_episode_steps=25)
+
+
+def _rollout(venv, steps: int):
+    venv.seed(11)
+    venv.set_options([{}, {"push": {"force_N": 80.0, "start_s": 0.1, "duration_s": 0.1}}, {}, {}, {}])
+    out = [("reset", venv.reset(), [dict(i) for i in venv.reset_infos])]
+    rng = np.random.default_rng(0)
+    for _ in range(steps):
+        act = rng.uniform(-1.0, 1.0, (venv.num_envs, *venv.action_space.shape)).astype(np.float32)
+        obs, rew, done, infos = venv.step(act)
+        out.append((obs, rew, done, infos, [dict(i) for i in venv.reset_infos]))
+    return out
+
+
+def test_batched_vec_env_equals_dummy_vec_env_bit_for_bit():
+    """5 envs in 2 workers (groups of 3 and 2), 200 steps with auto-resets: the same arrays, dtypes, infos
+    (terminal observations included) and reset infos as DummyVecEnv over the same env functions and seeds."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from cpgwalk.envs.batched_vec_env import BatchedSubprocVecEnv
+
+    venv = BatchedSubprocVecEnv([_short_env] * 5, n_workers=2)
+    try:
+        assert venv.groups == [(0, 3), (3, 5)] and venv.n_workers == 2 and venv.num_envs == 5
+        got = _rollout(venv, 200)
+    finally:
+        venv.close()
+    ref_venv = DummyVecEnv([_short_env] * 5)
+    ref = _rollout(ref_venv, 200)
+    ref_venv.close()
+    assert got[0][1].dtype == ref[0][1].dtype and np.array_equal(got[0][1], ref[0][1])
+    assert got[0][2] == ref[0][2]
+    resets = 0
+    for (obs, rew, done, infos, rinfos), (obs0, rew0, done0, infos0, rinfos0) in zip(got[1:], ref[1:], strict=True):
+        for a, b in ((obs, obs0), (rew, rew0), (done, done0)):
+            assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+        assert len(infos) == len(infos0) == 5
+        for i, i0 in zip(infos, infos0, strict=True):
+            assert i.keys() == i0.keys()
+            for k in i:
+                if isinstance(i[k], np.ndarray):
+                    assert i[k].tobytes() == i0[k].tobytes(), k
+                else:
+                    assert i[k] == i0[k], k
+        assert rinfos == rinfos0
+        resets += int(done.sum())
+    assert resets >= 30  # 25-step episodes or earlier falls: every env was reset several times
+
+
+def test_batched_vec_env_attributes_methods_and_close():
+    from gymnasium.wrappers import TimeLimit
+    from stable_baselines3.common.monitor import Monitor
+
+    from cpgwalk.envs.batched_vec_env import BatchedSubprocVecEnv
+
+    venv = BatchedSubprocVecEnv([_short_env] * 3, n_workers=2)
+    procs = list(venv.processes)
+    assert all(p.is_alive() for p in procs) and len(procs) == 2
+    # across workers, in the order asked for (groups (0, 2) and (2, 3))
+    assert venv.get_attr("dt") == [0.01] * 3
+    venv.set_attr("tag", "x", indices=[2])
+    venv.set_attr("tag", "y", indices=[0, 1])
+    assert venv.get_attr("tag", indices=[2, 0, 1]) == ["x", "y", "y"]
+    assert venv.env_method("get_wrapper_attr", "tag", indices=[1, 2]) == ["y", "x"]
+    assert venv.env_is_wrapped(TimeLimit) == [True] * 3 and venv.env_is_wrapped(Monitor, indices=2) == [False]
+    assert venv.has_attr("dt") and not venv.has_attr("no_such_attribute")
+    with pytest.raises(AttributeError, match="no_such_attribute"):  # raised in the worker, re-raised here
+        venv.get_attr("no_such_attribute", indices=[2])
+    venv.seed(0)
+    assert venv.reset().shape == (3, *venv.observation_space.shape)  # the workers still serve
+    venv.close()
+    venv.close()  # a second close does nothing
+    assert venv.closed and not any(p.is_alive() for p in procs)
+
+
+@pytest.mark.parametrize("n_workers", [0, 4, 1.5])
+def test_batched_vec_env_bad_worker_count_is_one_clear_error(n_workers):
+    from cpgwalk.envs.batched_vec_env import BatchedSubprocVecEnv
+
+    with pytest.raises(ValueError) as err:
+        BatchedSubprocVecEnv([_short_env] * 3, n_workers=n_workers)
+    msg = str(err.value)
+    assert "\n" not in msg and msg.startswith("n_workers must be an integer from 1 to the number of envs (3)")
+
+
+@pytest.mark.parametrize("extra,msg", [
+    (["--n-envs", "2", "--workers", "3"], "error: --workers must be from 1 to the number of envs (2), got 3"),
+    (["--n-envs", "2", "--workers", "0"], "error: --workers must be from 1 to the number of envs (2), got 0"),
+    (["--n-envs", "2", "--vec", "subproc", "--workers", "2"], "error: --workers applies to --vec batched only"),
+])
+def test_train_bad_workers_is_one_line_exit_2(tmp_path, capsys, extra, msg):
+    ex = _module()
+    task = tmp_path / "task.yml"
+    task.write_text(TINY_TASK)
+    assert ex.main(["train", "--algo", "ppo", "--out", str(tmp_path / "run"), "--task", str(task), *extra]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(msg), lines
+    assert not (tmp_path / "run").exists()
+
+
+def test_train_records_the_batched_vec_env(tmp_path):
+    """``train --vec batched --workers 2`` on 4 envs trains and records its vec env and workers in run.json."""
+    task = tmp_path / "task.yml"
+    task.write_text(TINY_TASK)
+    out = tmp_path / "run"
+    p = _run("train", "--algo", "ppo", "--out", out, "--task", task, "--timesteps", 128, "--n-envs", 4,
+             "--vec", "batched", "--workers", 2, "--set", "n_steps=32", "--set", "batch_size=64",
+             "--set", "n_epochs=1", "--set", "policy_kwargs={net_arch: [16]}", timeout=170)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "4 BatchedSubprocVecEnv envs in 2 worker processes" in p.stderr
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["vec_env"] == "BatchedSubprocVecEnv" and meta["vec_workers"] == 2 and meta["n_envs"] == 4
+    assert meta["timesteps"] >= 128

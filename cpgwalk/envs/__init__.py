@@ -6,6 +6,9 @@
 * :class:`~cpgwalk.envs.walk.CPGWalkEnv` -- the walking task (observation, action modes, reward, termination).
 * :mod:`cpgwalk.envs.renderer` -- the env's frames (``rgb_array`` and ``human``), separate from the task.
 * :mod:`cpgwalk.envs.video` -- run an episode and save it as a GIF or MP4.
+* :mod:`cpgwalk.envs.batched_vec_env` -- ``BatchedSubprocVecEnv``, a stable-baselines3 ``VecEnv`` whose worker
+  processes (:mod:`cpgwalk.envs.vec_worker`) each step a group of envs per message; needs the RL extra and is
+  not imported here.
 """
 
 from __future__ import annotations
