@@ -551,11 +551,13 @@ def cmd_train(args: argparse.Namespace) -> int:
     normalize = hp.get("normalize", False)
     norm_kwargs = normalize if isinstance(normalize, dict) else ({} if normalize else None)
     algo_kwargs = {k: v for k, v in hp.items() if k not in ZOO_RUNNER_KEYS}
+    overrides: dict[str, Any] = {}
     for kv in args.set or []:
         key, sep, val = kv.partition("=")
         if not sep:
             raise UsageError(f"--set {kv!r}: use KEY=VALUE")
-        algo_kwargs[key] = yaml.safe_load(val)
+        overrides[key] = yaml.safe_load(val)
+    algo_kwargs.update(overrides)
     policy_kwargs = dict(algo_kwargs.pop("policy_kwargs", {}) or {})
     residual_init = bool(algo_kwargs.pop("residual_init", args.algo == "sac"))
 
@@ -597,8 +599,13 @@ def cmd_train(args: argparse.Namespace) -> int:
             venv = VecNormalize.load(str(args.resume / prev["vecnormalize"]), venv)
             venv.training = True
             norm_kwargs = {}
-        model = algo_cls.load(args.resume / "policy.zip", env=venv, device=args.device)
-        hp = prev["hyperparams"]
+        if "policy_kwargs" in overrides:
+            venv.close()
+            raise UsageError("--set policy_kwargs cannot change the network of a resumed run")
+        # --set on resume replaces the saved attributes (e.g. n_steps=128 for 32 envs: the same 4096-step rollout)
+        model = algo_cls.load(args.resume / "policy.zip", env=venv, device=args.device,
+                              custom_objects=dict(overrides) or None)
+        hp = {**prev["hyperparams"], **overrides}
         task_cb = dataclasses.replace(task, curriculum_start=1.0)  # the curriculum was done in that run
     else:
         if norm_kwargs is not None:

@@ -1,0 +1,88 @@
+# Ankle pipeline (issue 14): the harness homotopy of configs/pipeline_human.yaml run again from
+# configs/tuned_knee.yaml, against its toe-walking. Run by
+#   python -m optimize.pipeline configs/pipeline_ankle.yaml --out runs/pipeline_ankle --workers 2
+# Start: tuned_knee with SO's and GC's late-swing pulse (pulse 5, which plantarflexes the foot before heel
+# contact) cut and TA's swing pulse lowered from 1.31 to 0.6; without help that start falls within 1 s, in the
+# harness at 50 % it walks with the ankle dorsiflexed at contact. The kinematics term counts the ankle twice
+# (objective.kinematics_joints, our choice); the harness is lowered 50 -> 20 % -> 20 % weaning -> off.
+# NEGATIVE RESULT (issue 14, session 6; README "Against tuned_knee's toe-walking"). Stage wall times on 2 cores:
+# harness50 198 s, harness20 42 s, wean 186 s, wean2 162 s, alone 5 s, alone_none 177 s. The reset-free stage
+# alone_none reaches ankle RMS 0.21 rad, but the stage 'unassisted' (calibrated resets, mode both) found no
+# walking candidate in 13 generations (312 evaluations) and was stopped, so verify and finalize never ran.
+stages:
+  - name: harness50
+    kind: tune
+    base: configs/tuned_knee.yaml
+    set: {nervous.phase_reset.mode: none,
+          nervous.weights.SO: [0.1455, 1.1242, 0.333, 0.0, 0.0], nervous.weights.GC: [0.883, 0.708, 0.576, 0.0057, 0.0],
+          nervous.weights.TA: [0.0003, 0.372, 0.414, 0.6, 0.29],
+          nervous.tracking.support.damping_x_N_s_m: 150.0, nervous.tracking.support.speed_m_s: 1.4,
+          nervous.tracking.support.stiffness_y_N_m: 5000.0, nervous.tracking.support.damping_y_N_s_m: 500.0,
+          nervous.tracking.support.height_m: 0.92, nervous.tracking.support.stiffness_pitch_N_m_rad: 150.0,
+          nervous.tracking.support.damping_pitch_N_m_s_rad: 15.0}
+    tune_config: configs/tune_harness_fine.yaml
+    tune_set: {objective.kinematics_joints.ankle: 2.0}
+    generations: 30
+    popsize: 24
+    seed: 31
+  - name: harness20
+    kind: tune
+    set: {nervous.tracking.support.damping_x_N_s_m: 60.0, nervous.tracking.support.stiffness_y_N_m: 2000.0,
+          nervous.tracking.support.damping_y_N_s_m: 200.0, nervous.tracking.support.stiffness_pitch_N_m_rad: 60.0,
+          nervous.tracking.support.damping_pitch_N_m_s_rad: 6.0}
+    tune_config: configs/tune_harness_fine.yaml
+    tune_set: {objective.kinematics_joints.ankle: 2.0}
+    generations: 30
+    popsize: 24
+    seed: 32
+  - name: wean
+    kind: tune
+    tune_config: configs/tune_harness_wean.yaml
+    tune_set: {objective.kinematics_joints.ankle: 2.0}
+    generations: 30
+    popsize: 24
+    seed: 33
+  - name: wean2                 # the first 30 weaning generations gave 4 of 720 candidates that walk 10 s alone,
+    kind: tune                  #  all in the last three; 30 more
+    tune_config: configs/tune_harness_wean.yaml
+    tune_set: {objective.kinematics_joints.ankle: 2.0}
+    generations: 30
+    popsize: 24
+    seed: 35
+  - name: alone                 # the weaning candidates that walked the whole 10 s without the harness, checked
+    kind: verify                #  for 12 s without it (from wean2's best.yaml, which falls alone, the last stage
+    top: 12                     #  had 0 of 432 candidates walking)
+    seconds: 12
+    modes: [none]
+    unassisted: true
+    speed: [0.9, 1.6]           # a start for the next stage, not a result: slower and more pitched than the
+    pitch: 0.4                  #  shipped box allows (the candidates walk with |pitch| 0.34-0.39 rad)
+  - name: alone_none
+    kind: tune
+    set: {nervous.phase_reset.mode: none, nervous.tracking.support.damping_x_N_s_m: 0.0,
+          nervous.tracking.support.stiffness_y_N_m: 0.0, nervous.tracking.support.damping_y_N_s_m: 0.0,
+          nervous.tracking.support.stiffness_pitch_N_m_rad: 0.0, nervous.tracking.support.damping_pitch_N_m_s_rad: 0.0}
+    tune_config: configs/tune_ankle_none.yaml
+    generations: 50
+    popsize: 24
+    seed: 36
+  - name: unassisted
+    kind: tune
+    set: {nervous.phase_reset.mode: both, nervous.tracking.support.damping_x_N_s_m: 0.0,
+          nervous.tracking.support.stiffness_y_N_m: 0.0, nervous.tracking.support.damping_y_N_s_m: 0.0,
+          nervous.tracking.support.stiffness_pitch_N_m_rad: 0.0, nervous.tracking.support.damping_pitch_N_m_s_rad: 0.0}
+    tune_config: configs/tune_ankle.yaml
+    generations: 60
+    popsize: 24
+    seed: 34
+  - name: verify
+    kind: verify
+    top: 12
+    seconds: 60
+    modes: [both, none, 'off', contact]
+    calibrate: true
+    speed: [1.0, 1.6]
+  - name: finalize
+    kind: finalize
+    out: runs/pipeline_ankle/tuned_ankle.yaml
+    set: {nervous.phase_reset.mode: both}
