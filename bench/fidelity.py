@@ -239,13 +239,18 @@ came within 5 s or later)."""
 
 def choose(results: dict, steps: list[float], gate: str = "walked") -> dict:
     """The largest step that passes both gates for every config (see the module docstring), for each reading
-    of the Fig. 7 gate (:data:`GATES`); ``fast_dt_s`` is the one of ``gate``."""
+    of the Fig. 7 gate (:data:`GATES`); ``fast_dt_s`` is the one of ``gate``. ``per_config`` holds the largest
+    passing step of each config alone (the value for that config's ``integrator.fast_dt_s``: each shipped gait
+    carries the step its own study allows)."""
     out = {"gates": {"fig7_agreement_min": GRID_GATE, "gait_rel_err_max": GAIT_GATE}, "fig7_gate": gate,
            "by_gate": {}}
     for name in GATES:
         out["by_gate"][name] = _choose(results, steps, name)
+        out["by_gate"][name]["per_config"] = {label: _choose({label: r}, steps, name)["fast_dt_s"]
+                                              for label, r in results.items()}
     out["per_step"] = out["by_gate"][gate]["per_step"]
     out["fast_dt_s"] = out["by_gate"][gate]["fast_dt_s"]
+    out["per_config"] = out["by_gate"][gate]["per_config"]
     return out
 
 
@@ -273,8 +278,10 @@ def _choose(results: dict, steps: list[float], gate: str) -> dict:
 
 
 # =============================================================================================== plot
-def plot(results: dict, steps: list[float], chosen: float | None, path: Path) -> None:
-    """Error against speed-up: largest gait-measure error [%] and Fig. 7 disagreement [%], per config."""
+def plot(results: dict, steps: list[float], chosen: float | None, path: Path,
+         per_config: dict[str, float | None] | None = None) -> None:
+    """Error against speed-up: largest gait-measure error [%] and Fig. 7 disagreement [%], per config (one
+    colour per config; ``per_config``: each config's own fast step, named in the title)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -283,7 +290,8 @@ def plot(results: dict, steps: list[float], chosen: float | None, path: Path) ->
     from cpgwalk.plots import save_figure
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for label, r in results.items():
+    for ci, (label, r) in enumerate(results.items()):
+        colour = f"C{ci}"
         x = [r["rtf"][_key(dt)]["speedup"] for dt in steps]
         gait = []
         for dt in steps:
@@ -292,10 +300,10 @@ def plot(results: dict, steps: list[float], chosen: float | None, path: Path) ->
             gait.append(100 * max(errs) if errs else math.nan)
         grid = [100 * (1 - r["grid"][_key(dt)]["agreement"]) for dt in steps]
         walked = [100 * (1 - r["grid"][_key(dt)]["agreement_walked"]) for dt in steps]
-        axes[1].plot(x, walked, "s--", label=f"{label}: walked / not walked")
+        axes[1].plot(x, walked, "s--", color=colour, alpha=0.6, label=f"{label}: walked / not walked")
         for ax, y, first, lab in ((axes[0], gait, 1, label), (axes[1], grid, 0, f"{label}: outcome class")):
             yplot = [min(v, 1e3) if math.isfinite(v) else 1e3 for v in y][first:]  # the reference has no error
-            ax.plot(x[first:], yplot, "o-", label=lab)
+            ax.plot(x[first:], yplot, "o-", color=colour, label=lab)
             for xi, yi, dt in zip(x[first:], yplot, steps[first:], strict=True):
                 ax.annotate(f"{dt * 1e3:g} ms", (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=8)
     axes[0].axhline(100 * GAIT_GATE, color="r", ls="--", lw=1, label="gate 1 %")
@@ -309,8 +317,12 @@ def plot(results: dict, steps: list[float], chosen: float | None, path: Path) ->
         ax.set_xlabel("speed-up over 0.1 ms (single core, side by side)")
         ax.legend(fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle("integration step: error against speed-up" + (f"; chosen fast step {chosen * 1e3:g} ms"
-                                                               if chosen else "; no step passes both gates"))
+    title = "integration step: error against speed-up" + (f"; fast step for all {chosen * 1e3:g} ms"
+                                                           if chosen else "; no step passes both gates")
+    if per_config:
+        title += " (" + ", ".join(f"{k}: {v * 1e3:g} ms" if v else f"{k}: none"
+                                  for k, v in per_config.items()) + ")"
+    fig.suptitle(title)
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)
@@ -409,11 +421,12 @@ def main(argv: list[str] | None = None) -> int:
         "configs": results}
     if not a.no_experiments:
         out["choice"] = choose(results, steps, a.fig7_gate)
-        print(f"fast step: {out['choice']['fast_dt_s']} s", file=sys.stderr)
+        print(f"fast step: {out['choice']['fast_dt_s']} s for all configs; per config: "
+              + ", ".join(f"{k} {v} s" for k, v in out["choice"]["per_config"].items()), file=sys.stderr)
     out["wall_s"] = time.perf_counter() - t_all
     write_json(a.json, out)
     if not a.no_experiments:
-        plot(results, steps, out["choice"]["fast_dt_s"], a.json.with_suffix(".png"))
+        plot(results, steps, out["choice"]["fast_dt_s"], a.json.with_suffix(".png"), out["choice"]["per_config"])
     print(f"wrote {a.json} ({out['wall_s']:.0f} s)", file=sys.stderr)
     return 0
 

@@ -47,7 +47,7 @@ integrator:
   method: rk4                         # Sect. 2.1: fourth-order Runge-Kutta
   dt_s: 1.0e-4                        # Sect. 2.1: 0.1 ms (the reference)
   record_dt_s: 1.0e-3
-  fast_dt_s: 2.5e-4                   # our choice: the step of --fast, from bench/fidelity.py (docs/fidelity/)
+  fast_dt_s: 2.5e-4                   # our choice: the first study's step (docs/fidelity/fidelity_tuned_nonneutral.json); this config does not walk, so it has no study of its own
 scenario:
   duration_s: 10.0
   initial_state: winter_heel_contact

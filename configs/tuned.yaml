@@ -112,7 +112,7 @@ integrator:
   method: rk4
   dt_s: 0.0001
   record_dt_s: 0.001
-  fast_dt_s: 0.00025
+  fast_dt_s: 0.0005                   # bench/fidelity.py choice.per_config (docs/fidelity/fidelity.json)
 scenario:
   duration_s: 10.0
   initial_state: winter_heel_contact

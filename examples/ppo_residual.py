@@ -769,6 +769,9 @@ def plot_learning_curve(run_dir: Path) -> Path:
         rows.sort(key=lambda r: float(r["t"]))
         lengths = np.array([int(r["l"]) for r in rows])
         steps = np.cumsum(lengths)  # all envs together, in wall-clock order of episode ends
+        # a resumed run whose earlier monitor files are not at hand (e.g. a committed policy folder): its
+        # episodes are placed at the end, so that the last one ends at the run's total step count
+        steps += max(0, int(meta.get("timesteps", 0)) - int(steps[-1]) - n_envs * int(meta.get("max_episode_steps", 0)))
         ret = np.array([float(r["r"]) for r in rows])
         succ = np.array([r["is_success"] == "True" for r in rows], float)
         w = max(1, min(100, len(rows) // 10))
@@ -960,7 +963,8 @@ def cmd_video(args: argparse.Namespace) -> int:
 # ============================================================================================ summarize
 def cmd_summarize(args: argparse.Namespace) -> int:
     """Join evaluation JSONs (one per algorithm), their run.json and a bench JSON into one results file."""
-    out: dict[str, Any] = {"note": "numbers from the committed commands; see docs/rl/README_section.md"}
+    out: dict[str, Any] = {"note": "numbers from the committed commands; see the README's reinforcement-learning "
+                                   "section"}
     for f in args.evals:
         if not f.is_file():
             raise UsageError(f"{f} not found")

@@ -15,14 +15,20 @@ from cpgwalk.experiments.cache import cell_key, without_fast_step
 from cpgwalk.fast import REFERENCE_DT_S, fast_info, fast_overrides
 
 ROOT = Path(__file__).resolve().parents[1]
-TUNED = str(ROOT / "configs" / "tuned_nonneutral.yaml")  # the gait of the fidelity study and of these pins
+TUNED = str(ROOT / "configs" / "tuned.yaml")  # the default gait: one of the fidelity study's and these pins
 
 
 def test_fast_step_is_the_studys_choice_and_checked():
     cfg = load_config(TUNED)
     assert cfg.integrator.dt_s == REFERENCE_DT_S
     study = json.loads((ROOT / "docs" / "fidelity" / "fidelity.json").read_text())
-    assert cfg.integrator.fast_dt_s == study["choice"]["fast_dt_s"] == load_config("paper").integrator.fast_dt_s
+    for name in ("tuned", "tuned_knee"):  # each shipped gait carries the largest step its own study passes
+        assert load_config(name).integrator.fast_dt_s == study["choice"]["per_config"][name]
+        v = study["choice"]["per_step"][f"{study['choice']['per_config'][name]:g}"]
+        assert not [r for r in v["reasons"] if r.startswith(name + ":") or r.startswith(name + "/")]
+    assert study["choice"]["fast_dt_s"] == min(study["choice"]["per_config"].values())  # one step for all
+    old = json.loads((ROOT / "docs" / "fidelity" / "fidelity_tuned_nonneutral.json").read_text())
+    assert load_config("tuned_nonneutral").integrator.fast_dt_s == old["choice"]["fast_dt_s"]
     over = fast_overrides(TUNED, {"nervous.phase_reset.mode": "none"})
     assert over == {"nervous.phase_reset.mode": "none", "integrator.dt_s": cfg.integrator.fast_dt_s}
     with pytest.raises(ConfigError, match="exclude each other"):
@@ -69,11 +75,11 @@ def _push_outcomes(tmp_path: Path, dt: float, grid: str, modes: str) -> dict[tup
             for r in read_csv(out / "grid" / "results.csv")}
 
 
-# Pinned from docs/fidelity/fidelity.json (the full protocol: warm-up 5 s, window 10 s, the config's reset
-# phases): the same outcome at 0.1 ms and at the fast step.
-PINNED_SMALL = {("both", -8.0, 0.0): "fell_early", ("both", -2.0, 0.0): "walked"}
-PINNED_SLOW = {("none", -6.0, 40.0): "walked", ("none", 10.0, 60.0): "walked", ("off", -10.0, 0.0): "fell_early",
-               ("off", 6.0, 40.0): "walked", ("both", 4.0, 40.0): "fell_late", ("both", 10.0, 80.0): "fell_early"}
+# Pinned from docs/fidelity/fidelity.json, configs/tuned.yaml (the full protocol: warm-up 5 s, window 10 s, the
+# config's reset phases): the same outcome at 0.1 ms and at the fast step.
+PINNED_SMALL = {("both", -8.0, 0.0): "fell_early", ("both", -4.0, 0.0): "walked"}
+PINNED_SLOW = {("none", -10.0, 40.0): "fell_early", ("none", -8.0, 20.0): "walked", ("off", -10.0, 80.0): "fell_late",
+               ("off", -8.0, 40.0): "fell_early", ("both", -10.0, 40.0): "fell_early", ("both", -6.0, 60.0): "walked"}
 
 
 def _check_pinned(tmp_path: Path, pinned: dict, whole_grid: bool) -> None:
