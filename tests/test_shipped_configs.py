@@ -138,7 +138,7 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
     assert {n for n, k in kinds.items() if k == "body"} == {n for n in shipped.names() if n.startswith("body/")}
     assert {n for n, k in kinds.items() if k == "tune"} == {n for n in shipped.names() if n.startswith("tune")
                                                              and not n.startswith("tuned")}
-    assert {n for n, k in kinds.items() if k == "pipeline"} == {"pipeline_neutral", "pipeline_human"}
+    assert {n for n, k in kinds.items() if k == "pipeline"} == {"pipeline_neutral", "pipeline_human", "pipeline_ankle"}
 
 
 def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, capsys):
