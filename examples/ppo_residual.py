@@ -770,8 +770,10 @@ def plot_learning_curve(run_dir: Path) -> Path:
         lengths = np.array([int(r["l"]) for r in rows])
         steps = np.cumsum(lengths)  # all envs together, in wall-clock order of episode ends
         # a resumed run whose earlier monitor files are not at hand (e.g. a committed policy folder): its
-        # episodes are placed at the end, so that the last one ends at the run's total step count
-        steps += max(0, int(meta.get("timesteps", 0)) - int(steps[-1]) - n_envs * int(meta.get("max_episode_steps", 0)))
+        # episodes are shifted to the end, so that the last one ends at most one episode per env (the episodes
+        # still running when training stopped) before the run's total step count; no shift when all are there
+        unfinished = n_envs * int(meta.get("max_episode_steps", 0))
+        steps += max(0, int(meta.get("timesteps", 0)) - int(steps[-1]) - unfinished)
         ret = np.array([float(r["r"]) for r in rows])
         succ = np.array([r["is_success"] == "True" for r in rows], float)
         w = max(1, min(100, len(rows) // 10))
@@ -873,7 +875,7 @@ def _workers_x_envs(text: str) -> tuple[int, int]:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     task = Task.load(args.task)
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+    import stable_baselines3  # noqa: F401  (fail before any timing when the RL extra is missing)
 
     if args.seconds <= 0:
         raise UsageError("--seconds must be > 0")
@@ -922,10 +924,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return sps
 
     for n in args.n_envs:
-        venv = SubprocVecEnv([lambda: PushTask(task.make_env(), task) for _ in range(n)]) if n > 1 else \
-            DummyVecEnv([lambda: PushTask(task.make_env(), task)])
-        bench_vec(venv, n, f"vec_{n}_steps_per_s", f"{n} envs ({'SubprocVecEnv' if n > 1 else 'DummyVecEnv'})",
-                  n if n > 1 else 0)
+        venv, workers = make_vec_env("subproc", [lambda: PushTask(task.make_env(), task) for _ in range(n)])
+        bench_vec(venv, n, f"vec_{n}_steps_per_s", f"{n} envs ({type(venv).__name__})", workers)
     if args.n_envs:
         best = max(results[f"vec_{n}_steps_per_s"] for n in args.n_envs)
         results["best_scaling"] = best / results["single_env_steps_per_s"]  # SubprocVecEnv rows, as before

@@ -73,13 +73,18 @@ def test_the_shipped_config_is_the_reference_step_and_flat_ground():
     assert cfg.nervous.tracking.kp_per_m == 0.0 and cfg.nervous.tracking.kd_s_per_m == 0.0  # no scaffold left
 
 
-@pytest.mark.parametrize("mode", MODES)
-def test_the_shipped_gait_walks_60_s_in_every_mode(summaries, mode):
-    s = summaries[mode]
+def _assert_walks_60_s(s: dict, min_speed_mps: float) -> None:
+    """The 60 s walk of a shipped gait: no fall, speed in [min_speed_mps, 1.6] m/s, cycle 0.95-1.05 s over at
+    least 100 cycles, |trunk pitch| <= 0.2 rad."""
     assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0)
-    assert 1.2 <= s["mean_speed_mps"] <= 1.6
+    assert min_speed_mps <= s["mean_speed_mps"] <= 1.6
     assert 0.95 <= s["gait_cycle_s"] <= 1.05 and s["n_cycles"] >= 100
     assert s["trunk_pitch_max_abs_rad"] <= 0.2
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_the_shipped_gait_walks_60_s_in_every_mode(summaries, mode):
+    _assert_walks_60_s(summaries[mode], 1.2)
 
 
 @pytest.mark.parametrize("mode", ("off", "contact", "both"))
@@ -91,10 +96,7 @@ def test_the_shipped_resets_are_neutral(summaries, mode):
 @pytest.mark.parametrize("mode", MODES)
 def test_the_knee_flexing_gait_walks_60_s_with_neutral_resets(knee_summaries, mode):
     s = knee_summaries[mode]
-    assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0)
-    assert 1.0 <= s["mean_speed_mps"] <= 1.6
-    assert 0.95 <= s["gait_cycle_s"] <= 1.05 and s["n_cycles"] >= 100
-    assert s["trunk_pitch_max_abs_rad"] <= 0.2
+    _assert_walks_60_s(s, 1.0)
     if mode != "none":
         assert s["reset_jump_rad"] <= 0.05
 
