@@ -66,6 +66,14 @@ stages:
     generations: 50
     popsize: 24
     seed: 36
+  - name: regular               # the reset-free gait again, now also scored on how repeatable the oscillator
+    kind: tune                  #  phase is at foot-off / foot-contact + tau (objective.terms.phase_spread): the
+    set: {nervous.phase_reset.mode: none}  # alone_none best scatters its foot-off phases (circular std 0.28 rad
+    tune_config: configs/tune_ankle_none.yaml  #  vs tuned_knee's 0.13), so no fixed reset phase is neutral
+    tune_set: {objective.terms.phase_spread.weight: 10.0, objective.terms.phase_spread.tol: 0.05}
+    generations: 60
+    popsize: 24
+    seed: 37
   - name: unassisted
     kind: tune
     set: {nervous.phase_reset.mode: both, nervous.tracking.support.damping_x_N_s_m: 0.0,

@@ -40,11 +40,14 @@ class ExecutorHandle:
 def open_executor(workers: int | None = None, scheduler: str | None = None) -> ExecutorHandle:
     """The executor for ``workers`` local processes (default: all cores; 1: this process) or, with
     ``scheduler``, for a dask.distributed cluster (``workers`` is then ignored)."""
+    from .sim.warm import compile_core
+
     if scheduler:
         try:
             from distributed import Client
         except ImportError as exc:  # pragma: no cover - a core dependency
             raise RuntimeError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
+        compile_core()  # workers on this machine then only read numba's cache (cpgwalk.sim.warm)
         client = Client(scheduler, set_as_default=False)
         n = len(client.scheduler_info().get("workers", {}))
         return ExecutorHandle(lambda: client.get_executor(pure=False), f"dask scheduler {scheduler} ({n} workers)",
@@ -54,4 +57,5 @@ def open_executor(workers: int | None = None, scheduler: str | None = None) -> E
         raise ValueError(f"workers = {workers}: must be >= 1")
     if workers == 1:
         return ExecutorHandle(SerialExecutor, "serial (this process)", serial=True)
+    compile_core()
     return ExecutorHandle(lambda: local_pool(workers, "spawn"), f"process pool ({workers} workers)")

@@ -523,6 +523,9 @@ def make_vec_env(kind: str, env_fns: list[Callable[[], gym.Env]], workers: int |
     check_vec_args(kind, workers, n)
     if n == 1 or kind == "dummy":
         return DummyVecEnv(env_fns), 0
+    from cpgwalk.sim.warm import compile_core
+
+    compile_core()  # the worker processes then only read numba's cache (cpgwalk.sim.warm)
     if kind == "subproc":
         return SubprocVecEnv(env_fns), n
     from cpgwalk.envs.batched_vec_env import BatchedSubprocVecEnv

@@ -30,6 +30,10 @@ neutrality   transient (the phase reset to minus the phase just before, wrapped;
 assist       ``(A / tol)^2``, A = mean load of the step-1 body-weight support after the     [0, cap]
              transient (``nervous.tracking.support``; :func:`cpgwalk.measures.support_load`,
              ``total_bw``) [body weights]; 0 when the support is off
+phase_       ``(s / tol)^2``, s = the larger circular standard deviation of the oscillator  [0, cap]
+spread       phase at foot-off + tau and at foot-contact + tau after the transient (both
+             legs pooled; :func:`cpgwalk.experiments.neutral.phase_spread`) [rad]: a phase
+             that repeats from step to step is what neutral resets (App. A.2) need
 ============ ======================================================================= ===========
 
 With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
@@ -59,12 +63,13 @@ from cpgwalk.config import Config, ConfigError
 from .settings import ObjectiveSettings
 
 TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness",
-                               "kinematics", "reset_neutrality", "assist")
-GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality", "assist")
+                               "kinematics", "reset_neutrality", "assist", "phase_spread")
+GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality", "assist",
+                               "phase_spread")
 MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
                                   "stance_fraction", "pitch_rms_rad", "effort", "rms_hip_rad", "rms_knee_rad",
                                   "rms_ankle_rad", "knee_min_rad", "reset_jump_rad", "phi_off_rad", "phi_contact_rad",
-                                  "assist_bw", "push_survived")
+                                  "assist_bw", "push_survived", "phase_spread_rad")
 
 
 @dataclass(frozen=True)
@@ -99,7 +104,7 @@ def _sq(value: float, target: float, tol: float, cap: float) -> float:
 def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) -> dict[str, float]:
     """Measures of one rollout used by the terms (NaN where undefined); ``cfg`` (the rollout's config) is
     needed for the support load (``assist_bw``, 0 without it)."""
-    from cpgwalk.experiments.neutral import reset_jumps
+    from cpgwalk.experiments.neutral import phase_spread, reset_jumps
     from cpgwalk.measures import exact_mean, summarize, support_load
     from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
 
@@ -129,6 +134,8 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
         "phi_contact_rad": math.nan,
         "assist_bw": (support_load(traj, cfg, traj.start_time + obj.transient_s)["total_bw"]
                       if cfg is not None else 0.0),
+        "phase_spread_rad": (phase_spread(traj, cfg, traj.start_time + obj.transient_s)["max"]
+                             if cfg is not None and obj.terms.phase_spread.weight > 0 else math.nan),
     }
 
 
@@ -159,6 +166,8 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "kinematics": _sq(_joint_mean(m, obj.kinematics_joints), 0.0, t.kinematics.tol, t.kinematics.cap),
         "reset_neutrality": _sq(m["reset_jump_rad"], 0.0, t.reset_neutrality.tol, t.reset_neutrality.cap),
         "assist": _sq(m.get("assist_bw", 0.0), 0.0, t.assist.tol, t.assist.cap),
+        "phase_spread": (_sq(m.get("phase_spread_rad", math.nan), 0.0, t.phase_spread.tol, t.phase_spread.cap)
+                         if t.phase_spread.weight > 0 else 0.0),
     }
     if fell and obj.fallen_terms == "cap":
         for k in GAIT_TERMS:

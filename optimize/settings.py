@@ -134,6 +134,7 @@ class Terms:
     kinematics: Term = _term(weight=0.0, target=0.0, tol=0.1)
     reset_neutrality: Term = _term(weight=0.0, target=0.0, tol=0.05)
     assist: Term = _term(weight=0.0, target=0.0, tol=0.05)
+    phase_spread: Term = _term(weight=0.0, target=0.0, tol=0.1)
 
 
 @dataclass(frozen=True)

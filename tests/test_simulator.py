@@ -122,6 +122,28 @@ def test_saved_state_rejected_by_incompatible_config(tmp_path):
         SimState.load(tmp_path / "old.npz")
 
 
+
+def test_a_single_precision_state_file_runs_in_double_precision(tmp_path):
+    """A state saved as float32 / int64 (another tool's file) is widened on load: the run from it is bit for bit
+    the run from the same numbers widened by NumPy, not a float32 integration (the core integrates in the dtype
+    it is given)."""
+    sim = _no_fall(Simulator.from_config(PAPER))
+    sim.step(50)
+    st = sim.get_state()
+    path = tmp_path / "f32.npz"
+    np.savez(path, x=st.x.astype(np.float32), D=st.D, pos_buf=st.pos_buf.astype(np.float32),
+             tac_buf=st.tac_buf.astype(np.int64), dt=st.dt, version=2, nx=L.NX, nd=L.ND)
+    widened = SimState(st.x.astype(np.float32).astype(np.float64), st.D.copy(),
+                       st.pos_buf.astype(np.float32).astype(np.float64), st.tac_buf.astype(np.int64).astype(float),
+                       st.dt)
+    loaded = SimState.load(path)
+    assert all(getattr(loaded, k).dtype == np.float64 for k in ("x", "D", "pos_buf", "tac_buf"))
+    a = _no_fall(Simulator.from_config(PAPER))
+    a.reset(loaded)
+    b = _no_fall(Simulator.from_config(PAPER))
+    b.reset(widened)
+    assert_bit_identical(a.rollout(0.05), b.rollout(0.05))
+    assert a.state.x.dtype == np.float64
 # ------------------------------------------------------------------------------------------ divergence
 def test_blow_up_ends_with_diverged_and_no_nan_in_the_trajectory():
     """An absurd joint servo gain (RK4 is unstable for it at 0.1 ms) switched on mid-run."""
@@ -314,3 +336,34 @@ def test_batch_process_pool_equals_serial():
     # the jobs really differ (otherwise the comparison would prove little)
     assert ser[0]["summary"]["distance_m"] != ser[2]["summary"]["distance_m"]
     assert ser[0]["summary"]["mean_activation_sq"] != ser[3]["summary"]["mean_activation_sq"]
+
+
+@pytest.mark.slow
+def test_compile_core_leaves_workers_nothing_to_compile(tmp_path):
+    """On an empty numba cache, :func:`cpgwalk.sim.warm.compile_core` in the parent writes every entry point a
+    worker uses: a process started afterwards (a tuner evaluation, a rollout of another gait) loads them all
+    and saves nothing (numba's cache debug log), so parallel workers never write the cache at the same time."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba"), "NUMBA_DEBUG_CACHE": "1"}
+    warm = "from cpgwalk.sim.warm import compile_core; compile_core()"
+    first = subprocess.run([sys.executable, "-c", warm], env=env, capture_output=True, text=True, timeout=900)
+    assert first.returncode == 0, first.stderr
+    assert "data saved" in first.stdout + first.stderr  # the cache was empty: the parent compiled and wrote it
+    worker = (
+        "from cpgwalk import Simulator, load_config\n"
+        "from optimize.objective import EvalJob, evaluate\n"
+        "from optimize.settings import load_settings\n"
+        "s = load_settings(None)\n"
+        "cfg = load_config('tuned', overrides={'integrator.dt_s': 5e-4})\n"
+        "r = evaluate(EvalJob(tag=(1, 0), config=cfg, objective=s.objective))\n"
+        "print('status', r['status'])\n"
+        "Simulator.from_config('tuned_knee').rollout(0.05)\n")
+    second = subprocess.run([sys.executable, "-c", worker], env=env, capture_output=True, text=True, timeout=900,
+                            cwd=Path(__file__).resolve().parents[1])
+    out = second.stdout + second.stderr
+    assert second.returncode == 0, out
+    assert "status" in out and "data loaded" in out
+    assert "data saved" not in out and "index saved" not in out, out[-2000:]

@@ -394,6 +394,37 @@ def test_calibration_reads_the_phase_the_core_resets(paper):
     assert std == pytest.approx(0.0917, abs=1e-3) and dev == pytest.approx(0.0916, abs=1e-3)
 
 
+def test_phase_spread_term_is_the_spread_the_calibration_sees():
+    """The ``phase_spread`` measure: in mode none, the circular std the App. A.2 calibration reports for the same
+    walk; in mode both, the circular std of the event log's phases just before the resets (read here directly);
+    the term is (max std / tol)^2, and weight 0 leaves the cost as it was."""
+    from cpgwalk.experiments.neutral import calibration_from, circular_stats, phase_spread
+    from cpgwalk.sim.simulator import Simulator
+    from optimize.objective import gait_measures, term_values
+
+    walker = load_config(TUNED, overrides={"integrator.dt_s": DT, "nervous.phase_reset.mode": "none"})
+    tr = Simulator(walker).rollout(4.0)
+    ps = phase_spread(tr, walker, 1.0)
+    cal = calibration_from(tr, walker, 1.0, 0.0)
+    assert ps["off"] == pytest.approx(cal.stats["off"]["std_rad"], abs=1e-12)
+    assert ps["contact"] == pytest.approx(cal.stats["contact"]["std_rad"], abs=1e-12)
+    assert ps["n_off"] == cal.stats["off"]["n"] >= 4 and ps["max"] == max(ps["off"], ps["contact"])
+    both = load_config(to_dict(walker), overrides={"nervous.phase_reset.mode": "both"})
+    tb = Simulator(both).rollout(4.0)
+    for kind in ("off", "contact"):
+        before = [ph for leg in (0, 1) for t, ph in zip(*tb.reset_phases(kind, leg), strict=True)
+                  if t >= 1.0 + both.nervous.phase_reset.tau_tactile_s]
+        assert len(before) >= 4
+        assert phase_spread(tb, both, 1.0)[kind] == pytest.approx(circular_stats(np.array(before))[1])
+    obj = load_settings(None, overrides={"objective.transient_s": 1.0, "objective.seconds": 4.0,
+                                         "objective.terms.phase_spread": {"weight": 3.0, "tol": 0.05}}).objective
+    m = gait_measures(tr, obj, walker)
+    assert m["phase_spread_rad"] == pytest.approx(ps["max"])
+    assert term_values("walking", m, [], obj)["phase_spread"] == pytest.approx(min(25.0, (ps["max"] / 0.05) ** 2))
+    off = load_settings(None, overrides={"objective.transient_s": 1.0, "objective.seconds": 4.0}).objective
+    assert term_values("walking", gait_measures(tr, off, walker), [], off)["phase_spread"] == 0.0
+
+
 def test_calibrate_reset_command(tmp_path, capsys, paper):
     from cpgwalk.cli import main
 

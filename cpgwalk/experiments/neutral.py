@@ -199,3 +199,44 @@ def reset_jumps(traj, phi_off_rad: float, phi_contact_rad: float, t_from: float 
     out.update(n=int(len(allj)), mean_abs_rad=float(np.mean(np.abs(allj))) if len(allj) else math.nan,
                max_abs_rad=float(np.max(np.abs(allj))) if len(allj) else math.nan)
     return out
+
+
+def phase_spread(traj, cfg: Config, t_from: float = -math.inf) -> dict:
+    """How repeatable each leg oscillator's phase is at its foot events: what App. A.2's neutral resets need.
+
+    A reset to a fixed phase is neutral only if the phase it replaces is the same at every step. For each kind
+    (``off``, ``contact``), the phases of both legs at ``event + tau_tactile`` after ``t_from`` are pooled and
+    their circular standard deviation is taken (:func:`circular_stats`). For a kind that the run resets
+    (``phase_reset.mode`` ``both`` or that kind), the phases are the event log's phases just before each reset
+    (:meth:`~cpgwalk.sim.trajectory.Trajectory.reset_phases`); otherwise they are read from the recorded phase as in
+    :func:`calibration_from` (foot-offs confirmed by ``min_swing_s`` of swing).
+
+    Returns
+    -------
+    dict
+        ``off``, ``contact``: circular std [rad] (NaN with fewer than 2 events); ``max``: the larger of the two
+        (NaN if either is NaN); ``n_off``, ``n_contact``: the event counts.
+    """
+    from ..measures import steps
+
+    pr = cfg.nervous.phase_reset
+    out: dict = {}
+    for kind in ("off", "contact"):
+        parts = []
+        for leg in (0, 1):
+            if pr.mode in (kind, "both"):
+                t, ph = traj.reset_phases(kind, leg)
+                parts.append(ph[t >= t_from + pr.tau_tactile_s])
+            else:
+                contacts, offs = steps(traj, leg)
+                if kind == "off":
+                    offs = offs[traj.end_time - offs >= pr.min_swing_s]
+                times = offs if kind == "off" else contacts
+                sel = times[(times >= t_from) & (times + pr.tau_tactile_s <= traj.end_time)]
+                parts.append(phase_at(traj.t, traj.phi[:, leg], sel + pr.tau_tactile_s))
+        pooled = np.concatenate(parts)
+        out[f"n_{kind}"] = int(len(pooled))
+        out[kind] = circular_stats(pooled)[1] if len(pooled) >= 2 else math.nan
+    out["max"] = max(out["off"], out["contact"]) if not (math.isnan(out["off"]) or math.isnan(out["contact"])) \
+        else math.nan
+    return out

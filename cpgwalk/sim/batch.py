@@ -13,6 +13,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 from ..config import Config
 from ..pools import default_workers, drop_shared_pool, shared_pool, shutdown_pools
+from .warm import compile_core
 
 __all__ = ["RolloutJob", "run_job", "map_jobs", "rollout_batch", "default_workers", "shared_pool",
            "shutdown_pools"]
@@ -53,6 +54,7 @@ def map_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], executor: Executor |
     if executor is None and (workers or default_workers()) <= 1:
         return [fn(j) for j in _bar(jobs, progress, desc)]
     n = workers or default_workers()
+    compile_core()  # the workers then only read numba's cache (cpgwalk.sim.warm)
     ex = executor or shared_pool(n)
     try:
         futs = [ex.submit(fn, j) for j in jobs]

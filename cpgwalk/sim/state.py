@@ -32,6 +32,13 @@ class SimState:
     pos_buf : (n_pos, 18) posture-command delay line (eq. 10)
     tac_buf : (n_tac, 2) tactile delay line (eq. 7)
     dt : integration step [s] the state was made with
+
+    Notes
+    -----
+    Integer and single-precision arrays are converted to C-ordered float64 on construction: the compiled core
+    integrates in the dtype it is given, so a float32 (or int64) state would otherwise run at that precision
+    (and make numba compile another copy of the core mid-run). Other dtypes are kept for :meth:`check` to
+    refuse.
     """
 
     x: np.ndarray
@@ -39,6 +46,12 @@ class SimState:
     pos_buf: np.ndarray
     tac_buf: np.ndarray
     dt: float
+
+    def __post_init__(self) -> None:
+        for name in ("x", "D", "pos_buf", "tac_buf"):
+            a = getattr(self, name)
+            if isinstance(a, np.ndarray) and a.dtype.kind in "fiu":
+                setattr(self, name, np.ascontiguousarray(a, dtype=np.float64))
 
     def copy(self) -> "SimState":
         return SimState(self.x.copy(), self.D.copy(), self.pos_buf.copy(), self.tac_buf.copy(), self.dt)
