@@ -7,8 +7,11 @@
 # (objective.kinematics_joints, our choice); the harness is lowered 50 -> 20 % -> 20 % weaning -> off.
 # NEGATIVE RESULT (issue 14, session 6; README "Against tuned_knee's toe-walking"). Stage wall times on 2 cores:
 # harness50 198 s, harness20 42 s, wean 186 s, wean2 162 s, alone 5 s, alone_none 177 s. The reset-free stage
-# alone_none reaches ankle RMS 0.21 rad, but the stage 'unassisted' (calibrated resets, mode both) found no
-# walking candidate in 13 generations (312 evaluations) and was stopped, so verify and finalize never ran.
+# alone_none reaches ankle RMS 0.21 rad, but a stage 'unassisted' (calibrated resets from t = 0, mode both)
+# found no walking candidate in 13 generations (312 evaluations). Session 7: the stage 'regular' (phase_spread
+# term, 338 s) makes the foot-event phases repeat (circular std 0.28 -> 0.010 / 0.015 rad at 0.1 ms), but
+# 'unassisted' from it again found no walker (0 of 1440 in 60 generations, 404 s): the jumps of its
+# resets grow step by step (an unstable reset map; README). That stage is replaced by 'resets_late'.
 stages:
   - name: harness50
     kind: tune
@@ -74,22 +77,23 @@ stages:
     generations: 60
     popsize: 24
     seed: 37
-  - name: unassisted
-    kind: tune
-    set: {nervous.phase_reset.mode: both, nervous.tracking.support.damping_x_N_s_m: 0.0,
-          nervous.tracking.support.stiffness_y_N_m: 0.0, nervous.tracking.support.damping_y_N_s_m: 0.0,
-          nervous.tracking.support.stiffness_pitch_N_m_rad: 0.0, nervous.tracking.support.damping_pitch_N_m_s_rad: 0.0}
-    tune_config: configs/tune_ankle.yaml
-    generations: 60
+  - name: resets_late           # resets on, calibrated in every evaluation (App. A.2), but switched on only
+    kind: tune                  #  after 8 s of reset-free walking (objective.resets_on_s, the robustness
+    set: {nervous.phase_reset.mode: both, nervous.posture.K_com_SO: 0.3}  # protocol's resets_on_s); K_com_SO
+    tune_config: configs/tune_ankle.yaml  #  starts at 0.3 (regular's 0.0015 gives growing jumps)
+    tune_set: {objective.resets_on_s: 8.0, objective.seconds: 20.0, objective.transient_s: 9.0}
+    generations: 40
     popsize: 24
-    seed: 34
+    seed: 38
   - name: verify
     kind: verify
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]
     calibrate: true
+    resets_on: 8.0
     speed: [1.0, 1.6]
+    pitch: 0.3                  # its candidates walk with |trunk pitch| up to 0.25-0.35 rad
   - name: finalize
     kind: finalize
     out: runs/pipeline_ankle/tuned_ankle.yaml

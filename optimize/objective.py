@@ -36,6 +36,9 @@ spread       phase at foot-off + tau and at foot-contact + tau after the transie
              that repeats from step to step is what neutral resets (App. A.2) need
 ============ ======================================================================= ===========
 
+With ``objective.resets_on_s`` every rollout with resets walks without them until that time and then switches
+them on (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`).
+
 With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
 its reset phases are calibrated from that walk (App. A.2, :func:`optimize.calibrate.calibration_from`), and the
 run with resets uses them: the candidate is judged with neutral resets.
@@ -92,6 +95,8 @@ def check_objective(obj: ObjectiveSettings) -> None:
                               f"push rollout of {t_push} s (objective.push_seconds or objective.seconds)")
     if obj.transient_s >= obj.seconds:
         raise ConfigError(f"objective.transient_s = {obj.transient_s}: must be < objective.seconds = {obj.seconds}")
+    if obj.resets_on_s >= obj.seconds:
+        raise ConfigError(f"objective.resets_on_s = {obj.resets_on_s}: must be < objective.seconds = {obj.seconds}")
 
 
 # ------------------------------------------------------------------------------------------- terms
@@ -207,10 +212,10 @@ def penalty_result(obj: ObjectiveSettings, tag: tuple[int, int], status: str, er
 
 
 # -------------------------------------------------------------------------------------- evaluation
-def _rollout(cfg: Config, seconds: float) -> Any:
-    from cpgwalk.sim.simulator import Simulator
+def _rollout(cfg: Config, seconds: float, resets_on_s: float = 0.0) -> Any:
+    from cpgwalk.experiments.neutral import walk_with_resets_on
 
-    return Simulator(cfg).rollout(seconds)
+    return walk_with_resets_on(cfg, seconds, resets_on_s)
 
 
 def _push_config(cfg: Config, push: Any) -> Config:
@@ -339,7 +344,7 @@ def _evaluate_one(job: EvalJob, keep: dict | None = None) -> dict:
     """
     obj = job.objective
     try:
-        traj = _rollout(job.config, obj.seconds)
+        traj = _rollout(job.config, obj.seconds, obj.resets_on_s)
         if keep is not None:
             keep["traj"] = traj
         m = gait_measures(traj, obj, job.config)
@@ -348,7 +353,7 @@ def _evaluate_one(job: EvalJob, keep: dict | None = None) -> dict:
         if status == "walking" and uses_pushes(obj):
             t_push = obj.push_seconds or obj.seconds
             for p in obj.pushes.values():
-                pt = _rollout(_push_config(job.config, p), t_push)
+                pt = _rollout(_push_config(job.config, p), t_push, obj.resets_on_s)
                 push_times.append(pt.end_time - pt.start_time)
         m["push_survived"] = float(sum(tp >= (obj.push_seconds or obj.seconds) - 1e-9 for tp in push_times)) \
             if push_times else math.nan

@@ -11,7 +11,7 @@ tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [
              ``DIR/NAME/best.yaml``
 calibrate    ``cpgwalk calibrate-reset BASE --out DIR/NAME.yaml [--mode M] [--seconds S] [--dt DT]`` (App. A.2)
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
-             [--speed LO HI] --write DIR/NAME.yaml``
+             [--speed LO HI] [--resets-on S] --write DIR/NAME.yaml``
              where RUN is the last tune stage's folder; hands on the first candidate that passes
 finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages: the
              shipped config, its header listing every stage's command and wall time
@@ -40,7 +40,7 @@ KINDS = ("tune", "calibrate", "verify", "finalize")
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
-                   "pitch"},
+                   "pitch", "resets_on"},
         "finalize": {"name", "kind", "out", "set", "note"}}
 
 
@@ -106,6 +106,8 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
         for key in ("top", "seconds", "dt", "pitch"):
             if key in st:
                 cmd += [f"--{key}", str(st[key])]
+        if st.get("resets_on"):
+            cmd += ["--resets-on", str(st["resets_on"])]
         if st.get("modes"):
             cmd += ["--modes", *map(str, st["modes"])]
         if st.get("calibrate"):

@@ -172,6 +172,10 @@ class ObjectiveSettings:
         "with the step-1 support on (nervous.tracking.support): also walk every candidate without it and "
         "weight that run's term values by this (the supported run's by 1 - this), so that the homotopy of "
         "Sect. 2.4 rewards patterns that keep walking when the scaffold goes; 0: off"))
+    resets_on_s: float = _num("s", 0.0, default=0.0, doc=(
+        "every rollout with phase resetting walks without it (same K_phi) until this time and then switches the "
+        "config's mode on (cpgwalk.experiments.neutral.walk_with_resets_on, the robustness protocol's resets_on_s; "
+        "our choice): resets judged from the reset-free gait, not from the start transient; 0: resets from t = 0"))
     push_seconds: float = _num("s", 0.0, default=0.0, doc="rollout length of push runs; 0: same as seconds")
     pushes: dict[str, Push] = field(default_factory=lambda: {
         "forward_small": Push(force_N=100.0, start_s=4.0, duration_s=0.1),

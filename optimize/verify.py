@@ -61,15 +61,19 @@ class Box:
         return out
 
 
-def calibrated_job(args: tuple[Config, str, float, float]) -> dict:
+def calibrated_job(args: tuple) -> dict:
     """Calibrate ``cfg``'s reset phases on its reset-free walk of ``seconds`` (App. A.2), then walk ``seconds``
     in ``mode`` with them: ``{"summary": ..., "config": calibrated config}`` (summary gains ``reset_jump_rad``,
-    the mean |phase jump| after the 3 s transient)."""
-    from cpgwalk.experiments.neutral import calibrated_config, calibration_from, reset_jumps
+    the mean |phase jump| after the 3 s transient, or after ``resets_on_s`` if later).
+
+    ``args`` is ``(cfg, mode, seconds, transient_s[, resets_on_s])``; with ``resets_on_s`` > 0 the walk in
+    ``mode`` switches its resets on only at that time (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`)."""
+    from cpgwalk.experiments.neutral import calibrated_config, calibration_from, reset_jumps, walk_with_resets_on
     from cpgwalk.measures import summarize
     from cpgwalk.sim.simulator import Simulator
 
-    cfg, mode, seconds, transient = args
+    cfg, mode, seconds, transient = args[:4]
+    resets_on = args[4] if len(args) > 4 else 0.0
     free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"})).rollout(seconds)
     try:
         cal = calibration_from(free, cfg, transient_s=transient)
@@ -77,9 +81,9 @@ def calibrated_job(args: tuple[Config, str, float, float]) -> dict:
         return {"summary": {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0,
                             "error": str(exc)}, "config": cfg}
     cc = calibrated_config(cfg, cal, mode)
-    traj = free if mode == "none" else Simulator(cc).rollout(seconds)
+    traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
     s = summarize(traj, transient_s=transient)
-    j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=transient)
+    j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
     s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
     return {"summary": s, "config": cc}
 
@@ -243,10 +247,19 @@ def main(argv: list[str] | None = None) -> int:
                     help="largest accepted |trunk pitch| [rad] (0.2)")
     ap.add_argument("--max-jump", type=float, default=NEUTRAL_JUMP_RAD,
                     help="with --calibrate: largest mean |phase jump| of a reset mode [rad] (0.05)")
+    ap.add_argument("--resets-on", type=float, default=0.0, metavar="S",
+                    help="with --calibrate: every reset mode walks without resets until S seconds, then switches them "
+                         "on (the robustness protocol's resets_on_s; 0: resets from the start)")
     ap.add_argument("--unassisted", action="store_true",
                     help="check each candidate with the step-1 support (nervous.tracking.support) removed, "
                          "ranked by the evaluations that walked without it (objective.unassisted_weight runs)")
     a = ap.parse_args(argv)
+    if a.resets_on and not a.calibrate:
+        print("error: --resets-on needs --calibrate", file=sys.stderr)
+        return 2
+    if not 0.0 <= a.resets_on < a.seconds:
+        print(f"error: --resets-on {a.resets_on:g}: allowed range is [0, --seconds = {a.seconds:g}) s", file=sys.stderr)
+        return 2
     try:
         cands = candidates(a.run, a.top, unassisted=a.unassisted)
         if not cands:
@@ -260,7 +273,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.calibrate:
         from cpgwalk.sim.batch import map_jobs
 
-        out = map_jobs(calibrated_job, [(with_mode(j.config, "none", a.dt), j.tag[1], a.seconds, 3.0) for j in jobs],
+        out = map_jobs(calibrated_job, [(with_mode(j.config, "none", a.dt), j.tag[1], a.seconds, 3.0, a.resets_on)
+                                        for j in jobs],
                        workers=a.workers, progress=True, desc="calibrate + walk")
         res = {j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)}
         calibrated = {j.tag: o["config"] for j, o in zip(jobs, out, strict=True)}

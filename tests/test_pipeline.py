@@ -150,3 +150,47 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     alive = {w for w in workers if Path(f"/proc/{w}").exists()
              and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]}
     assert not alive, f"pool workers still running after the run ended: {alive}"
+
+
+def test_walk_with_resets_on_is_the_reset_free_walk_until_the_switch():
+    """``walk_with_resets_on``: bit for bit the reset-free walk (same K_phi) until the switch, no reset before
+    it, resets after it; ``resets_on_s`` 0 is the plain rollout."""
+    import numpy as np
+
+    from cpgwalk import Simulator
+    from cpgwalk.config import replace
+    from cpgwalk.experiments.neutral import walk_with_resets_on
+
+    cfg = load_config("tuned", overrides={"integrator.dt_s": 5e-4, "nervous.phase_reset.mode": "both"})
+    late = walk_with_resets_on(cfg, 3.0, 1.5)
+    free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi})
+                     ).rollout(1.5)
+    n = len(free.t)
+    assert np.array_equal(late.t[:n], free.t) and np.array_equal(late.q[:n], free.q)
+    assert np.array_equal(late.phi[:n], free.phi)
+    times = np.concatenate([late.reset_phases(k, leg)[0] for k in ("off", "contact") for leg in (0, 1)])
+    assert len(times) >= 2 and times.min() > 1.5
+    pr = cfg.nervous.phase_reset
+    assert late.end_time == pytest.approx(3.0)
+    assert tuple(late.meta["reset_targets_rad"]) == (pr.phi_off_rad, pr.phi_contact_rad)
+    plain = walk_with_resets_on(cfg, 1.0, 0.0)
+    ref = Simulator(cfg).rollout(1.0)
+    assert np.array_equal(plain.q, ref.q) and np.array_equal(plain.events, ref.events)
+
+
+def test_resets_on_options_are_checked_and_passed_on(tmp_path):
+    from cpgwalk.config import ConfigError
+    from optimize.objective import check_objective
+    from optimize.pipeline import stage_command
+    from optimize.settings import load_settings
+
+    with pytest.raises(ConfigError, match="objective.resets_on_s = 8.0: must be < objective.seconds = 8.0"):
+        check_objective(load_settings(None, overrides={"objective.resets_on_s": 8.0}).objective)
+    for args, msg in ((["--resets-on", "2"], "--resets-on needs --calibrate"),
+                      (["--resets-on", "7", "--calibrate", "--seconds", "6"], "--resets-on 7: allowed range")):
+        r = subprocess.run([sys.executable, "-m", "optimize.verify", str(tmp_path / "no_run"), *args],
+                           capture_output=True, text=True, cwd=ROOT)
+        assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    st = {"name": "v", "kind": "verify", "calibrate": True, "resets_on": 8.0}
+    cmd, _ = stage_command(st, Path("out"), None, [Path("out/t")], None)
+    assert cmd[cmd.index("--resets-on") + 1] == "8.0"

@@ -367,3 +367,57 @@ def test_compile_core_leaves_workers_nothing_to_compile(tmp_path):
     assert second.returncode == 0, out
     assert "status" in out and "data loaded" in out
     assert "data saved" not in out and "index saved" not in out, out[-2000:]
+
+
+_ALLOCATING_THREAD = '''
+import ctypes, sys, threading
+import numpy as np
+from cpgwalk import Simulator
+
+def roll():
+    sim = Simulator.from_config("tuned", overrides={"integrator.dt_s": 5e-4})
+    sim.set_fall_check(False)
+    return sim.rollout(1.5)
+
+ref = roll()
+libc = ctypes.CDLL(None)
+libc.malloc.restype = ctypes.c_void_p
+libc.malloc.argtypes = [ctypes.c_size_t]
+libc.free.argtypes = [ctypes.c_void_p]
+stop = threading.Event()
+
+def allocate():  # malloc and scribble over blocks of the sizes the core's scratch arrays have
+    while not stop.is_set():
+        ptrs = [libc.malloc(n) for n in range(32, 2200, 8)]
+        for p, n in zip(ptrs, range(32, 2200, 8)):
+            ctypes.memset(p, 0x7F, n)
+        for p in ptrs:
+            libc.free(p)
+
+for trial in range(3):
+    stop.clear()
+    th = threading.Thread(target=allocate)
+    th.start()
+    tr = roll()
+    stop.set()
+    th.join()
+    if not (tr.status == ref.status and np.array_equal(tr.q, ref.q) and np.array_equal(tr.act, ref.act)):
+        sys.exit(f"trial {trial}: the rollout changed while another thread allocated memory ({tr.status})")
+print("identical")
+'''
+
+
+def test_a_rollout_is_unchanged_by_another_thread_allocating_memory():
+    """Regression (a dask worker's results drifted and one died with signal 11 in CI): ``integrator.run`` hands
+    its scratch arrays to the loop as borrowed views, and numba freed them right after their last use, before the
+    loop ran. The core releases the GIL, so another thread's ``malloc`` could take that memory while the loop used
+    it. With one malloc arena for all threads (``MALLOC_ARENA_MAX=1``) and a thread that allocates and scribbles
+    all the time, the old core crashed (``free(): invalid size``) or diverged in every run; the rollout must be
+    bit for bit the one made without that thread."""
+    import os
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-c", _ALLOCATING_THREAD], env={**os.environ, "MALLOC_ARENA_MAX": "1"},
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0 and "identical" in r.stdout, (r.returncode, r.stdout[-500:], r.stderr[-1500:])

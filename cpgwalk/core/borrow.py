@@ -8,8 +8,11 @@ the run time (measured with ``perf``: 9.4 us per 0.1 ms step, 50 % of the sample
 :func:`borrow` returns the same array (same data pointer, shape and strides) with a null memory-block pointer.
 numba's reference-count calls test for null before touching memory, so on a borrowed array they are free of
 atomics. A borrowed array does not keep its memory alive: the caller must hold the original for as long as the
-borrowed view is used. :func:`cpgwalk.core.integrator.run` does so by passing the originals' borrowed views to
-its loop as call arguments while the originals stay alive in its own frame until the call returns.
+borrowed view is used. Holding it in a local variable is not enough, because numba frees a local array right
+after the variable's last use, which is the ``borrow`` call itself. :func:`cpgwalk.core.integrator.run`
+therefore uses its scratch arrays once more after the loop has returned (``_hold``). Before that, they were
+freed before the loop ran; a thread allocating at the same time could take the memory (see
+``tests/test_simulator.py``).
 """
 
 from __future__ import annotations

@@ -371,12 +371,23 @@ def run(x, D, pos_buf, tac_buf, P, n_steps, residual, rec_every, rec, rec_start,
     mov = np.empty(NMUS)
     u = np.empty(NMUS)
     xprev = np.empty(NX)
-    # Every array reaches the loop borrowed (no reference counting, see .borrow); the originals stay alive in
-    # this frame until the call returns.
-    return _loop(borrow(x), borrow(D), borrow(pos_buf), borrow(tac_buf), borrow(P), n_steps, borrow(residual),
-                 rec_every, borrow(rec), rec_start, borrow(ev), borrow(k1), borrow(k2), borrow(k3), borrow(k4),
-                 borrow(xt), borrow(M), borrow(h), borrow(tau), borrow(force), borrow(Lf), borrow(W), borrow(grf),
-                 borrow(qdd), borrow(pts), borrow(pos_now), borrow(mov), borrow(u), borrow(xprev))
+    # Every array reaches the loop borrowed (no reference counting, see .borrow). A borrowed view does not keep
+    # its memory alive, and numba frees a local array right after its last use: so the scratch arrays are used
+    # once more after the loop (_hold), or they would be freed before it runs and the loop would work on freed
+    # memory (another thread's malloc could take it: wrong results or heap corruption in a dask worker, seen in
+    # CI). The arguments are owned by the caller for the whole call.
+    out = _loop(borrow(x), borrow(D), borrow(pos_buf), borrow(tac_buf), borrow(P), n_steps, borrow(residual),
+                rec_every, borrow(rec), rec_start, borrow(ev), borrow(k1), borrow(k2), borrow(k3), borrow(k4),
+                borrow(xt), borrow(M), borrow(h), borrow(tau), borrow(force), borrow(Lf), borrow(W), borrow(grf),
+                borrow(qdd), borrow(pts), borrow(pos_now), borrow(mov), borrow(u), borrow(xprev))
+    _hold(k1, k2, k3, k4, xt, M, h, tau, force, Lf, W, grf, qdd, pts, pos_now, mov, u, xprev)
+    return out
+
+
+@nb.njit(**JIT)
+def _hold(k1, k2, k3, k4, xt, M, h, tau, force, Lf, W, grf, qdd, pts, pos_now, mov, u, xprev):
+    """Does nothing: a use of :func:`run`'s scratch arrays after its loop, which keeps them alive until then."""
+    return None
 
 
 @nb.njit(**JIT)

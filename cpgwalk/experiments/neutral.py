@@ -240,3 +240,34 @@ def phase_spread(traj, cfg: Config, t_from: float = -math.inf) -> dict:
     out["max"] = max(out["off"], out["contact"]) if not (math.isnan(out["off"]) or math.isnan(out["contact"])) \
         else math.nan
     return out
+
+
+def walk_with_resets_on(cfg: Config, seconds: float, resets_on_s: float = 0.0):
+    """Roll ``cfg`` out for ``seconds`` [s], its phase resets switched on only after ``resets_on_s`` [s].
+
+    Until ``resets_on_s`` the model walks without phase resetting (same K_phi, the mode's); then the config's
+    own mode takes over from that state. This is the robustness protocol's ``resets_on_s``
+    (:class:`cpgwalk.experiments.protocol.Protocol`) for a plain rollout, used by the tuner
+    (``objective.resets_on_s``) and ``optimize.verify --resets-on``: every mode starts from the reset-free
+    gait, as App. A.2's calibration assumes ("during steady walking"). Our choice, not the paper's, which does
+    not say how its runs start. ``resets_on_s`` 0 (or mode none) is a plain rollout.
+
+    Returns
+    -------
+    Trajectory
+        The whole walk (both parts joined); its ``meta`` is that of the part with resets.
+    """
+    from ..sim.simulator import Simulator
+    from .protocol import concat
+
+    mode = cfg.nervous.phase_reset.mode
+    if resets_on_s <= 0 or mode == "none":
+        return Simulator(cfg).rollout(seconds)
+    free = replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi})
+    sim = Simulator(free)
+    n_on = int(round(min(resets_on_s, seconds) / sim.dt))
+    first = sim.rollout(n_on * sim.dt)
+    if first.status != "walking" or n_on * sim.dt >= seconds - 0.5 * sim.dt:
+        return first
+    sim.set_config(cfg)
+    return concat(first, sim.rollout(seconds - n_on * sim.dt))
