@@ -134,7 +134,8 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
                                                   "tuning pipelines"]
     # grouped by kind: paper and tuned under the model configs, the body presets and tuning configs after
     kinds = {n: k for n, k, _ in shipped.table()}
-    assert {n for n, k in kinds.items() if k == "model"} == {"paper", "tuned", "tuned_nonneutral", "tuned_knee"}
+    assert {n for n, k in kinds.items() if k == "model"} == {"paper", "tuned", "tuned_nonneutral", "tuned_knee",
+                                                                     "tuned_ankle"}
     assert {n for n, k in kinds.items() if k == "body"} == {n for n in shipped.names() if n.startswith("body/")}
     assert {n for n, k in kinds.items() if k == "tune"} == {n for n in shipped.names() if n.startswith("tune")
                                                              and not n.startswith("tuned")}
@@ -145,7 +146,8 @@ def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, ca
     for name, what in (("body/winter_h0918", "body preset"), ("tune_walk", "tuning config")):
         assert main(["simulate", name, "--seconds", "0.05", "--out", "run", "--quiet"]) == 2
         err = capsys.readouterr().err.strip()
-        assert len(err.splitlines()) == 1 and what in err and "paper, tuned, tuned_knee, tuned_nonneutral" in err, err
+        shipped_models = "paper, tuned, tuned_ankle, tuned_knee, tuned_nonneutral"
+        assert len(err.splitlines()) == 1 and what in err and shipped_models in err, err
         assert not (elsewhere / "run").exists()
 
 

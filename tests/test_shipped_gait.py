@@ -12,6 +12,11 @@ sum of a^2 <= 2.0, mean speed 1.3-1.5 m/s.
 configs/tuned_knee.yaml (the harness homotopy of configs/pipeline_human.yaml) walks 60 s in every mode with neutral
 resets at 1.0-1.6 m/s, and its swing knee flexes (mean peak beyond 0.3 rad, where the default's rests near its
 -0.1 rad stop) with a hip RMS of at most 0.12 rad against Winter; it fails the same issue-14 bounds otherwise.
+
+configs/tuned_ankle.yaml (configs/pipeline_ankle.yaml) walks 60 s in every mode with neutral resets when the resets
+are switched on after 8 s of reset-free walking (``walk_with_resets_on``, the robustness protocol's resets_on_s; with
+resets from t = 0 it falls, README), with its trunk pitch inside +-0.3 rad, a swing knee that flexes beyond 0.6 rad
+and an ankle closer to Winter than tuned_knee's, at less effort; it fails the issue-14 bounds otherwise.
 """
 
 from __future__ import annotations
@@ -25,32 +30,35 @@ from cpgwalk.sim.batch import map_jobs
 
 TUNED = Path(__file__).resolve().parents[1] / "configs" / "tuned.yaml"
 KNEE = TUNED.with_name("tuned_knee.yaml")
+ANKLE = TUNED.with_name("tuned_ankle.yaml")
+ANKLE_RESETS_ON_S = 8.0  # the ankle gait's resets are switched on after 8 s of reset-free walking
 MODES = ("none", "off", "contact", "both")
 
 
 def _walk(job: tuple[Path, str]) -> dict:
     import numpy as np
 
-    from cpgwalk.experiments.neutral import reset_jumps
+    from cpgwalk.experiments.neutral import reset_jumps, walk_with_resets_on
     from cpgwalk.measures import summarize, swing_knee_peaks
     from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
-    from cpgwalk.sim.simulator import Simulator
 
     path, mode = job
     cfg = load_config(path, {"nervous.phase_reset.mode": mode})
-    traj = Simulator(cfg).rollout(60.0)
-    s = summarize(traj, transient_s=3.0)
+    resets_on = ANKLE_RESETS_ON_S if path == ANKLE else 0.0
+    transient = 3.0 + resets_on  # the ankle gait is measured from 3 s after its resets came on
+    traj = walk_with_resets_on(cfg, 60.0, resets_on)
+    s = summarize(traj, transient_s=transient)
     pr = cfg.nervous.phase_reset
-    s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=3.0)["mean_abs_rad"]
-    s["rms"] = rms_vs_winter(mean_joint_cycle(traj, 3.0))
-    s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, 3.0)))
+    s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=transient)["mean_abs_rad"]
+    s["rms"] = rms_vs_winter(mean_joint_cycle(traj, transient))
+    s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, transient)))
     return s
 
 
 @pytest.fixture(scope="module")
 def walks() -> dict:
-    """Both shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (TUNED, KNEE) for mode in MODES]
+    """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
+    jobs = [(path, mode) for path in (TUNED, KNEE, ANKLE) for mode in MODES]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
@@ -73,13 +81,13 @@ def test_the_shipped_config_is_the_reference_step_and_flat_ground():
     assert cfg.nervous.tracking.kp_per_m == 0.0 and cfg.nervous.tracking.kd_s_per_m == 0.0  # no scaffold left
 
 
-def _assert_walks_60_s(s: dict, min_speed_mps: float) -> None:
+def _assert_walks_60_s(s: dict, min_speed_mps: float, max_pitch_rad: float = 0.2, min_cycles: int = 100) -> None:
     """The 60 s walk of a shipped gait: no fall, speed in [min_speed_mps, 1.6] m/s, cycle 0.95-1.05 s over at
-    least 100 cycles, |trunk pitch| <= 0.2 rad."""
-    assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0)
+    least ``min_cycles`` cycles, |trunk pitch| <= ``max_pitch_rad`` (0.2 rad)."""
+    assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0, abs=0.01)
     assert min_speed_mps <= s["mean_speed_mps"] <= 1.6
-    assert 0.95 <= s["gait_cycle_s"] <= 1.05 and s["n_cycles"] >= 100
-    assert s["trunk_pitch_max_abs_rad"] <= 0.2
+    assert 0.95 <= s["gait_cycle_s"] <= 1.05 and s["n_cycles"] >= min_cycles
+    assert s["trunk_pitch_max_abs_rad"] <= max_pitch_rad
 
 
 @pytest.mark.parametrize("mode", MODES)
@@ -109,10 +117,27 @@ def test_the_knee_flexing_gait_flexes_its_swing_knee_and_tracks_the_hip(summarie
         assert knee_summaries[mode]["rms"]["knee"] < summaries[mode]["rms"]["knee"]
 
 
+@pytest.mark.parametrize("mode", MODES)
+def test_the_ankle_gait_walks_60_s_with_neutral_resets_switched_on_late(walks, mode):
+    s = walks[(ANKLE, mode)]
+    _assert_walks_60_s(s, 1.0, max_pitch_rad=0.3, min_cycles=40)
+    if mode != "none":
+        assert s["reset_jump_rad"] <= 0.05
+
+
+def test_the_ankle_gait_flexes_its_knee_and_comes_closer_to_winters_ankle(walks):
+    for mode in ("none", "both"):
+        ankle, knee = walks[(ANKLE, mode)], walks[(KNEE, mode)]
+        assert ankle["swing_knee_peak_rad"] < -0.6
+        assert ankle["rms"]["ankle"] < knee["rms"]["ankle"] - 0.05
+        assert ankle["mean_activation_sq"] < knee["mean_activation_sq"] - 1.0
+
+
 @pytest.mark.parametrize("path, mode", [
     pytest.param(path, mode, marks=pytest.mark.xfail(strict=True, reason=reason), id=f"{path.stem}-{mode}")
     for path, reason in ((TUNED, "issue 14 open: the shipped gait is stiff-kneed (README, status)"),
-                         (KNEE, "issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4"))
+                         (KNEE, "issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4"),
+                         (ANKLE, "issue 14 open: knee RMS 0.34, ankle 0.31 rad, effort 4.8, 1.12-1.14 m/s"))
     for mode in ("none", "both")])
 def test_issue14_kinematics_effort_and_speed(walks, path, mode):
     s = walks[(path, mode)]

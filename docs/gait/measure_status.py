@@ -5,6 +5,10 @@ at heel contact, and the vertical GRF of the right foot over stance (first peak,
 weights; Winter: about 1.1 / 0.75 / 1.1).
 
     python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
+    python docs/gait/measure_status.py configs/tuned_ankle.yaml 8 > docs/gait_ankle/status_60s.jsonl
+
+An optional second argument S switches the resets on only after S seconds of reset-free walking
+(``walk_with_resets_on``, the robustness protocol's resets_on_s); everything is then measured from S + 3 s.
 """
 
 from __future__ import annotations
@@ -52,28 +56,29 @@ def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
             "grf_peak1": float(m[i1]), "grf_valley": float(m[i1:i2 + 1].min()), "grf_peak2": float(m[i2])}
 
 
-def walk(args: tuple[str, str]) -> dict:
-    from cpgwalk.experiments.neutral import reset_jumps
+def walk(args: tuple[str, str, float]) -> dict:
+    from cpgwalk.experiments.neutral import reset_jumps, walk_with_resets_on
     from cpgwalk.measures import posture_share, summarize
     from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
-    from cpgwalk.sim.simulator import Simulator
 
-    path, mode = args
+    path, mode, resets_on = args
     cfg = load_config(path, {"nervous.phase_reset.mode": mode})
-    t = Simulator(cfg).rollout(60.0)
-    s = summarize(t, 3.0)
+    t = walk_with_resets_on(cfg, 60.0, resets_on)
+    t0 = 3.0 + resets_on
+    s = summarize(t, t0)
     pr = cfg.nervous.phase_reset
-    j = reset_jumps(t, pr.phi_off_rad, pr.phi_contact_rad, t_from=3.0)
-    late = t.t >= 3.0
+    j = reset_jumps(t, pr.phi_off_rad, pr.phi_contact_rad, t_from=t0)
+    late = t.t >= t0
     return {"mode": mode, "status": s["status"], "walked": s["time_walked_s"], "dist": s["distance_m"],
             "speed": s["mean_speed_mps"], "cycle": s["gait_cycle_s"], "cycle_sd": s["gait_cycle_std_s"],
             "stance": s["stance_fraction"], "pitch": s["trunk_pitch_max_abs_rad"],
-            "rms": rms_vs_winter(mean_joint_cycle(t, 3.0)), "effort": s["mean_activation_sq"],
+            "rms": rms_vs_winter(mean_joint_cycle(t, t0)), "effort": s["mean_activation_sq"],
             "knee_min": float(t.q[late, 4].min()) if late.any() else math.nan, "jump": j["mean_abs_rad"],
             "jump_off": j["off"]["mean_rad"], "jump_contact": j["contact"]["mean_rad"],
-            "posture_share": posture_share(t), **stance_profile(t, cfg)}
+            "posture_share": posture_share(t), "resets_on_s": resets_on, **stance_profile(t, cfg, t0)}
 
 
 if __name__ == "__main__":
-    for r in map_jobs(walk, [(sys.argv[1], m) for m in MODES], workers=2):
+    resets_on = float(sys.argv[2]) if len(sys.argv) > 2 else 0.0
+    for r in map_jobs(walk, [(sys.argv[1], m, resets_on) for m in MODES], workers=2):
         print(json.dumps(r))
