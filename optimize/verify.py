@@ -61,19 +61,18 @@ class Box:
         return out
 
 
-def calibrated_job(args: tuple) -> dict:
+def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
     """Calibrate ``cfg``'s reset phases on its reset-free walk of ``seconds`` (App. A.2), then walk ``seconds``
     in ``mode`` with them: ``{"summary": ..., "config": calibrated config}`` (summary gains ``reset_jump_rad``,
     the mean |phase jump| after the 3 s transient, or after ``resets_on_s`` if later).
 
-    ``args`` is ``(cfg, mode, seconds, transient_s[, resets_on_s])``; with ``resets_on_s`` > 0 the walk in
-    ``mode`` switches its resets on only at that time (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`)."""
+    ``args`` is ``(cfg, mode, seconds, transient_s, resets_on_s)``; with ``resets_on_s`` > 0 the walk in ``mode``
+    switches its resets on only at that time (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`)."""
     from cpgwalk.experiments.neutral import calibrated_config, calibration_from, reset_jumps, walk_with_resets_on
     from cpgwalk.measures import summarize
     from cpgwalk.sim.simulator import Simulator
 
-    cfg, mode, seconds, transient = args[:4]
-    resets_on = args[4] if len(args) > 4 else 0.0
+    cfg, mode, seconds, transient, resets_on = args
     free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"})).rollout(seconds)
     try:
         cal = calibration_from(free, cfg, transient_s=transient)

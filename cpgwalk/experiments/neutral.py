@@ -112,27 +112,35 @@ def calibrate_reset(cfg: Config, seconds: float, transient_s: float = 3.0, fall_
     return calibration_from(traj, cfg, transient_s, fall_margin_s, min_events)
 
 
+def _event_phases(traj, cfg: Config, t_lo: float, t_hi: float) -> dict[str, dict[int, tuple]]:
+    """``{kind: {leg: (event times, phases)}}``: each leg's oscillator phase at its own foot-contact and foot-off
+    events + tau_tactile, for events at or after ``t_lo`` whose reset time is at or before ``t_hi`` [s], read from
+    the recorded phase; a foot-off counts once its swing is confirmed (the walk went on for ``min_swing_s``)."""
+    from ..measures import steps
+
+    pr = cfg.nervous.phase_reset
+    out: dict[str, dict[int, tuple]] = {"contact": {}, "off": {}}
+    for leg in (0, 1):
+        contacts, offs = steps(traj, leg)
+        offs = offs[traj.end_time - offs >= pr.min_swing_s]
+        for kind, times in (("contact", contacts), ("off", offs)):
+            sel = times[(times >= t_lo) & (times + pr.tau_tactile_s <= t_hi)]
+            out[kind][leg] = (sel, phase_at(traj.t, traj.phi[:, leg], sel + pr.tau_tactile_s))
+    return out
+
+
 def calibration_from(traj, cfg: Config, transient_s: float = 3.0, fall_margin_s: float = 1.0,
                      min_events: int = 2) -> ResetCalibration:
     """:func:`calibrate_reset` on an existing walk ``traj`` of ``cfg`` without phase resetting.
 
     A foot-off is used once its swing is confirmed: the walk went on for the config's ``min_swing_s`` after it
     (a foot-off in the last ``min_swing_s`` of the walk may be the start of a stumble, not of a swing)."""
-    from ..measures import steps
-
-    tau = cfg.nervous.phase_reset.tau_tactile_s
     t_hi = traj.end_time - (fall_margin_s if traj.status != "walking" else 0.0)
     t_lo = traj.start_time + transient_s
-    phases: dict[str, dict[int, np.ndarray]] = {"off": {}, "contact": {}}
-    events: list[tuple[str, int, float, float]] = []
-    for leg in (0, 1):
-        contacts, offs = steps(traj, leg)
-        offs = offs[traj.end_time - offs >= cfg.nervous.phase_reset.min_swing_s]
-        for kind, times in (("contact", contacts), ("off", offs)):
-            sel = times[(times >= t_lo) & (times + tau <= t_hi)]
-            phases[kind][leg] = phase_at(traj.t, traj.phi[:, leg], sel + tau)
-            events += [(kind, leg, float(t), float(ph)) for t, ph in zip(sel, phases[kind][leg], strict=True)]
-    events.sort(key=lambda e: e[2])
+    read = _event_phases(traj, cfg, t_lo, t_hi)
+    phases = {kind: {leg: ph for leg, (_, ph) in legs.items()} for kind, legs in read.items()}
+    events = sorted(((kind, leg, float(t), float(ph)) for leg in (0, 1) for kind in ("contact", "off")
+                     for t, ph in zip(*read[kind][leg], strict=True)), key=lambda e: e[2])
     stats: dict[str, dict] = {}
     means: dict[str, float] = {}
     for kind in ("off", "contact"):
@@ -217,9 +225,8 @@ def phase_spread(traj, cfg: Config, t_from: float = -math.inf) -> dict:
         ``off``, ``contact``: circular std [rad] (NaN with fewer than 2 events); ``max``: the larger of the two
         (NaN if either is NaN); ``n_off``, ``n_contact``: the event counts.
     """
-    from ..measures import steps
-
     pr = cfg.nervous.phase_reset
+    read = _event_phases(traj, cfg, t_from, traj.end_time)
     out: dict = {}
     for kind in ("off", "contact"):
         parts = []
@@ -228,12 +235,7 @@ def phase_spread(traj, cfg: Config, t_from: float = -math.inf) -> dict:
                 t, ph = traj.reset_phases(kind, leg)
                 parts.append(ph[t >= t_from + pr.tau_tactile_s])
             else:
-                contacts, offs = steps(traj, leg)
-                if kind == "off":
-                    offs = offs[traj.end_time - offs >= pr.min_swing_s]
-                times = offs if kind == "off" else contacts
-                sel = times[(times >= t_from) & (times + pr.tau_tactile_s <= traj.end_time)]
-                parts.append(phase_at(traj.t, traj.phi[:, leg], sel + pr.tau_tactile_s))
+                parts.append(read[kind][leg][1])
         pooled = np.concatenate(parts)
         out[f"n_{kind}"] = int(len(pooled))
         out[kind] = circular_stats(pooled)[1] if len(pooled) >= 2 else math.nan
@@ -258,16 +260,9 @@ def walk_with_resets_on(cfg: Config, seconds: float, resets_on_s: float = 0.0):
         The whole walk (both parts joined); its ``meta`` is that of the part with resets.
     """
     from ..sim.simulator import Simulator
-    from .protocol import concat
+    from .protocol import reset_free, rollout_resets_on
 
-    mode = cfg.nervous.phase_reset.mode
-    if resets_on_s <= 0 or mode == "none":
+    if resets_on_s <= 0 or cfg.nervous.phase_reset.mode == "none":
         return Simulator(cfg).rollout(seconds)
-    free = replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi})
-    sim = Simulator(free)
-    n_on = int(round(min(resets_on_s, seconds) / sim.dt))
-    first = sim.rollout(n_on * sim.dt)
-    if first.status != "walking" or n_on * sim.dt >= seconds - 0.5 * sim.dt:
-        return first
-    sim.set_config(cfg)
-    return concat(first, sim.rollout(seconds - n_on * sim.dt))
+    sim = Simulator(reset_free(cfg))
+    return rollout_resets_on(sim, cfg, seconds, int(round(min(resets_on_s, seconds) / sim.dt)))

@@ -360,6 +360,22 @@ def _fail(reason: str, traj: Trajectory, n_contacts: int = 0, jumps: dict | None
                     n_contacts=n_contacts, **(jumps or {}))
 
 
+def reset_free(cfg: Config) -> Config:
+    """``cfg`` without phase resetting, at the K_phi of its own mode: the walk before ``resets_on_s``."""
+    return replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi})
+
+
+def rollout_resets_on(sim: Simulator, cfg: Config, seconds: float, n_on: int) -> Trajectory:
+    """Roll ``sim`` (running :func:`reset_free` of ``cfg``) out for ``seconds`` [s]: ``n_on`` steps as it is, then,
+    if it still walks and time is left, the rest with ``cfg`` (its resets on, :meth:`Simulator.set_config`);
+    both parts joined (:func:`concat`)."""
+    first = sim.rollout(n_on * sim.dt)
+    if first.status != "walking" or n_on * sim.dt >= seconds - 0.5 * sim.dt:
+        return first
+    sim.set_config(cfg)
+    return concat(first, sim.rollout(seconds - n_on * sim.dt))
+
+
 def warm_up(cfg: Config, protocol: Protocol, replicate: Replicate | None = None) -> Baseline:
     """Run the warm-up of ``cfg`` (a base config, see :func:`base_config`) and return its baseline.
 
@@ -369,8 +385,7 @@ def warm_up(cfg: Config, protocol: Protocol, replicate: Replicate | None = None)
     p = protocol
     mode = cfg.nervous.phase_reset.mode
     switch = p.resets_on_s > 0 and mode != "none"
-    cfg_free = replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi}
-                       ) if switch else cfg
+    cfg_free = reset_free(cfg) if switch else cfg
     sim = Simulator(cfg_free)
     start = replicate.start_state(sim) if replicate is not None else None
 
@@ -384,13 +399,8 @@ def warm_up(cfg: Config, protocol: Protocol, replicate: Replicate | None = None)
     sim.reset(start)
     t0 = sim.time
     n_on = int(round(p.resets_on_s / sim.dt)) if switch else 0
-    if switch:
-        first = sim.rollout(n_on * sim.dt)
-        set_mode(True)
-        traj = concat(first, sim.rollout(p.warmup_s + p.search_s - n_on * sim.dt)) if first.status == "walking" \
-            else first
-    else:
-        traj = sim.rollout(p.warmup_s + p.search_s)
+    traj = rollout_resets_on(sim, cfg, p.warmup_s + p.search_s, n_on) if switch \
+        else sim.rollout(p.warmup_s + p.search_s)
     contacts, _ = steps(traj, p.leg)
     after = contacts[contacts >= t0 + p.warmup_s]
     leg_name = ("right", "left")[p.leg]
