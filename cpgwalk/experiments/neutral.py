@@ -122,7 +122,7 @@ def _event_phases(traj, cfg: Config, t_lo: float, t_hi: float) -> dict[str, dict
     out: dict[str, dict[int, tuple]] = {"contact": {}, "off": {}}
     for leg in (0, 1):
         contacts, offs = steps(traj, leg)
-        offs = offs[traj.end_time - offs >= pr.min_swing_s]
+        offs = offs[traj.end_time - offs >= cfg.nervous.phase_reset.min_swing_s]
         for kind, times in (("contact", contacts), ("off", offs)):
             sel = times[(times >= t_lo) & (times + pr.tau_tactile_s <= t_hi)]
             out[kind][leg] = (sel, phase_at(traj.t, traj.phi[:, leg], sel + pr.tau_tactile_s))
