@@ -363,15 +363,17 @@ class Integrator:
     ``fast_dt_s`` is the step that ``--fast`` (``cpgwalk simulate``, ``tune`` and ``robustness``) integrates
     with instead of ``dt_s``. It is our choice, not the paper's: the largest step of the fidelity study
     (``bench/fidelity.py``, ``docs/fidelity/fidelity.json``) whose Fig. 7 push cells agree with 0.1 ms in at
-    least 97 % of the cells (walked or not) and whose gait measures lie within 1 %: 0.25 ms [s]. It changes
-    nothing unless ``--fast`` is given.
+    least 97 % of the cells (walked or not) and whose gait measures lie within 1 %: 0.25 ms [s] by default; a
+    shipped gait sets its own value and says in its comment where it comes from. It changes nothing unless
+    ``--fast`` is given.
     """
 
     method: str = _choice("rk4")
     dt_s: float = _f("s", 0, 0.01, lo_open=True)
     record_dt_s: float = _f("s", 0, 1, lo_open=True, doc="sampling period of the stored trajectory")
     fast_dt_s: float = _f("s", 0, 0.01, lo_open=True, default=2.5e-4, doc=(
-        "step of --fast (our choice from bench/fidelity.py, docs/fidelity/); delays and record_dt_s must be "
+        "step of --fast (our choice per gait: a bench/fidelity.py study where the config names one, "
+        "docs/fidelity/); delays and record_dt_s must be "
         "whole numbers of it"))
 
 

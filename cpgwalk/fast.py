@@ -21,8 +21,10 @@ __all__ = ["REFERENCE_DT_S", "SOURCE", "fast_overrides", "fast_info"]
 
 REFERENCE_DT_S = 1e-4
 """The paper's integration step (Sect. 2.1), against which the fast step is confirmed [s]."""
-SOURCE = "bench/fidelity.py (docs/fidelity/fidelity.json)"
-"""Where the fast step comes from."""
+SOURCE = ("the config's own value, our choice per gait: a bench/fidelity.py study where the config's comment names "
+          "one (docs/fidelity/), else the tuning step")
+"""Where the fast step comes from. Each shipped config says which in the comment on its ``fast_dt_s``; a run
+with ``--fast`` is confirmed at 0.1 ms either way (``cpgwalk robustness --fast``, ``cpgwalk tune --fast``)."""
 
 
 def fast_overrides(config: str | os.PathLike | dict, overrides: dict[str, Any] | None = None) -> dict[str, Any]:

@@ -27,6 +27,10 @@ def test_fast_step_is_the_studys_choice_and_checked():
         v = study["choice"]["per_step"][f"{study['choice']['per_config'][name]:g}"]
         assert not [r for r in v["reasons"] if r.startswith(name + ":") or r.startswith(name + "/")]
     assert study["choice"]["fast_dt_s"] == min(study["choice"]["per_config"].values())  # one step for all
+    resets = json.loads((ROOT / "docs" / "fidelity" / "fidelity_resets.json").read_text())  # its own study
+    assert load_config("tuned_resets").integrator.fast_dt_s == resets["choice"]["per_config"]["tuned_resets"]
+    v = resets["choice"]["per_step"][f"{resets['choice']['per_config']['tuned_resets']:g}"]
+    assert v["passes"] and not v["reasons"]
     old = json.loads((ROOT / "docs" / "fidelity" / "fidelity_tuned_nonneutral.json").read_text())
     assert load_config("tuned_nonneutral").integrator.fast_dt_s == old["choice"]["fast_dt_s"]
     over = fast_overrides(TUNED, {"nervous.phase_reset.mode": "none"})

@@ -27,9 +27,11 @@ import pytest
 FIELDS = ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com", "track", "events")
 
 # re-recorded after the body-weight-support scaffold of issue 14 added 7 kernel parameters (P_SUP_*, gains 0 in
-# every shipped config: the rollout hashes below did not change); tuned_knee and tuned_ankle added when they shipped
+# every shipped config: the rollout hashes below did not change); tuned_knee, tuned_ankle and tuned_resets added when
+# they shipped
 PARAM_HASHES = {"paper": "5eea7f348c9442b6", "tuned": "fd9a4971cfc0e580", "tuned_nonneutral": "3644c0874794e04e",
-                "tuned_knee": "7df21992e4b21530", "tuned_ankle": "bbb7b0c89cfe3ef9"}
+                "tuned_knee": "7df21992e4b21530", "tuned_ankle": "bbb7b0c89cfe3ef9",
+                "tuned_resets": "e31b32241330ff73"}
 
 ROLLOUTS: dict[str, tuple[str, dict]] = {
     "tuned": ("tuned", {}),

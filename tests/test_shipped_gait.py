@@ -17,6 +17,10 @@ configs/tuned_ankle.yaml (configs/pipeline_ankle.yaml) walks 60 s in every mode 
 are switched on after 8 s of reset-free walking (``walk_with_resets_on``, the robustness protocol's resets_on_s; with
 resets from t = 0 it falls, README), with its trunk pitch inside +-0.3 rad, a swing knee that flexes beyond 0.6 rad
 and an ankle closer to Winter than tuned_knee's, at less effort; it fails the issue-14 bounds otherwise.
+
+configs/tuned_resets.yaml (configs/pipeline_resets.yaml, from tuned_ankle) walks 60 s in every mode with neutral
+resets *from t = 0* (where tuned_ankle falls after 3.35 s in mode both), at 1.2-1.6 m/s with its trunk pitch
+inside +-0.3 rad, closer to Winter than the default at every joint; it fails the issue-14 bounds otherwise.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ TUNED = Path(__file__).resolve().parents[1] / "configs" / "tuned.yaml"
 KNEE = TUNED.with_name("tuned_knee.yaml")
 ANKLE = TUNED.with_name("tuned_ankle.yaml")
 ANKLE_RESETS_ON_S = 8.0  # the ankle gait's resets are switched on after 8 s of reset-free walking
+RESETS = TUNED.with_name("tuned_resets.yaml")
 MODES = ("none", "off", "contact", "both")
 
 
@@ -58,7 +63,7 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (TUNED, KNEE, ANKLE) for mode in MODES]
+    jobs = [(path, mode) for path in (TUNED, KNEE, ANKLE, RESETS) for mode in MODES]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
@@ -133,11 +138,37 @@ def test_the_ankle_gait_flexes_its_knee_and_comes_closer_to_winters_ankle(walks)
         assert ankle["mean_activation_sq"] < knee["mean_activation_sq"] - 1.0
 
 
+def test_the_ankle_gait_falls_with_resets_from_the_start():
+    """What configs/pipeline_resets.yaml set out to mend: tuned_ankle in mode both, resets from t = 0."""
+    from cpgwalk import Simulator
+
+    traj = Simulator(load_config(ANKLE, {"nervous.phase_reset.mode": "both"})).rollout(10.0)
+    assert traj.status == "fell" and traj.t[-1] < 5.0
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_the_resets_gait_walks_60_s_with_neutral_resets_from_the_start(walks, mode):
+    s = walks[(RESETS, mode)]
+    _assert_walks_60_s(s, 1.2, max_pitch_rad=0.3)
+    if mode != "none":
+        assert s["reset_jump_rad"] <= 0.05
+
+
+def test_the_resets_gait_is_closer_to_winter_than_the_default(walks):
+    for mode in ("none", "both"):
+        new, default = walks[(RESETS, mode)], walks[(TUNED, mode)]
+        assert new["swing_knee_peak_rad"] < -0.55
+        for joint in ("hip", "knee", "ankle"):
+            assert new["rms"][joint] < default["rms"][joint] - 0.04, joint
+        assert new["mean_activation_sq"] < default["mean_activation_sq"]
+
+
 @pytest.mark.parametrize("path, mode", [
     pytest.param(path, mode, marks=pytest.mark.xfail(strict=True, reason=reason), id=f"{path.stem}-{mode}")
     for path, reason in ((TUNED, "issue 14 open: the shipped gait is stiff-kneed (README, status)"),
                          (KNEE, "issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4"),
-                         (ANKLE, "issue 14 open: knee RMS 0.34, ankle 0.31 rad, effort 4.8, 1.12-1.14 m/s"))
+                         (ANKLE, "issue 14 open: knee RMS 0.34, ankle 0.31 rad, effort 4.8, 1.12-1.14 m/s"),
+                         (RESETS, "issue 14 open: knee RMS 0.35, ankle 0.29 rad, effort 5.0, 1.26 m/s"))
     for mode in ("none", "both")])
 def test_issue14_kinematics_effort_and_speed(walks, path, mode):
     s = walks[(path, mode)]

@@ -230,7 +230,7 @@ def _integration_lines(run: dict) -> list[str]:
     info = run.get("integration") or {}
     if not info.get("fast"):
         return []
-    out = [f"Integration: **--fast**, dt = {info.get('dt_s')} s (integrator.fast_dt_s, from {info.get('source')}); "
+    out = [f"Integration: **--fast**, dt = {info.get('dt_s')} s (integrator.fast_dt_s: {info.get('source')}); "
            f"the paper's step is {info.get('reference_dt_s')} s."]
     c = run.get("confirmation")
     if c:
