@@ -199,3 +199,31 @@ def support_load(traj: Trajectory, cfg, t_from: float = 0.0) -> dict[str, float]
            "torque_bw_m": float(np.mean(np.abs(tq))) / w}
     out["total_bw"] = out["fx_bw"] + out["fy_bw"] + out["torque_bw_m"]
     return out
+
+
+HEEL = 3
+"""Row of the heel sole point in :func:`cpgwalk.sim.model.landmarks` (``cpgwalk.render.LANDMARKS``)."""
+
+
+def heel_height(q: np.ndarray, P: np.ndarray, leg: int = 0) -> float:
+    """Height [m] of ``leg``'s heel sole point above the ground under it, for one posture ``q`` (9,)."""
+    x, y = L.landmarks(q, P)[leg, HEEL]
+    return float(y - L.ground_height(x, P))
+
+
+def heel_midstance(traj: Trajectory, P: np.ndarray, t_from: float = 0.0, leg: int = 0,
+                   window: tuple[float, float] = (0.15, 0.35), samples: int = 5) -> float:
+    """Mean height [m] of ``leg``'s heel above the ground in mid-stance: at ``samples`` evenly spaced instants
+    over ``window`` (fractions of the stride from heel contact; 15-35 %, where Winter's foot is flat, so about 0
+    for a heel-toe walker) of every full stride that starts at or after ``t_from``. NaN without a full stride.
+
+    Parameters
+    ----------
+    traj : Trajectory
+    P : (NP,) the kernel parameter vector of the config the trajectory was run with (:func:`build_params`)
+    """
+    c, _ = steps(traj, leg)
+    c = c[c >= t_from]
+    h = [heel_height(traj.q[min(int(np.searchsorted(traj.t, a + f * (b - a))), len(traj.t) - 1)], P, leg)
+         for a, b in zip(c[:-1], c[1:], strict=True) for f in np.linspace(window[0], window[1], samples)]
+    return float(np.mean(h)) if h else math.nan

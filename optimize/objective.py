@@ -34,6 +34,9 @@ phase_       ``(s / tol)^2``, s = the larger circular standard deviation of the 
 spread       phase at foot-off + tau and at foot-contact + tau after the transient (both
              legs pooled; :func:`cpgwalk.experiments.neutral.phase_spread`) [rad]: a phase
              that repeats from step to step is what neutral resets (App. A.2) need
+heel         ``(h / tol)^2``, h = mean height of the right heel above the ground at 15-35 %  [0, cap]
+             of the strides after the transient (:func:`cpgwalk.measures.heel_midstance`)
+             [m]: Winter's foot is flat in mid-stance, a forefoot walker's heel is up
 ============ ======================================================================= ===========
 
 With ``objective.resets_on_s`` every rollout with resets walks without them until that time and then switches
@@ -66,13 +69,13 @@ from cpgwalk.config import Config, ConfigError
 from .settings import ObjectiveSettings
 
 TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness",
-                               "kinematics", "reset_neutrality", "assist", "phase_spread")
+                               "kinematics", "reset_neutrality", "assist", "phase_spread", "heel")
 GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality", "assist",
-                               "phase_spread")
+                               "phase_spread", "heel")
 MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
                                   "stance_fraction", "pitch_rms_rad", "effort", "rms_hip_rad", "rms_knee_rad",
                                   "rms_ankle_rad", "knee_min_rad", "reset_jump_rad", "phi_off_rad", "phi_contact_rad",
-                                  "assist_bw", "push_survived", "phase_spread_rad")
+                                  "assist_bw", "push_survived", "phase_spread_rad", "heel_midstance_m")
 
 
 @dataclass(frozen=True)
@@ -110,7 +113,8 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
     """Measures of one rollout used by the terms (NaN where undefined); ``cfg`` (the rollout's config) is
     needed for the support load (``assist_bw``, 0 without it)."""
     from cpgwalk.experiments.neutral import phase_spread, reset_jumps
-    from cpgwalk.measures import exact_mean, summarize, support_load
+    from cpgwalk.measures import exact_mean, heel_midstance, summarize, support_load
+    from cpgwalk.params import build_params
     from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
 
     s = summarize(traj, transient_s=obj.transient_s)
@@ -141,6 +145,8 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
                       if cfg is not None else 0.0),
         "phase_spread_rad": (phase_spread(traj, cfg, traj.start_time + obj.transient_s)["max"]
                              if cfg is not None and obj.terms.phase_spread.weight > 0 else math.nan),
+        "heel_midstance_m": (heel_midstance(traj, build_params(cfg), traj.start_time + obj.transient_s)
+                             if cfg is not None and obj.terms.heel.weight > 0 else math.nan),
     }
 
 
@@ -173,6 +179,7 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "assist": _sq(m.get("assist_bw", 0.0), 0.0, t.assist.tol, t.assist.cap),
         "phase_spread": (_sq(m.get("phase_spread_rad", math.nan), 0.0, t.phase_spread.tol, t.phase_spread.cap)
                          if t.phase_spread.weight > 0 else 0.0),
+        "heel": (_sq(m.get("heel_midstance_m", math.nan), 0.0, t.heel.tol, t.heel.cap) if t.heel.weight > 0 else 0.0),
     }
     if fell and obj.fallen_terms == "cap":
         for k in GAIT_TERMS:

@@ -135,6 +135,7 @@ class Terms:
     reset_neutrality: Term = _term(weight=0.0, target=0.0, tol=0.05)
     assist: Term = _term(weight=0.0, target=0.0, tol=0.05)
     phase_spread: Term = _term(weight=0.0, target=0.0, tol=0.1)
+    heel: Term = _term(weight=0.0, target=0.0, tol=0.02)
 
 
 @dataclass(frozen=True)

@@ -83,3 +83,53 @@ def test_no_second_debounce_in_the_clients():
             hits.append(rel)
     assert hits == []
     assert "cfg.nervous.phase_reset.min_swing_s" in (REPO / "cpgwalk/experiments/neutral.py").read_text()
+
+
+def test_heel_height_is_the_leg_geometry():
+    """Hand calculation: with every joint at 0 the leg hangs straight, so the heel sole point (-0.06, -0.07) m in
+    the foot frame lies thigh + shank + 0.07 m below the hip; dorsiflexing the ankle by a rotates that point by a
+    about the ankle. On a slope the height is taken above the ground under the heel."""
+    import math
+
+    import numpy as np
+
+    from cpgwalk import load_config
+    from cpgwalk.measures import heel_height
+    from cpgwalk.params import build_params
+
+    cfg = load_config("tuned_resets")
+    seg = cfg.body.segments
+    P = build_params(cfg)
+    q = np.zeros(9)
+    q[1] = 1.0
+    ankle_y = 1.0 - seg.thigh.length_m - seg.shank.length_m
+    assert heel_height(q, P) == pytest.approx(ankle_y - 0.07, abs=1e-12)
+    a = 0.3
+    q[5] = a
+    assert heel_height(q, P) == pytest.approx(ankle_y - 0.06 * math.sin(a) - 0.07 * math.cos(a), abs=1e-12)
+    up = build_params(load_config("tuned_resets", {"scenario.ground.slope_start_m": -10.0,
+                                                   "scenario.ground.slope_deg": 5.0}))
+    assert heel_height(q, up) < heel_height(q, P)  # the ground rises under the heel
+
+
+def test_heel_midstance_of_a_forefoot_walker_and_the_tuning_term():
+    """The shipped forefoot gait keeps its heel off the ground in mid-stance (README: 73-77 mm), and the tuner's
+    ``heel`` term is (h / tol)^2 of the same measure."""
+    from cpgwalk import load_config
+    from cpgwalk.measures import heel_midstance
+    from cpgwalk.params import build_params
+    from optimize.objective import gait_measures, term_values
+    from optimize.settings import load_settings
+
+    cfg = load_config("tuned_resets", {"integrator.dt_s": 2.5e-4})
+    traj = Simulator(cfg).rollout(6.0)
+    h = heel_midstance(traj, build_params(cfg), 2.0)
+    assert 0.05 < h < 0.1
+    assert math.isnan(heel_midstance(traj, build_params(cfg), 10.0))  # no full stride after 10 s
+    obj = load_settings(None, overrides={"objective.transient_s": 2.0, "objective.seconds": 6.0,
+                                         "objective.terms.heel": {"weight": 5.0, "tol": 0.02}}).objective
+    m = gait_measures(traj, obj, cfg)
+    assert m["heel_midstance_m"] == pytest.approx(h)
+    assert term_values("walking", m, [], obj)["heel"] == pytest.approx(min(25.0, (h / 0.02) ** 2))
+    off = load_settings(None, overrides={"objective.transient_s": 2.0, "objective.seconds": 6.0}).objective
+    assert term_values("walking", gait_measures(traj, off, cfg), [], off)["heel"] == 0.0

@@ -1,8 +1,9 @@
 """The README status table of a gait: 60 s from the shipped initial state at the config's step, in every reset
 mode, one JSON line per mode (speed, cycle, stance, pitch, RMS vs Winter, effort, swing knee, reset jumps,
 posture shares of eq. 11), and what a gait scientist looks at first: the swing knee's peak flexion, the ankle
-at heel contact, and the vertical GRF of the right foot over stance (first peak, valley, second peak, in body
-weights; Winter: about 1.1 / 0.75 / 1.1).
+at heel contact, the vertical GRF of the right foot over stance (first peak, valley, second peak, in body
+weights; Winter: about 1.1 / 0.75 / 1.1), and the right heel's height above the ground in mid-stance (15-35 % of
+the stride; Winter's foot is flat then).
 
     python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
     python docs/gait/measure_status.py configs/tuned_ankle.yaml 8 > docs/gait_ankle/status_60s.jsonl
@@ -48,12 +49,22 @@ def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
             prof.append(np.interp(u, np.linspace(0.0, 1.0, int(st.sum())), t.grf[st, 0, 1]) / w)
     if not prof:
         return {"swing_knee_peak": math.nan, "ankle_contact": math.nan, "grf_peak1": math.nan,
-                "grf_valley": math.nan, "grf_peak2": math.nan}
+                "grf_valley": math.nan, "grf_peak2": math.nan, "heel_midstance_mm": math.nan}
     m = np.mean(prof, axis=0)
     i1 = int(np.argmax(m[:50]))
     i2 = 50 + int(np.argmax(m[50:]))
     return {"swing_knee_peak": float(np.mean(swing_knee_peaks(t, 0, t_from))), "ankle_contact": float(np.mean(ankle)),
-            "grf_peak1": float(m[i1]), "grf_valley": float(m[i1:i2 + 1].min()), "grf_peak2": float(m[i2])}
+            "grf_peak1": float(m[i1]), "grf_valley": float(m[i1:i2 + 1].min()), "grf_peak2": float(m[i2]),
+            "heel_midstance_mm": heel_midstance_mm(t, cfg, c)}
+
+
+def heel_midstance_mm(t, cfg, contacts) -> float:
+    """Mean height [mm] of the right heel point above the ground at 15-35 % of the right strides from the first
+    of ``contacts`` on (:func:`cpgwalk.measures.heel_midstance`; Winter's foot is flat then: about 0)."""
+    from cpgwalk.measures import heel_midstance
+    from cpgwalk.params import build_params
+
+    return 1000.0 * heel_midstance(t, build_params(cfg), contacts[0]) if len(contacts) else math.nan
 
 
 def walk(args: tuple[str, str, float]) -> dict:
