@@ -201,8 +201,8 @@ def support_load(traj: Trajectory, cfg, t_from: float = 0.0) -> dict[str, float]
     return out
 
 
-HEEL = 3
-"""Row of the heel sole point in :func:`cpgwalk.sim.model.landmarks` (``cpgwalk.render.LANDMARKS``)."""
+HEEL = L.LANDMARKS.index("heel")
+"""Row of the heel sole point in :func:`cpgwalk.sim.model.landmarks`."""
 
 
 def heel_height(q: np.ndarray, P: np.ndarray, leg: int = 0) -> float:

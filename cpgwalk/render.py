@@ -6,8 +6,7 @@ import numpy as np
 
 from .sim import model as M
 
-LANDMARKS = ("hip", "knee", "ankle", "heel", "heel_inner", "toe_inner", "toe", "thigh_com", "shank_com",
-             "foot_com", "hat_com", "hat_top")
+LANDMARKS = M.LANDMARKS
 
 
 def landmarks(q: np.ndarray, P: np.ndarray) -> np.ndarray:

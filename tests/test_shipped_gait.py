@@ -106,10 +106,17 @@ def test_the_shipped_resets_are_neutral(summaries, mode):
     assert summaries[mode]["reset_jump_rad"] <= 0.05
 
 
-@pytest.mark.parametrize("mode", MODES)
-def test_the_knee_flexing_gait_walks_60_s_with_neutral_resets(knee_summaries, mode):
-    s = knee_summaries[mode]
-    _assert_walks_60_s(s, 1.0)
+# the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of their 60 s walks;
+# tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
+NEUTRAL_WALKS = {KNEE: (1.0, 0.2, 100), ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
+
+
+@pytest.mark.parametrize("path, mode", [pytest.param(path, mode, id=f"{path.stem}-{mode}")
+                                        for path in NEUTRAL_WALKS for mode in MODES])
+def test_a_tuned_gait_walks_60_s_with_neutral_resets(walks, path, mode):
+    s = walks[(path, mode)]
+    min_speed, max_pitch, min_cycles = NEUTRAL_WALKS[path]
+    _assert_walks_60_s(s, min_speed, max_pitch_rad=max_pitch, min_cycles=min_cycles)
     if mode != "none":
         assert s["reset_jump_rad"] <= 0.05
 
@@ -120,14 +127,6 @@ def test_the_knee_flexing_gait_flexes_its_swing_knee_and_tracks_the_hip(summarie
         assert summaries[mode]["swing_knee_peak_rad"] > -0.2  # the default's knee stays near its -0.1 rad stop
         assert knee_summaries[mode]["rms"]["hip"] <= 0.12
         assert knee_summaries[mode]["rms"]["knee"] < summaries[mode]["rms"]["knee"]
-
-
-@pytest.mark.parametrize("mode", MODES)
-def test_the_ankle_gait_walks_60_s_with_neutral_resets_switched_on_late(walks, mode):
-    s = walks[(ANKLE, mode)]
-    _assert_walks_60_s(s, 1.0, max_pitch_rad=0.3, min_cycles=40)
-    if mode != "none":
-        assert s["reset_jump_rad"] <= 0.05
 
 
 def test_the_ankle_gait_flexes_its_knee_and_comes_closer_to_winters_ankle(walks):
@@ -144,14 +143,6 @@ def test_the_ankle_gait_falls_with_resets_from_the_start():
 
     traj = Simulator(load_config(ANKLE, {"nervous.phase_reset.mode": "both"})).rollout(10.0)
     assert traj.status == "fell" and traj.t[-1] < 5.0
-
-
-@pytest.mark.parametrize("mode", MODES)
-def test_the_resets_gait_walks_60_s_with_neutral_resets_from_the_start(walks, mode):
-    s = walks[(RESETS, mode)]
-    _assert_walks_60_s(s, 1.2, max_pitch_rad=0.3)
-    if mode != "none":
-        assert s["reset_jump_rad"] <= 0.05
 
 
 def test_the_resets_gait_is_closer_to_winter_than_the_default(walks):

@@ -66,9 +66,14 @@ def ground_height(x_m: float, P: np.ndarray) -> float:
     return float(_ground_height(float(x_m), P))
 
 
+LANDMARKS = ("hip", "knee", "ankle", "heel", "heel_inner", "toe_inner", "toe", "thigh_com", "shank_com",
+             "foot_com", "hat_com", "hat_top")
+"""Names of the first 12 rows of :func:`landmarks`, in the kernel's order."""
+
+
 def landmarks(q: np.ndarray, P: np.ndarray) -> np.ndarray:
-    """(2, 13, 2) body landmarks [m] of posture ``q`` (9,): [leg, landmark, (x, y)] (``cpgwalk.render.LANDMARKS``
-    order; the 13th row is kernel scratch)."""
+    """(2, 13, 2) body landmarks [m] of posture ``q`` (9,): [leg, landmark, (x, y)] (:data:`LANDMARKS` order;
+    the 13th row is kernel scratch)."""
     out = np.zeros((2, 13, 2))
     _link_frames(np.ascontiguousarray(q, dtype=float), P, out)
     return out
