@@ -1,7 +1,8 @@
 """Fidelity of coarser integration steps against the paper's 0.1 ms (issue 9, "A fast integration mode").
 
-For each integration step (default 0.1, 0.2, 0.25, 0.5 and 1 ms), each config (default the shipped gait
-``configs/tuned.yaml``) and each phase-reset mode (none, off, contact, both):
+For each integration step (default 0.1, 0.2, 0.25, 0.5 and 1 ms), each config (default ``configs/tuned_stiff.yaml``,
+the default gait up to session 8, whose study is ``docs/fidelity/fidelity.json``) and each phase-reset mode (none,
+off, contact, both):
 
 * **real-time factor** (simulated s per wall s, one core): a ``--rtf-seconds`` rollout with the fall check off,
   in the config's own mode, repeated ``--repeats`` times with the steps interleaved inside each repeat, so the
@@ -31,9 +32,10 @@ within 5 s must not become a later fall). On the shipped gait (2026-12) no step 
 
 Writes ``--json FILE`` and the plot of error against speed-up beside it (same name, ``.png``). The grid and
 threshold cells are cached in ``--work DIR/<config>/dt_<step>/`` (a re-run reuses them; delete the folder for
-a fresh run). One command reproduces the committed study (``docs/fidelity/``)::
+a fresh run). One command reproduces the committed study (``docs/fidelity/``, its ``command``)::
 
-    python bench/fidelity.py --json docs/fidelity/fidelity.json --workers 1
+    python bench/fidelity.py --json docs/fidelity/fidelity.json --config configs/tuned_stiff.yaml \
+        --config configs/tuned_knee.yaml --workers 2 --work runs/fidelity6
 """
 
 from __future__ import annotations
@@ -338,7 +340,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--json", type=Path, required=True, metavar="FILE", help="output JSON (the plot beside it)")
     ap.add_argument("--config", action="append", default=None, metavar="CONFIG",
-                    help="config(s) under test (repeatable; default configs/tuned.yaml)")
+                    help="config(s) under test (repeatable; default configs/tuned_stiff.yaml)")
     ap.add_argument("--steps", default=DEFAULT_STEPS, metavar="LIST",
                     help=f"integration steps [s], the first is the reference (default {DEFAULT_STEPS})")
     ap.add_argument("--modes", default=",".join(RESET_MODES), metavar="LIST", help="phase-reset modes")
@@ -363,7 +365,7 @@ def main(argv: list[str] | None = None) -> int:
     from cpgwalk.experiments.spec import SpecError, parse_values
     from cpgwalk.experiments.thresholds import parse_bisect
 
-    configs = a.config or [str(ROOT / "configs" / "tuned.yaml")]
+    configs = a.config or [str(ROOT / "configs" / "tuned_stiff.yaml")]
     try:
         steps = list(parse_values(a.steps, "--steps"))
         modes = [m.strip() for m in a.modes.split(",") if m.strip()]

@@ -25,12 +25,14 @@ Prints, and writes to ``--json FILE``:
   and the largest joint-angle deviation from the 0.1 ms reference over the run (rad).
 
 The run keeps going after a fall (fall detection is switched off) so that every repeat simulates the same
-number of steps; ``status_reference`` and ``time_walked_reference_s`` say what the model did. Use a walking
-config (``--config configs/tuned.yaml``) for a representative load.
+number of steps; ``status_reference`` and ``time_walked_reference_s`` say what the model did. The default config
+is the walking gait ``docs/fidelity/realtime.json`` was measured on, ``configs/tuned_stiff.yaml`` (the default
+``configs/tuned.yaml`` up to session 8), for a representative load; ``--config tuned`` measures today's default.
 
 Usage::
 
-    python bench/realtime.py [--config configs/paper.yaml] [--seconds 10] [--repeats 3] [--json FILE]
+    python bench/realtime.py [--config configs/tuned_stiff.yaml] [--seconds 10] [--repeats 3] [--json FILE]
+    python bench/realtime.py --config configs/tuned_stiff.yaml --json docs/fidelity/realtime.json
 """
 
 from __future__ import annotations
@@ -189,7 +191,8 @@ def max_deviation(path: str, seconds: float, dt: float, ref_q: np.ndarray, ref_t
 
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--config", default=str(Path(__file__).resolve().parents[1] / "configs" / "paper.yaml"))
+    ap.add_argument("--config", default=str(Path(__file__).resolve().parents[1] / "configs" / "tuned_stiff.yaml"),
+                    help="config (default configs/tuned_stiff.yaml, the gait of docs/fidelity/realtime.json)")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--workers", type=int, default=default_workers())

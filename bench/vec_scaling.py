@@ -28,7 +28,8 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-ENV_KW = {"action_mode": "residual", "frame_skip": 100, "reset_noise_scale": 2e-4}
+# the RL task's env (examples/hyperparams/task.yml), on the gait docs/rl/vec_scaling.json was measured on
+ENV_KW = {"config": "tuned_stiff", "action_mode": "residual", "frame_skip": 100, "reset_noise_scale": 2e-4}
 
 
 def make():

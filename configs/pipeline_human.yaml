@@ -1,14 +1,14 @@
 # Human-like gait pipeline (issue 14): the paper's Sect. 2.4 step 2 with a body-weight-support scaffold lowered
 # to zero while CMA-ES re-tunes weights, pulses and posture gains against Winter's kinematics. Run by
 #   python -m optimize.pipeline configs/pipeline_human.yaml --out runs/pipeline_human --workers 2
-# It starts from configs/tuned.yaml (the neutral stiff-kneed gait) with RF's late-swing pulses cut (the knee
+# It starts from configs/tuned_stiff.yaml (the neutral stiff-kneed gait) with RF's late-swing pulses cut (the knee
 # then flexes to about -0.9 rad and the gait falls after 4 s without help); the harness
 # (nervous.tracking.support: a hip lift below 0.92 m, a horizontal damper towards 1.4 m/s and a trunk-pitch
 # spring-damper) carries what the pattern cannot yet, and its gains are halved stage by stage to 0.
 stages:
   - name: harness1
     kind: tune
-    base: configs/tuned.yaml
+    base: configs/tuned_stiff.yaml
     set: {nervous.phase_reset.mode: none, nervous.weights.RF: [0.015046, 0.047519, 1.269227, 0.176289, 0.064262],
           nervous.tracking.support.damping_x_N_s_m: 300.0, nervous.tracking.support.speed_m_s: 1.4,
           nervous.tracking.support.stiffness_y_N_m: 10000.0, nervous.tracking.support.damping_y_N_s_m: 1000.0,

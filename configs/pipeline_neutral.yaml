@@ -1,7 +1,7 @@
 # Tuning pipeline of the neutral-reset gait (issues 14, 15), run by
 #   python -m optimize.pipeline configs/pipeline_neutral.yaml --out runs/pipeline_neutral --workers 2
 # It starts from configs/tuned_nonneutral.yaml (the stiff gait, itself from configs/paper.yaml by the 8 stages in
-# its header) and ends with the shipped configs/tuned.yaml.
+# its header) and ends with configs/tuned_stiff.yaml (the shipped default configs/tuned.yaml up to session 8).
 stages:
   - name: human                 # Winter kinematics + effort, resets neutral (calibrated) in mode both
     kind: tune
@@ -26,7 +26,7 @@ stages:
     calibrate: true
   - name: finalize
     kind: finalize
-    out: configs/tuned.yaml
+    out: configs/tuned_stiff.yaml
     set: {nervous.phase_reset.mode: both}
     note:
       - "the first stage starts from configs/tuned_nonneutral.yaml, made from configs/paper.yaml by the 8 stages in its header (26.4 min of tuning)"

@@ -1,5 +1,6 @@
-# The gait shipped as configs/tuned.yaml until the neutral-reset gait replaced it (issues 14, 15): stiff-kneed,
-# with reset phases that are not neutral (jumps of +0.13 / -0.33 rad); with resets at contact alone it falls.
+# The gait shipped as configs/tuned.yaml until the neutral-reset gait (now configs/tuned_stiff.yaml) replaced it
+# (issues 14, 15): stiff-kneed, with reset phases that are not neutral (jumps of +0.13 / -0.33 rad); with resets at
+# contact alone it falls.
 # Produced by cpgwalk tune (CMA-ES) from configs/paper.yaml, in these stages (README: tuning pipeline):
 # docs/tuning/tune_walk: 64 parameters, popsize 32, seed 1, dt 0.0005 s; 294 generations, 9408 evaluations, 244 s wall, best cost 12.11
 #   command: cpgwalk tune configs/paper.yaml --out runs/tune_walk --tune-config configs/tune_walk.yaml --set nervous.phase_reset.mode=none --generations 400 --popsize 32 --seed 1 --workers 2

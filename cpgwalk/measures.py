@@ -227,3 +227,61 @@ def heel_midstance(traj: Trajectory, P: np.ndarray, t_from: float = 0.0, leg: in
     h = [heel_height(traj.q[min(int(np.searchsorted(traj.t, a + f * (b - a))), len(traj.t) - 1)], P, leg)
          for a, b in zip(c[:-1], c[1:], strict=True) for f in np.linspace(window[0], window[1], samples)]
     return float(np.mean(h)) if h else math.nan
+
+
+def knee_stop(traj: Trajectory, cfg, t_from: float = 0.0, leg: int = 0) -> dict[str, float]:
+    """How much of ``leg``'s stance the knee spends pressed into its extension stop, and the torque the stop
+    carries there (the paper's range-of-motion spring-damper, Sect. 2.1: beyond the knee's upper limit a torque
+    ``-k (theta - hi) - c omega``, only ever pushing back into the range; the same law as the kernel's).
+
+    Stance is where the foot's vertical GRF is positive; the averages are over the recorded stance samples at or
+    after ``t_from`` (the record step, ``integrator.record_dt_s``).
+
+    Parameters
+    ----------
+    traj : Trajectory
+    cfg : Config
+        The config the trajectory was run with (its knee range and limit stiffness / damping).
+    t_from : float
+        Start of the averaging window [s].
+    leg : int
+        0 right, 1 left.
+
+    Returns
+    -------
+    dict
+        ``stance_fraction_on_stop`` (share of stance samples with the knee beyond its upper limit, 0-1) and
+        ``stance_stop_torque_Nm`` (mean limit torque over all stance samples [N m]; negative flexes the knee,
+        i.e. the stop holds an extending load), NaN with no stance sample after ``t_from``.
+    """
+    j = cfg.body.joints
+    hi = j.knee_range_rad[1]
+    sel = (traj.t >= t_from) & (traj.grf[:, leg, 1] > 0.0)
+    if not sel.any():
+        return {"stance_fraction_on_stop": math.nan, "stance_stop_torque_Nm": math.nan}
+    th = traj.q[sel, 4 + 3 * leg]
+    om = traj.qd[sel, 4 + 3 * leg]
+    on = th > hi
+    tau = np.where(on, np.minimum(0.0, -j.knee_limit_stiffness_Nm_per_rad * (th - hi)
+                                  - j.knee_limit_damping_Nms_per_rad * om), 0.0)
+    return {"stance_fraction_on_stop": float(on.mean()), "stance_stop_torque_Nm": float(tau.mean())}
+
+
+def mean_drive_sq(traj: Trajectory) -> float:
+    """Mean over the recorded samples of ``sum_m max(0, Mov_m + Pos_m)^2`` over the 18 muscles: the motoneuron
+    input of eq. 3 *before* its clip to [0, 1] (the residual input of the env is not recorded and not included).
+
+    Where the input of a muscle exceeds 1 the clip hides its weights: lowering them changes neither the gait nor
+    the effort (:func:`summarize`'s ``mean_activation_sq``), so an optimiser sees no slope there. This measure
+    keeps falling as they fall. It is at least the effort of the same samples when the activation follows the
+    input (eq. 2 filters it), and equal to the sum of squared inputs where no input is saturated.
+
+    Returns
+    -------
+    float
+        dimensionless; NaN without samples
+    """
+    if not len(traj.t):
+        return math.nan
+    u = np.maximum(0.0, traj.mov + traj.pos)
+    return math.fsum((u ** 2).ravel()) / len(traj.t)

@@ -8,7 +8,8 @@ effort (sum a^2) and how much the harness carried (mean load in body weights, ``
 * ``tracking``: the CPG silent, muscle-length tracking of Winter's angles (``nervous.tracking``, kp 150 1/m);
 * ``paper``: the paper's App. A nervous system (``configs/paper.yaml``) in mode both;
 * ``paper-balance``: the same with only the horizontal damper (3000 N s/m) and the pitch spring, no lift;
-* ``shipped``: the shipped default gait;
+* ``tuned_stiff``: ``configs/tuned_stiff.yaml``, the stiff-knee gait that was the shipped default up to session 8
+  (the README's harness figures were measured on it);
 * with ``--substitutes``, the paper's nervous system in the harness on changed substitute muscle values:
   ``mtu`` (``body.muscles.length_model: mtu``), ``vmax3`` (v_max x 3), ``fmax2`` (F_max x 2) and both.
 
@@ -43,7 +44,7 @@ CASES = {
                                 "nervous.phase_reset.mode": "none", "nervous.tracking.kp_per_m": 150.0,
                                 "nervous.tracking.kd_s_per_m": 15.0}),
     "paper": ("paper.yaml", {}),
-    "shipped": ("tuned.yaml", {}),
+    "tuned_stiff": ("tuned_stiff.yaml", {}),
 }
 
 
@@ -81,7 +82,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--substitutes", action="store_true", help="also the paper in the harness on changed muscles")
     a = ap.parse_args()
-    jobs = [(n, CASES[n][0], f, True) for n in ("tracking", "paper", "shipped") for f in (0.0, 1.0)]
+    jobs = [(n, CASES[n][0], f, True) for n in ("tracking", "paper", "tuned_stiff") for f in (0.0, 1.0)]
     jobs += [("paper-balance", "paper.yaml", 1.0, False)]
     if a.substitutes:
         jobs += [(n, "paper.yaml", 1.0, True) for n in ("mtu", "vmax3", "fmax2", "vmax3+fmax2", "mtu+vmax3+fmax2")]

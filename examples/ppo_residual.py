@@ -1,11 +1,13 @@
 """Residual RL on the Aoi et al. (2010) walker: learn muscle-input residuals that recover from pushes.
 
 The policy adds 18 residual inputs to the spinal controller's muscle commands (``action_mode="residual"`` of
-``cpgwalk/CPGWalk-v0``) on the shipped default gait. Every training episode gets one horizontal push on the HAT
-(magnitude, direction, onset and duration drawn from ``examples/hyperparams/task.yml``); a curriculum scales the
-push magnitudes up from 60 % to 100 % over the first 30 % of training. Observations are normalised with SB3's
-``VecNormalize`` (its statistics are saved beside the policy). The env itself is unchanged: reward, dynamics and
-termination are the registered env's (``help(cpgwalk.envs.walk.CPGWalkEnv)``), so the env id stays ``-v0``.
+``cpgwalk/CPGWalk-v0``) on ``configs/tuned_stiff.yaml``, the default gait up to session 8, which the committed
+policies in ``docs/rl/`` were trained on (``env_kwargs.config`` of the task pins it). Every training episode gets
+one horizontal push on the HAT (magnitude, direction, onset and duration drawn from
+``examples/hyperparams/task.yml``); a curriculum scales the push magnitudes up from 60 % to 100 % over the first
+30 % of training. Observations are normalised with SB3's ``VecNormalize`` (its statistics are saved beside the
+policy). The env itself is unchanged: reward, dynamics and termination are the registered env's
+(``help(cpgwalk.envs.walk.CPGWalkEnv)``), so the env id stays ``-v0``.
 
 Sub-commands
 ------------

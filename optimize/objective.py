@@ -37,6 +37,10 @@ spread       phase at foot-off + tau and at foot-contact + tau after the transie
 heel         ``(h / tol)^2``, h = mean height of the right heel above the ground at 15-35 %  [0, cap]
              of the strides after the transient (:func:`cpgwalk.measures.heel_midstance`)
              [m]: Winter's foot is flat in mid-stance, a forefoot walker's heel is up
+drive        ``(D - target) / tol`` (0 below target), D = mean over time of ``sum_m``       [0, cap]
+             ``max(0, Mov_m + Pos_m)^2``, the input of eq. 3 before its clip to 1
+             (:func:`cpgwalk.measures.mean_drive_sq`): where a muscle's input is
+             saturated, the effort term cannot see its weights, this one can
 ============ ======================================================================= ===========
 
 With ``objective.resets_on_s`` every rollout with resets walks without them until that time and then switches
@@ -69,13 +73,13 @@ from cpgwalk.config import Config, ConfigError
 from .settings import ObjectiveSettings
 
 TERM_NAMES: tuple[str, ...] = ("survive", "fall", "progress", "speed", "cycle", "pitch", "effort", "robustness",
-                               "kinematics", "reset_neutrality", "assist", "phase_spread", "heel")
+                               "kinematics", "reset_neutrality", "assist", "phase_spread", "heel", "drive")
 GAIT_TERMS: tuple[str, ...] = ("speed", "cycle", "pitch", "effort", "kinematics", "reset_neutrality", "assist",
-                               "phase_spread", "heel")
+                               "phase_spread", "heel", "drive")
 MEASURE_NAMES: tuple[str, ...] = ("time_walked_s", "distance_m", "speed_mps", "gait_cycle_s", "n_cycles",
                                   "stance_fraction", "pitch_rms_rad", "effort", "rms_hip_rad", "rms_knee_rad",
                                   "rms_ankle_rad", "knee_min_rad", "reset_jump_rad", "phi_off_rad", "phi_contact_rad",
-                                  "assist_bw", "push_survived", "phase_spread_rad", "heel_midstance_m")
+                                  "assist_bw", "push_survived", "phase_spread_rad", "heel_midstance_m", "drive")
 
 
 @dataclass(frozen=True)
@@ -113,7 +117,7 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
     """Measures of one rollout used by the terms (NaN where undefined); ``cfg`` (the rollout's config) is
     needed for the support load (``assist_bw``, 0 without it)."""
     from cpgwalk.experiments.neutral import phase_spread, reset_jumps
-    from cpgwalk.measures import exact_mean, heel_midstance, summarize, support_load
+    from cpgwalk.measures import exact_mean, heel_midstance, mean_drive_sq, summarize, support_load
     from cpgwalk.params import build_params
     from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
 
@@ -147,6 +151,7 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
                              if cfg is not None and obj.terms.phase_spread.weight > 0 else math.nan),
         "heel_midstance_m": (heel_midstance(traj, build_params(cfg), traj.start_time + obj.transient_s)
                              if cfg is not None and obj.terms.heel.weight > 0 else math.nan),
+        "drive": mean_drive_sq(traj),
     }
 
 
@@ -180,6 +185,8 @@ def term_values(status: str, m: dict[str, float], push_times: list[float], obj: 
         "phase_spread": (_sq(m.get("phase_spread_rad", math.nan), 0.0, t.phase_spread.tol, t.phase_spread.cap)
                          if t.phase_spread.weight > 0 else 0.0),
         "heel": (_sq(m.get("heel_midstance_m", math.nan), 0.0, t.heel.tol, t.heel.cap) if t.heel.weight > 0 else 0.0),
+        "drive": (min(t.drive.cap, max(0.0, (m.get("drive", math.nan) - t.drive.target) / t.drive.tol))
+                  if math.isfinite(m.get("drive", math.nan)) else t.drive.cap),
     }
     if fell and obj.fallen_terms == "cap":
         for k in GAIT_TERMS:

@@ -15,55 +15,56 @@ from cpgwalk.experiments.cache import cell_key, without_fast_step
 from cpgwalk.fast import REFERENCE_DT_S, fast_info, fast_overrides
 
 ROOT = Path(__file__).resolve().parents[1]
-TUNED = str(ROOT / "configs" / "tuned.yaml")  # the default gait: one of the fidelity study's and these pins
+STIFF = str(ROOT / "configs" / "tuned_stiff.yaml")  # the default up to session 8: the fidelity study's gait, these pins
 
 
 def test_fast_step_is_the_studys_choice_and_checked():
-    cfg = load_config(TUNED)
+    cfg = load_config(STIFF)
     assert cfg.integrator.dt_s == REFERENCE_DT_S
     study = json.loads((ROOT / "docs" / "fidelity" / "fidelity.json").read_text())
-    for name in ("tuned", "tuned_knee"):  # each shipped gait carries the largest step its own study passes
+    for name in ("tuned_stiff", "tuned_knee"):  # each shipped gait carries the largest step its own study passes
         assert load_config(name).integrator.fast_dt_s == study["choice"]["per_config"][name]
         v = study["choice"]["per_step"][f"{study['choice']['per_config'][name]:g}"]
         assert not [r for r in v["reasons"] if r.startswith(name + ":") or r.startswith(name + "/")]
     assert study["choice"]["fast_dt_s"] == min(study["choice"]["per_config"].values())  # one step for all
-    resets = json.loads((ROOT / "docs" / "fidelity" / "fidelity_resets.json").read_text())  # its own study
-    assert load_config("tuned_resets").integrator.fast_dt_s == resets["choice"]["per_config"]["tuned_resets"]
-    v = resets["choice"]["per_step"][f"{resets['choice']['per_config']['tuned_resets']:g}"]
-    assert v["passes"] and not v["reasons"]
+    for name, study_file in (("tuned_resets", "fidelity_resets.json"), ("tuned", "fidelity_tuned.json")):
+        own = json.loads((ROOT / "docs" / "fidelity" / study_file).read_text())  # each gait's own study
+        assert load_config(name).integrator.fast_dt_s == own["choice"]["per_config"][name]
+        v = own["choice"]["per_step"][f"{own['choice']['per_config'][name]:g}"]
+        assert v["passes"] and not v["reasons"]
     old = json.loads((ROOT / "docs" / "fidelity" / "fidelity_tuned_nonneutral.json").read_text())
     assert load_config("tuned_nonneutral").integrator.fast_dt_s == old["choice"]["fast_dt_s"]
-    over = fast_overrides(TUNED, {"nervous.phase_reset.mode": "none"})
+    over = fast_overrides(STIFF, {"nervous.phase_reset.mode": "none"})
     assert over == {"nervous.phase_reset.mode": "none", "integrator.dt_s": cfg.integrator.fast_dt_s}
     with pytest.raises(ConfigError, match="exclude each other"):
-        fast_overrides(TUNED, {"integrator.dt_s": 2e-4})
+        fast_overrides(STIFF, {"integrator.dt_s": 2e-4})
     with pytest.raises(ConfigError, match=r"--fast \(integrator.fast_dt_s = 0.003 s\).*whole number"):
-        fast_overrides(TUNED, {"integrator.fast_dt_s": 3e-3})
-    info = fast_info(load_config(TUNED, over), True)
+        fast_overrides(STIFF, {"integrator.fast_dt_s": 3e-3})
+    info = fast_info(load_config(STIFF, over), True)
     assert info["fast"] and info["dt_s"] == cfg.integrator.fast_dt_s and info["reference_dt_s"] == 1e-4
 
 
 def test_fast_step_changes_no_cache_key_or_run_hash():
     from optimize.records import config_hash
 
-    cfg = load_config(TUNED)
+    cfg = load_config(STIFF)
     d = to_dict(cfg)
     old = without_fast_step(d)
     assert "fast_dt_s" not in old["integrator"] and "fast_dt_s" in d["integrator"]
     assert cell_key("push", d, {}, {}) == cell_key("push", old, {}, {})
-    other = load_config(TUNED, {"integrator.fast_dt_s": 2.5e-4})
+    other = load_config(STIFF, {"integrator.fast_dt_s": 2.5e-4})
     assert config_hash(other) == config_hash(cfg)
-    assert config_hash(load_config(TUNED, {"integrator.dt_s": 5e-4})) != config_hash(cfg)
+    assert config_hash(load_config(STIFF, {"integrator.dt_s": 5e-4})) != config_hash(cfg)
 
 
 def test_simulate_fast_records_the_step(tmp_path):
     out = tmp_path / "run"
-    assert main(["simulate", TUNED, "--seconds", "0.3", "--fast", "--out", str(out), "--no-plots", "--quiet"]) == 0
+    assert main(["simulate", STIFF, "--seconds", "0.3", "--fast", "--out", str(out), "--no-plots", "--quiet"]) == 0
     s = json.loads((out / "summary.json").read_text())
-    fast = load_config(TUNED).integrator.fast_dt_s
+    fast = load_config(STIFF).integrator.fast_dt_s
     assert s["dt_s"] == fast and s["integration"]["fast"] is True and s["integration"]["fast_dt_s"] == fast
     bad = tmp_path / "bad"
-    assert main(["simulate", TUNED, "--fast", "--set", "integrator.dt_s=2e-4", "--out", str(bad), "--quiet"]) == 2
+    assert main(["simulate", STIFF, "--fast", "--set", "integrator.dt_s=2e-4", "--out", str(bad), "--quiet"]) == 2
     assert not bad.exists()
 
 
@@ -74,12 +75,12 @@ def _push_outcomes(tmp_path: Path, dt: float, grid: str, modes: str) -> dict[tup
     out = tmp_path / f"dt{dt:g}"
     s = Settings(modes=modes, grid=grid, seeds=1, widen="off", reset_phases="config",
                  overrides={"integrator.dt_s": dt}, workers=1, figures=False, quiet=True)
-    run_experiments([TUNED], "grid", out, s)
+    run_experiments([STIFF], "grid", out, s)
     return {(r["mode"], float(r["impulse_Ns"]), float(r["timing_pct"])): r["outcome"]
             for r in read_csv(out / "grid" / "results.csv")}
 
 
-# Pinned from docs/fidelity/fidelity.json, configs/tuned.yaml (the full protocol: warm-up 5 s, window 10 s, the
+# Pinned from docs/fidelity/fidelity.json, configs/tuned_stiff.yaml (the full protocol: warm-up 5 s, window 10 s, the
 # config's reset phases): the same outcome at 0.1 ms and at the fast step.
 PINNED_SMALL = {("both", -8.0, 0.0): "fell_early", ("both", -4.0, 0.0): "walked"}
 PINNED_SLOW = {("none", -10.0, 40.0): "fell_early", ("none", -8.0, 20.0): "walked", ("off", -10.0, 80.0): "fell_late",
@@ -87,7 +88,7 @@ PINNED_SLOW = {("none", -10.0, 40.0): "fell_early", ("none", -8.0, 20.0): "walke
 
 
 def _check_pinned(tmp_path: Path, pinned: dict, whole_grid: bool) -> None:
-    fast = load_config(TUNED).integrator.fast_dt_s
+    fast = load_config(STIFF).integrator.fast_dt_s
     assert fast > REFERENCE_DT_S
     for mode in sorted({k[0] for k in pinned}):
         cells = [k for k in pinned if k[0] == mode]
@@ -113,10 +114,10 @@ def test_fast_step_reproduces_more_pinned_push_cells(tmp_path):
 
 def test_tune_fast_confirms_at_reference_step(tmp_path):
     out = tmp_path / "tune"
-    rc = main(["tune", TUNED, "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(out),
+    rc = main(["tune", STIFF, "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(out),
                "--generations", "1", "--popsize", "3", "--workers", "1", "--fast", "--confirm-top", "2", "--quiet"])
     assert rc == 0
-    fast = load_config(TUNED).integrator.fast_dt_s
+    fast = load_config(STIFF).integrator.fast_dt_s
     run = json.loads((out / "run.json").read_text())
     assert run["fast"] is True and run["dt_s"] == fast and run["integration"]["fast_dt_s"] == fast
     conf = run["confirmation"]
@@ -127,22 +128,22 @@ def test_tune_fast_confirms_at_reference_step(tmp_path):
     assert load_config(out / "best.yaml").integrator.dt_s == REFERENCE_DT_S
     assert load_config(out / "best_fast.yaml").integrator.dt_s == fast
     assert "confirmation" in json.loads((out / "best.json").read_text())
-    assert main(["tune", TUNED, "--out", str(tmp_path / "t2"), "--fast", "--dt", "2e-4", "--quiet"]) == 2
+    assert main(["tune", STIFF, "--out", str(tmp_path / "t2"), "--fast", "--dt", "2e-4", "--quiet"]) == 2
     assert not (tmp_path / "t2").exists()
 
 
 def test_robustness_fast_confirms_at_reference_step(tmp_path):
     out = tmp_path / "rob"
-    rc = main(["robustness", TUNED, "--experiment", "grid", "--out", str(out), "--grid", "tiny", "--seconds", "2",
+    rc = main(["robustness", STIFF, "--experiment", "grid", "--out", str(out), "--grid", "tiny", "--seconds", "2",
                "--warmup", "2", "--seeds", "1", "--widen", "off", "--modes", "none", "--workers", "1",
                "--reset-phases", "config", "--fast", "--confirm-cells", "2", "--no-figures", "--quiet"])
     assert rc == 0
     run = json.loads((out / "run.json").read_text())
-    assert run["integration"]["fast"] is True and run["configs"][0]["dt_s"] == load_config(TUNED).integrator.fast_dt_s
+    assert run["integration"]["fast"] is True and run["configs"][0]["dt_s"] == load_config(STIFF).integrator.fast_dt_s
     conf = run["confirmation"]
     assert conf["reference_dt_s"] == REFERENCE_DT_S and conf["grid"]["cells"] == 2
     assert json.loads((out / "confirm" / "summary.json").read_text())["grid"]["agree"] == conf["grid"]["agree"]
-    assert main(["robustness", TUNED, "--experiment", "grid", "--out", str(tmp_path / "r2"), "--fast",
+    assert main(["robustness", STIFF, "--experiment", "grid", "--out", str(tmp_path / "r2"), "--fast",
                  "--confirm-cells", "0"]) == 2
     assert not (tmp_path / "r2").exists()
 

@@ -133,3 +133,61 @@ def test_heel_midstance_of_a_forefoot_walker_and_the_tuning_term():
     assert term_values("walking", m, [], obj)["heel"] == pytest.approx(min(25.0, (h / 0.02) ** 2))
     off = load_settings(None, overrides={"objective.transient_s": 2.0, "objective.seconds": 6.0}).objective
     assert term_values("walking", gait_measures(traj, off, cfg), [], off)["heel"] == 0.0
+
+
+def test_knee_stop_share_and_torque_by_hand():
+    """The knee-stop measure against a hand calculation of the paper's range-of-motion law (Sect. 2.1: k = 2000
+    N m/rad, c = 300 N m s/rad beyond -0.1 rad, pushing back only), on five recorded samples."""
+    import dataclasses
+
+    from cpgwalk import load_config
+    from cpgwalk.measures import knee_stop
+    from cpgwalk.sim import model as L
+
+    cfg = load_config("tuned_resets")
+    assert cfg.body.joints.knee_range_rad[1] == -0.1
+    assert cfg.body.joints.knee_limit_stiffness_Nm_per_rad == 2000.0
+    assert cfg.body.joints.knee_limit_damping_Nms_per_rad == 300.0
+    base = Trajectory.from_buffer(np.zeros((5, L.RECORD_COLUMNS)), np.zeros((0, 4)), "walking", 0.5, 0.0)
+    knee = [-0.08, -0.09, -0.09, -0.30, -0.05]   # rad
+    rate = [0.0, 0.5, -1.0, 0.0, 0.0]             # rad/s
+    fy = [700.0, 700.0, 700.0, 700.0, 0.0]        # N: the last sample is swing
+    q, qd, grf = np.zeros((5, 9)), np.zeros((5, 9)), np.zeros((5, 2, 2))
+    q[:, 4], qd[:, 4], grf[:, 0, 1] = knee, rate, fy
+    tr = dataclasses.replace(base, t=np.arange(5) * 0.1, q=q, qd=qd, grf=grf)
+    # by hand: -2000 * 0.02 = -40; -2000 * 0.01 - 300 * 0.5 = -170; -20 + 300 = +280 -> 0 (pushes back only);
+    # off the stop: 0; the swing sample is not stance
+    m = knee_stop(tr, cfg)
+    assert m["stance_fraction_on_stop"] == pytest.approx(3 / 4)
+    assert m["stance_stop_torque_Nm"] == pytest.approx((-40.0 - 170.0) / 4)
+    assert math.isnan(knee_stop(tr, cfg, t_from=1.0)["stance_fraction_on_stop"])
+    left = knee_stop(tr, cfg, leg=1)  # the left foot never touches the ground here
+    assert math.isnan(left["stance_stop_torque_Nm"])
+
+
+def test_mean_drive_sq_by_hand_and_the_tuning_term():
+    """The drive measure is the mean over samples of sum_m max(0, Mov_m + Pos_m)^2 (the eq. 3 input before its
+    clip to 1), by hand on two samples, and the tuner's ``drive`` term is (D - target) / tol of it, capped."""
+    import dataclasses
+
+    from cpgwalk.measures import mean_drive_sq
+    from cpgwalk.sim import model as L
+    from optimize.objective import term_values
+    from optimize.settings import load_settings
+
+    base = Trajectory.from_buffer(np.zeros((2, L.RECORD_COLUMNS)), np.zeros((0, 4)), "walking", 0.1, 0.0)
+    mov, pos = np.zeros((2, 18)), np.zeros((2, 18))
+    mov[0, 0], pos[0, 0] = 1.4, 0.1      # saturated input 1.5: counts 2.25, where a would be clipped to 1
+    mov[0, 4], pos[0, 4] = 0.2, -0.5     # negative input: 0
+    mov[1, 9], pos[1, 17] = 0.5, 0.3     # two muscles of the left leg: 0.25 + 0.09
+    tr = dataclasses.replace(base, t=np.array([0.0, 0.05]), mov=mov, pos=pos)
+    assert mean_drive_sq(tr) == pytest.approx((2.25 + 0.25 + 0.09) / 2)
+    assert math.isnan(mean_drive_sq(Trajectory.from_events(np.zeros((0, 4)), "walking", 0.0, 0.0)))
+    drive = {"weight": 1.0, "target": 0.5, "tol": 0.25}
+    obj = load_settings(None, overrides={"objective.terms.drive": drive}).objective
+    m = {"time_walked_s": 10.0, "distance_m": 14.0, "speed_mps": 1.4, "gait_cycle_s": 1.0, "pitch_rms_rad": 0.0,
+         "effort": 1.0, "rms_hip_rad": 0.0, "rms_knee_rad": 0.0, "rms_ankle_rad": 0.0, "reset_jump_rad": 0.0,
+         "drive": mean_drive_sq(tr)}
+    assert term_values("walking", m, [], obj)["drive"] == pytest.approx((1.295 - 0.5) / 0.25)
+    assert term_values("walking", {**m, "drive": 0.4}, [], obj)["drive"] == 0.0
+    assert term_values("walking", {**m, "drive": math.nan}, [], obj)["drive"] == obj.terms.drive.cap

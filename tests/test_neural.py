@@ -360,8 +360,8 @@ def _reference_events(t, in_contact, min_swing, min_stance):
 
 
 def test_foot_contact_events_ignore_short_touches_and_lifts():
-    """The tuned gait brushes the ground with the toe just after foot-off; those touches are not events."""
-    sim = Simulator.from_config(ROOT / "configs" / "tuned.yaml",
+    """The stiff gait (tuned_stiff) brushes the ground with the toe after foot-off; those touches are not events."""
+    sim = Simulator.from_config(ROOT / "configs" / "tuned_stiff.yaml",
                                 overrides={"nervous.phase_reset.mode": "none", "integrator.record_dt_s": 1e-4})
     traj = sim.rollout(4.0)
     pr = sim.config.nervous.phase_reset

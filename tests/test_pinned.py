@@ -26,30 +26,40 @@ import pytest
 
 FIELDS = ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com", "track", "events")
 
+# The pins of the shipped default configs/tuned.yaml: the two values below depend on its parameters and are the only
+# ones in this file that do (every other pin names its config, ``tuned_stiff`` being the default up to session 8).
+# After a new default is swapped in, re-record them with ``python3 tests/test_pinned.py`` (its first two lines).
+DEFAULT_PARAM_HASH = "ea89e7db78646819"  # param_hash("tuned")
+DEFAULT_ROLLOUT_HASH = "ff3f3955eea26f10"  # rollout_hash("tuned"): 2 s at 0.1 ms from the shipped initial state
+
 # re-recorded after the body-weight-support scaffold of issue 14 added 7 kernel parameters (P_SUP_*, gains 0 in
 # every shipped config: the rollout hashes below did not change); tuned_knee, tuned_ankle and tuned_resets added when
-# they shipped
-PARAM_HASHES = {"paper": "5eea7f348c9442b6", "tuned": "fd9a4971cfc0e580", "tuned_nonneutral": "3644c0874794e04e",
-                "tuned_knee": "7df21992e4b21530", "tuned_ankle": "bbb7b0c89cfe3ef9",
-                "tuned_resets": "e31b32241330ff73"}
+# they shipped; tuned_stiff is the default configs/tuned.yaml up to session 8, renamed (same parameter vector and
+# rollouts as the "tuned" pins it had then)
+PARAM_HASHES = {"paper": "5eea7f348c9442b6", "tuned": DEFAULT_PARAM_HASH, "tuned_stiff": "fd9a4971cfc0e580",
+                "tuned_nonneutral": "3644c0874794e04e", "tuned_knee": "7df21992e4b21530",
+                "tuned_ankle": "bbb7b0c89cfe3ef9", "tuned_resets": "e31b32241330ff73"}
 
 ROLLOUTS: dict[str, tuple[str, dict]] = {
     "tuned": ("tuned", {}),
+    "tuned_stiff": ("tuned_stiff", {}),
     "tuned_nonneutral": ("tuned_nonneutral", {}),
     "paper": ("paper", {}),
-    "tuned_none": ("tuned", {"nervous.phase_reset.mode": "none"}),
-    "tuned_off": ("tuned", {"nervous.phase_reset.mode": "off"}),
-    "tuned_contact": ("tuned", {"nervous.phase_reset.mode": "contact"}),
-    "tuned_push": ("tuned", {"scenario.push.force_N": 150.0, "scenario.push.start_s": 0.3,
-                             "scenario.push.duration_s": 0.1}),
+    "tuned_stiff_none": ("tuned_stiff", {"nervous.phase_reset.mode": "none"}),
+    "tuned_stiff_off": ("tuned_stiff", {"nervous.phase_reset.mode": "off"}),
+    "tuned_stiff_contact": ("tuned_stiff", {"nervous.phase_reset.mode": "contact"}),
+    "tuned_stiff_push": ("tuned_stiff", {"scenario.push.force_N": 150.0, "scenario.push.start_s": 0.3,
+                                         "scenario.push.duration_s": 0.1}),
     "tuned_nonneutral_none": ("tuned_nonneutral", {"nervous.phase_reset.mode": "none"}),
 }
 ROLLOUT_S = 2.0
 
 ROLLOUT_HASHES: dict[str, str] = {
-    "tuned": "14881f29497c7f1d", "tuned_nonneutral": "29d8222afb6f7b4f", "paper": "4ff99e19841bf49e",
-    "tuned_none": "6207ff9c8183d044", "tuned_off": "babdec4ec7c4289e", "tuned_contact": "7aad15ec4ff7198d",
-    "tuned_push": "603c244c816e4664", "tuned_nonneutral_none": "7f861ad44a0cbe80",
+    "tuned": DEFAULT_ROLLOUT_HASH,
+    "tuned_stiff": "14881f29497c7f1d", "tuned_nonneutral": "29d8222afb6f7b4f", "paper": "4ff99e19841bf49e",
+    "tuned_stiff_none": "6207ff9c8183d044", "tuned_stiff_off": "babdec4ec7c4289e",
+    "tuned_stiff_contact": "7aad15ec4ff7198d", "tuned_stiff_push": "603c244c816e4664",
+    "tuned_nonneutral_none": "7f861ad44a0cbe80",
 }
 
 CELLS = [(imp, tim) for imp in (-40.0, -15.0, 0.0, 15.0, 40.0) for tim in (10.0, 60.0)]
@@ -95,12 +105,12 @@ def _protocol():
 
 
 def cells(mode: str) -> tuple[tuple, list]:
-    """(baseline (ok, t_contact, cycle_s), [(outcome, end_time_s rounded to 0.1 ms)] per cell) of ``tuned``."""
+    """(baseline (ok, t_contact, cycle_s), [(outcome, end_time_s rounded to 0.1 ms)] per cell) of ``tuned_stiff``."""
     from cpgwalk.config import load_config
     from cpgwalk.experiments.grid import PushCell, PushJob, run_push_cell
     from cpgwalk.experiments.protocol import base_config, warm_up
 
-    cfg = base_config(load_config("tuned", {"integrator.dt_s": 2.5e-4}), mode)
+    cfg = base_config(load_config("tuned_stiff", {"integrator.dt_s": 2.5e-4}), mode)
     p = _protocol()
     b = warm_up(cfg, p)
     base = (bool(b.ok), round(float(b.t_contact), 6), round(float(b.cycle_s), 6))
@@ -133,16 +143,17 @@ def test_start_state_noise_is_pinned():
     from cpgwalk import Simulator
     from cpgwalk.experiments.protocol import replicates
 
-    st = replicates(2, seed=3)[1].start_state(Simulator.from_config("tuned"))
+    st = replicates(2, seed=3)[1].start_state(Simulator.from_config("tuned_stiff"))
     assert hashlib.sha256(st.x.tobytes() + st.D.tobytes()).hexdigest()[:16] == "94afb550a81ed407"
 
 
 def test_env_episode_is_pinned():
-    """Observations and rewards of 30 env steps from a noisy reset (default env, constant action 0.3)."""
+    """Observations and rewards of 30 env steps from a noisy reset (the env's defaults on tuned_stiff, constant
+    action 0.3)."""
     gym = pytest.importorskip("gymnasium")
     import cpgwalk  # noqa: F401  (registers the env)
 
-    env = gym.make("cpgwalk/CPGWalk-v0", reset_noise_scale=0.01)
+    env = gym.make("cpgwalk/CPGWalk-v0", config="tuned_stiff", reset_noise_scale=0.01)
     obs, _ = env.reset(seed=5)
     h = hashlib.sha256(obs.tobytes())
     for _ in range(30):
@@ -154,7 +165,7 @@ def test_env_episode_is_pinned():
 
 
 def full_protocol_cells() -> dict:
-    """The default protocol (5 s warm-up, 10 s window, steady control run) on ``tuned`` at the fast step: the App.
+    """The default protocol (5 s warm-up, 10 s window, steady control run) on ``tuned_stiff`` at the fast step: the App.
     A.2 calibration, the baseline and 18 push cells (+-5, 10, 22.5 N s at 0, 30, 60 %) per reset mode, nominal
     and seed replicate 2 (144 cells, ~1 min)."""
     from cpgwalk.config import load_config
@@ -162,7 +173,7 @@ def full_protocol_cells() -> dict:
     from cpgwalk.experiments.grid import PushCell, PushJob, run_push_cell
     from cpgwalk.experiments.protocol import Protocol, base_config, replicates, warm_up
 
-    cfg = load_config("tuned", {"integrator.dt_s": 2.5e-4})
+    cfg = load_config("tuned_stiff", {"integrator.dt_s": 2.5e-4})
     p = Protocol()
     out: dict = {}
     for mode in ("none", "off", "contact", "both"):
@@ -196,15 +207,17 @@ def test_pins_can_fail():
     """The pins see a change of one parameter, of one rollout sample and of one cell's outcome."""
     from cpgwalk import Simulator
 
-    tr = Simulator.from_config("tuned").rollout(0.05)
+    tr = Simulator.from_config("tuned_stiff").rollout(0.05)
     h = traj_hash(tr)
     tr.q[-1, 0] = np.nextafter(tr.q[-1, 0], np.inf)
     assert traj_hash(tr) != h
-    sim = Simulator.from_config("tuned", {"nervous.omega_rad_s": np.nextafter(6.283185307179586, 7)})
-    assert traj_hash(sim.rollout(2.0)) != ROLLOUT_HASHES["tuned"]
+    sim = Simulator.from_config("tuned_stiff", {"nervous.omega_rad_s": np.nextafter(6.283185307179586, 7)})
+    assert traj_hash(sim.rollout(2.0)) != ROLLOUT_HASHES["tuned_stiff"]
 
 
 if __name__ == "__main__":  # re-record: python3 tests/test_pinned.py
+    print("DEFAULT_PARAM_HASH =", repr(param_hash("tuned")))
+    print("DEFAULT_ROLLOUT_HASH =", repr(rollout_hash("tuned")))
     print("PARAM_HASHES =", {n: param_hash(n) for n in sorted(PARAM_HASHES)})
     print("ROLLOUT_HASHES =", {k: rollout_hash(k) for k in ROLLOUTS})
     res = {m: cells(m) for m in ("none", "both")}

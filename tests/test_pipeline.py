@@ -161,7 +161,8 @@ def test_walk_with_resets_on_is_the_reset_free_walk_until_the_switch():
     from cpgwalk.config import replace
     from cpgwalk.experiments.neutral import walk_with_resets_on
 
-    cfg = load_config("tuned", overrides={"integrator.dt_s": 5e-4, "nervous.phase_reset.mode": "both"})
+    # tuned_stiff: a gait that walks with resets at 0.5 ms (its studied fast step)
+    cfg = load_config("tuned_stiff", overrides={"integrator.dt_s": 5e-4, "nervous.phase_reset.mode": "both"})
     late = walk_with_resets_on(cfg, 3.0, 1.5)
     free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none", "nervous.K_phi": cfg.nervous.k_phi})
                      ).rollout(1.5)

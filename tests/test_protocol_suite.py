@@ -19,7 +19,7 @@ from cpgwalk.params import build_params
 
 REPO = Path(__file__).resolve().parents[1]
 PAPER = str(REPO / "configs" / "paper.yaml")
-TUNED = str(REPO / "configs" / "tuned.yaml")
+STIFF = str(REPO / "configs" / "tuned_stiff.yaml")  # the default up to session 8
 
 
 def _csv(path: Path) -> list[dict]:
@@ -183,13 +183,13 @@ def test_replicate_draws_are_deterministic_and_order_independent():
 
 # ====================================================================================== neutral resets
 def test_neutral_calibration_gives_small_phase_jumps_on_a_walking_config():
-    """configs/tuned.yaml: walk without reset, calibrate (App. A.2), switch resets at both events on from the
+    """configs/tuned_stiff.yaml: walk without reset, calibrate (App. A.2), switch resets at both events on from the
     steady reset-free gait: the mean |phase jump| is below 0.05 rad; with the shipped (uncalibrated) phases it
     is not, so the check can fail."""
     from cpgwalk.experiments.neutral import NEUTRAL_JUMP_RAD, calibrate_reset, calibrated_config
     from cpgwalk.experiments.protocol import Protocol, base_config, warm_up
 
-    cfg = load_config(TUNED)
+    cfg = load_config(STIFF)
     none = base_config(cfg, "none")
     cal = calibrate_reset(none, 6.0, transient_s=3.0)
     assert cal.status == "walking"
@@ -226,7 +226,7 @@ def test_reset_jumps_from_the_event_log():
 def _suite(out: Path, workers: int = 1) -> int:
     from cpgwalk.cli import main
 
-    return main(["robustness", TUNED, "--experiment", "grid", "--out", str(out), "--grid",
+    return main(["robustness", STIFF, "--experiment", "grid", "--out", str(out), "--grid",
                  "impulse=-10,10; timing=0", "--modes", "none,both", "--seeds", "2", "--seconds", "1.5",
                  "--early", "0.5", "--warmup", "3", "--calibrate-seconds", "6", "--widen-factor", "3",
                  "--workers", str(workers), "--no-figures", "--quiet", "--set", "integrator.dt_s=2e-4",

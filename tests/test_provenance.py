@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 def test_shipped_model_configs_reference_their_body_preset():
     """A shipped model config names its body preset instead of inlining a copy that could fork from it."""
-    for name in ("tuned", "tuned_nonneutral", "tuned_knee", "tuned_ankle", "tuned_resets", "paper"):
+    for name in ("tuned", "tuned_stiff", "tuned_nonneutral", "tuned_knee", "tuned_ankle", "tuned_resets", "paper"):
         raw = yaml.safe_load((REPO / "configs" / f"{name}.yaml").read_text())
         assert raw["body"] == "body/winter_h0918.yaml", name
         assert shipped_body_reference(load_config(name)) == raw["body"]
@@ -38,10 +38,10 @@ def test_dump_with_a_body_reference_loads_to_the_same_config(tmp_path):
 
 
 def test_finalize_records_its_command_as_typed(tmp_path):
-    run = REPO / "docs" / "tuning" / "pipeline_neutral" / "neutral"
+    run = REPO / "docs" / "tuning" / "pipeline_neutral" / "neutral"  # the run that made tuned_stiff
     out = tmp_path / "final.yaml"
     cmd = [sys.executable, "-m", "optimize.finalize", str(run), "--out", str(out), "--config",
-           "configs/tuned.yaml", "--set", "nervous.phase_reset.mode=both"]
+           "configs/tuned_stiff.yaml", "--set", "nervous.phase_reset.mode=both"]
     subprocess.run(cmd, check=True, capture_output=True, cwd=REPO)
     text = out.read_text()
     assert ("# then: python -m optimize.finalize " + " ".join(cmd[3:])) in text

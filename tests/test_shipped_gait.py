@@ -1,16 +1,22 @@
-"""The shipped gaits (configs/tuned.yaml, configs/tuned_knee.yaml) at the reference step of 0.1 ms, 60 s from the
-shipped initial state.
+"""The shipped gaits (configs/tuned.yaml, configs/tuned_stiff.yaml, configs/tuned_knee.yaml, ...) at the reference
+step of 0.1 ms, 60 s from the shipped initial state.
 
-What it does (tests that pass): it walks 60 s in every phase-reset mode (none, off, contact, both) at
-1.2-1.6 m/s with a gait cycle of 0.95-1.05 s and the trunk pitch inside +-0.2 rad, and its reset phases are
-neutral (App. A.2): the mean |phase jump| at the resets of every mode is at most 0.05 rad.
+The default configs/tuned.yaml (configs/pipeline_heel.yaml, from tuned_resets, issue 14) walks 60 s in every mode
+with neutral resets from t = 0 within the bounds of ``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5 m/s), with
+its heel lower in mid-stance than tuned_resets' and closer to Winter than tuned_stiff at every joint; what this file
+expects of the default is in the ``DEFAULT_*`` block below, the one place to re-pin when it changes.
+
+configs/tuned_stiff.yaml, the default configs/tuned.yaml up to session 8 (tests that pass): it walks 60 s in every
+phase-reset mode (none, off, contact, both) at 1.2-1.6 m/s with a gait cycle of 0.95-1.05 s and the trunk pitch
+inside +-0.2 rad, and its reset phases are neutral (App. A.2): the mean |phase jump| at the resets of every mode is
+at most 0.05 rad.
 
 What issue 14 asks and it does not do yet (strict xfail: these tests fail the suite the day they pass, so the
 marker has to go): joint angles within RMS 0.12 / 0.20 / 0.15 rad of Winter App. A at hip / knee / ankle,
 sum of a^2 <= 2.0, mean speed 1.3-1.5 m/s.
 
 configs/tuned_knee.yaml (the harness homotopy of configs/pipeline_human.yaml) walks 60 s in every mode with neutral
-resets at 1.0-1.6 m/s, and its swing knee flexes (mean peak beyond 0.3 rad, where the default's rests near its
+resets at 1.0-1.6 m/s, and its swing knee flexes (mean peak beyond 0.3 rad, where tuned_stiff's rests near its
 -0.1 rad stop) with a hip RMS of at most 0.12 rad against Winter; it fails the same issue-14 bounds otherwise.
 
 configs/tuned_ankle.yaml (configs/pipeline_ankle.yaml) walks 60 s in every mode with neutral resets when the resets
@@ -20,7 +26,7 @@ and an ankle closer to Winter than tuned_knee's, at less effort; it fails the is
 
 configs/tuned_resets.yaml (configs/pipeline_resets.yaml, from tuned_ankle) walks 60 s in every mode with neutral
 resets *from t = 0* (where tuned_ankle falls after 3.35 s in mode both), at 1.2-1.6 m/s with its trunk pitch
-inside +-0.3 rad, closer to Winter than the default at every joint; it fails the issue-14 bounds otherwise.
+inside +-0.3 rad, closer to Winter than tuned_stiff at every joint; it fails the issue-14 bounds otherwise.
 """
 
 from __future__ import annotations
@@ -32,11 +38,21 @@ import pytest
 from cpgwalk import load_config
 from cpgwalk.sim.batch import map_jobs
 
-TUNED = Path(__file__).resolve().parents[1] / "configs" / "tuned.yaml"
-KNEE = TUNED.with_name("tuned_knee.yaml")
-ANKLE = TUNED.with_name("tuned_ankle.yaml")
+CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+
+# ---- the shipped default configs/tuned.yaml: everything this file expects of it (re-pin here when it changes)
+DEFAULT = CONFIGS / "tuned.yaml"
+DEFAULT_WALK = (1.3, 0.3, 100)  # its 60 s walks: lowest speed [m/s] (issue 14's bound), largest |trunk pitch| [rad],
+#                                 fewest cycles
+DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.18, knee 0.33, ankle 0.26 rad, effort 5.0 (its speed, 1.32 m/s, passes)"
+"""The strict-xfail reason of its issue-14 bounds; None once it meets them."""
+# ----
+
+STIFF = CONFIGS / "tuned_stiff.yaml"  # the default up to session 8
+KNEE = CONFIGS / "tuned_knee.yaml"
+ANKLE = CONFIGS / "tuned_ankle.yaml"
 ANKLE_RESETS_ON_S = 8.0  # the ankle gait's resets are switched on after 8 s of reset-free walking
-RESETS = TUNED.with_name("tuned_resets.yaml")
+RESETS = CONFIGS / "tuned_resets.yaml"
 MODES = ("none", "off", "contact", "both")
 
 
@@ -44,7 +60,8 @@ def _walk(job: tuple[Path, str]) -> dict:
     import numpy as np
 
     from cpgwalk.experiments.neutral import reset_jumps, walk_with_resets_on
-    from cpgwalk.measures import summarize, swing_knee_peaks
+    from cpgwalk.measures import heel_midstance, summarize, swing_knee_peaks
+    from cpgwalk.params import build_params
     from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
 
     path, mode = job
@@ -57,19 +74,21 @@ def _walk(job: tuple[Path, str]) -> dict:
     s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=transient)["mean_abs_rad"]
     s["rms"] = rms_vs_winter(mean_joint_cycle(traj, transient))
     s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, transient)))
+    s["heel_midstance_m"] = heel_midstance(traj, build_params(cfg), transient)
     return s
 
 
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (TUNED, KNEE, ANKLE, RESETS) for mode in MODES]
+    jobs = [(path, mode) for path in (DEFAULT, STIFF, KNEE, ANKLE, RESETS) for mode in MODES]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
 @pytest.fixture(scope="module")
 def summaries(walks) -> dict:
-    return {mode: walks[(TUNED, mode)] for mode in MODES}
+    """tuned_stiff's walks: {mode: summary}."""
+    return {mode: walks[(STIFF, mode)] for mode in MODES}
 
 
 @pytest.fixture(scope="module")
@@ -77,8 +96,9 @@ def knee_summaries(walks) -> dict:
     return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
-def test_the_shipped_config_is_the_reference_step_and_flat_ground():
-    cfg = load_config(TUNED)
+@pytest.mark.parametrize("path", [DEFAULT, STIFF], ids=lambda p: p.stem)
+def test_the_shipped_config_is_the_reference_step_and_flat_ground(path):
+    cfg = load_config(path)
     assert cfg.integrator.dt_s == 1e-4 and cfg.integrator.method == "rk4"
     assert cfg.scenario.ground.slope_deg == 0.0 and cfg.scenario.push.force_N == 0.0
     assert cfg.scenario.initial_state == "winter_heel_contact"
@@ -96,19 +116,19 @@ def _assert_walks_60_s(s: dict, min_speed_mps: float, max_pitch_rad: float = 0.2
 
 
 @pytest.mark.parametrize("mode", MODES)
-def test_the_shipped_gait_walks_60_s_in_every_mode(summaries, mode):
+def test_the_stiff_gait_walks_60_s_in_every_mode(summaries, mode):
     _assert_walks_60_s(summaries[mode], 1.2)
 
 
 @pytest.mark.parametrize("mode", ("off", "contact", "both"))
-def test_the_shipped_resets_are_neutral(summaries, mode):
+def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
     """App. A.2: phi_off / phi_contact equal the phases the steady gait has when the resets act."""
     assert summaries[mode]["reset_jump_rad"] <= 0.05
 
 
-# the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of their 60 s walks;
-# tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
-NEUTRAL_WALKS = {KNEE: (1.0, 0.2, 100), ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
+# the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
+# their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
+NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, KNEE: (1.0, 0.2, 100), ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
 
 
 @pytest.mark.parametrize("path, mode", [pytest.param(path, mode, id=f"{path.stem}-{mode}")
@@ -124,7 +144,7 @@ def test_a_tuned_gait_walks_60_s_with_neutral_resets(walks, path, mode):
 def test_the_knee_flexing_gait_flexes_its_swing_knee_and_tracks_the_hip(summaries, knee_summaries):
     for mode in ("none", "both"):
         assert knee_summaries[mode]["swing_knee_peak_rad"] < -0.3  # flexion is negative
-        assert summaries[mode]["swing_knee_peak_rad"] > -0.2  # the default's knee stays near its -0.1 rad stop
+        assert summaries[mode]["swing_knee_peak_rad"] > -0.2  # tuned_stiff's knee stays near its -0.1 rad stop
         assert knee_summaries[mode]["rms"]["hip"] <= 0.12
         assert knee_summaries[mode]["rms"]["knee"] < summaries[mode]["rms"]["knee"]
 
@@ -145,18 +165,30 @@ def test_the_ankle_gait_falls_with_resets_from_the_start():
     assert traj.status == "fell" and traj.t[-1] < 5.0
 
 
-def test_the_resets_gait_is_closer_to_winter_than_the_default(walks):
+def test_the_resets_gait_is_closer_to_winter_than_the_stiff_gait(walks):
     for mode in ("none", "both"):
-        new, default = walks[(RESETS, mode)], walks[(TUNED, mode)]
+        new, stiff = walks[(RESETS, mode)], walks[(STIFF, mode)]
         assert new["swing_knee_peak_rad"] < -0.55
         for joint in ("hip", "knee", "ankle"):
-            assert new["rms"][joint] < default["rms"][joint] - 0.04, joint
-        assert new["mean_activation_sq"] < default["mean_activation_sq"]
+            assert new["rms"][joint] < stiff["rms"][joint] - 0.04, joint
+        assert new["mean_activation_sq"] < stiff["mean_activation_sq"]
+
+
+def test_the_default_lowers_the_heel_of_the_resets_gait_and_is_closer_to_winter_than_the_stiff_gait(walks):
+    """Why configs/pipeline_heel.yaml's gait became the default: a heel at least 10 mm lower in mid-stance than
+    tuned_resets' (README: 58 against 73-77 mm), and joint angles closer to Winter than tuned_stiff's."""
+    for mode in ("none", "both"):
+        new, old, stiff = walks[(DEFAULT, mode)], walks[(RESETS, mode)], walks[(STIFF, mode)]
+        assert new["heel_midstance_m"] < old["heel_midstance_m"] - 0.010
+        for joint in ("hip", "knee", "ankle"):
+            assert new["rms"][joint] < stiff["rms"][joint] - 0.04, joint
 
 
 @pytest.mark.parametrize("path, mode", [
-    pytest.param(path, mode, marks=pytest.mark.xfail(strict=True, reason=reason), id=f"{path.stem}-{mode}")
-    for path, reason in ((TUNED, "issue 14 open: the shipped gait is stiff-kneed (README, status)"),
+    pytest.param(path, mode, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [],
+                 id=f"{path.stem}-{mode}")
+    for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
+                         (STIFF, "issue 14 open: the default up to session 8 is stiff-kneed (README, status)"),
                          (KNEE, "issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4"),
                          (ANKLE, "issue 14 open: knee RMS 0.34, ankle 0.31 rad, effort 4.8, 1.12-1.14 m/s"),
                          (RESETS, "issue 14 open: knee RMS 0.35, ankle 0.29 rad, effort 5.0, 1.26 m/s"))

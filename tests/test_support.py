@@ -25,7 +25,7 @@ from cpgwalk.params import total_mass
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "configs" / "paper.yaml"
-TUNED = ROOT / "configs" / "tuned.yaml"
+STIFF = ROOT / "configs" / "tuned_stiff.yaml"  # the stiff gait, the default up to session 8
 S = "nervous.tracking.support."
 
 
@@ -80,10 +80,10 @@ def test_momentum_changes_only_by_gravity_and_the_support_forces():
 
 
 def test_zero_gains_leave_the_rollout_bit_for_bit_unchanged():
-    a = Simulator(load_config(TUNED)).rollout(0.6)
-    b = Simulator(load_config(TUNED, {S + "speed_m_s": 3.0, S + "height_m": 2.5})).rollout(0.6)
+    a = Simulator(load_config(STIFF)).rollout(0.6)
+    b = Simulator(load_config(STIFF, {S + "speed_m_s": 3.0, S + "height_m": 2.5})).rollout(0.6)
     assert np.array_equal(a.q, b.q) and np.array_equal(a.act, b.act) and np.array_equal(a.grf, b.grf)
-    load = support_load(a, load_config(TUNED))
+    load = support_load(a, load_config(STIFF))
     assert load["total_bw"] == 0.0
 
 
@@ -92,13 +92,13 @@ def test_support_carries_a_walk_that_falls_without_it():
     in the harness."""
     rf = {"nervous.weights.RF": [0.015046, 0.047519, 1.269227, 0.176289, 0.064262],
           "nervous.phase_reset.mode": "none", "integrator.dt_s": 2.5e-4}
-    alone = Simulator(load_config(TUNED, rf)).rollout(6.0)
+    alone = Simulator(load_config(STIFF, rf)).rollout(6.0)
     harness = {S + "damping_x_N_s_m": 300.0, S + "speed_m_s": 1.4, S + "stiffness_y_N_m": 1.0e4,
                S + "damping_y_N_s_m": 1.0e3, S + "height_m": 0.92, S + "stiffness_pitch_N_m_rad": 300.0,
                S + "damping_pitch_N_m_s_rad": 30.0}
-    held = Simulator(load_config(TUNED, {**rf, **harness})).rollout(6.0)
+    held = Simulator(load_config(STIFF, {**rf, **harness})).rollout(6.0)
     assert alone.status == "fell" and held.status == "walking"
-    load = support_load(held, load_config(TUNED, {**rf, **harness}), t_from=2.0)
+    load = support_load(held, load_config(STIFF, {**rf, **harness}), t_from=2.0)
     assert math.isfinite(load["total_bw"]) and load["total_bw"] > 0.0
 
 
@@ -134,7 +134,7 @@ def test_unassisted_weight_mixes_the_supported_and_the_free_walk_linearly():
 
     rf = {"nervous.weights.RF": [0.015046, 0.047519, 1.269227, 0.176289, 0.064262],
           "nervous.phase_reset.mode": "none", "integrator.dt_s": 2.5e-4}
-    cfg = load_config(TUNED, {**rf, **HARNESS})
+    cfg = load_config(STIFF, {**rf, **HARNESS})
     obj = load_settings(None, {"objective.seconds": 5.0, "objective.transient_s": 1.0,
                                "objective.terms.assist": {"weight": 10.0, "tol": 0.05},
                                "objective.terms.kinematics": {"weight": 5.0, "tol": 0.1}}).objective

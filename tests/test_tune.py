@@ -27,7 +27,7 @@ from optimize.space import CATALOGUE, GROUPS, ParamSpace
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "configs" / "paper.yaml")
-TUNED = str(ROOT / "configs" / "tuned.yaml")  # a walking gait: it makes foot-contact events to calibrate on
+STIFF = str(ROOT / "configs" / "tuned_stiff.yaml")  # a walking gait at DT: it makes foot-contact events to calibrate on
 DT = 5e-4  # 0.05 s and 0.08 s delays = 100 and 160 steps
 
 TINY = {
@@ -373,7 +373,7 @@ def test_calibration_reads_the_phase_the_core_resets(paper):
     from cpgwalk.sim.simulator import Simulator
     from optimize.calibrate import calibrate_reset, calibrated_config, circular_stats
 
-    walker = load_config(TUNED, overrides={"integrator.dt_s": DT})
+    walker = load_config(STIFF, overrides={"integrator.dt_s": DT})
     cal = calibrate_reset(walker, 1.5, transient_s=0.0, fall_margin_s=0.0, min_events=1)
     for kind in ("off", "contact"):
         first = next(e for e in cal.events if e[0] == kind)
@@ -402,7 +402,7 @@ def test_phase_spread_term_is_the_spread_the_calibration_sees():
     from cpgwalk.sim.simulator import Simulator
     from optimize.objective import gait_measures, term_values
 
-    walker = load_config(TUNED, overrides={"integrator.dt_s": DT, "nervous.phase_reset.mode": "none"})
+    walker = load_config(STIFF, overrides={"integrator.dt_s": DT, "nervous.phase_reset.mode": "none"})
     tr = Simulator(walker).rollout(4.0)
     ps = phase_spread(tr, walker, 1.0)
     cal = calibration_from(tr, walker, 1.0, 0.0)
@@ -432,7 +432,7 @@ def test_calibrate_reset_command(tmp_path, capsys, paper):
     base = [PAPER, "--out", str(out), "--seconds", "1", "--dt", str(DT)]
     assert main(["calibrate-reset", *base]) == 2  # the untuned gait falls: no steady events after 3 s
     assert "steady foot-" in capsys.readouterr().err and not out.exists()
-    walker = [TUNED, "--out", str(out), "--seconds", "1.5", "--dt", str(DT)]
+    walker = [STIFF, "--out", str(out), "--seconds", "1.5", "--dt", str(DT)]
     assert main(["calibrate-reset", *walker, "--transient", "0", "--fall-margin", "0", "--min-events", "1",
                  "--report", str(tmp_path / "cal.json")]) == 0
     assert "phi_off" in capsys.readouterr().out
@@ -441,7 +441,7 @@ def test_calibrate_reset_command(tmp_path, capsys, paper):
     assert cfg.nervous.phase_reset.phi_off_rad == rep["phi_off_rad"]
     assert cfg.nervous.phase_reset.phi_contact_rad == rep["phi_contact_rad"]
     assert cfg.nervous.phase_reset.mode == "both" and cfg.integrator.dt_s == DT
-    assert to_dict(cfg.body) == to_dict(load_config(TUNED).body)
+    assert to_dict(cfg.body) == to_dict(load_config(STIFF).body)
 
 
 def test_verify_box_names_every_miss():

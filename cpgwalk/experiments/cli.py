@@ -16,9 +16,10 @@ gait under test (App. A.2) and the mean phase jump of its resets checked (> 0.05
 paper-like grid and on a grid widened until the best mode fails in a third of its cells, repeated over seed
 replicates so that every count has a binomial interval and every threshold a spread.
 
-The full protocol on the shipped gait (four modes, 3 seeds, widening; the benchmark of issue 15)::
+The full protocol on tuned_stiff, the default gait up to session 8 (four modes, 3 seeds, widening; the benchmark of
+issue 15, ``docs/robustness/``)::
 
-    cpgwalk robustness configs/tuned.yaml --experiment all --out docs/robustness --workers 2
+    cpgwalk robustness configs/tuned_stiff.yaml --experiment all --out docs/robustness --workers 2
 
 NAME is one of posture (Fig. 6), grid (Fig. 7), recovery (Fig. 8), kphi (Fig. 9), thresholds (mass and slope,
 Figs. 10-12), report (rebuild ``DIR/report.md`` from what is there) or all (everything, then the report).

@@ -2,10 +2,11 @@
 mode, one JSON line per mode (speed, cycle, stance, pitch, RMS vs Winter, effort, swing knee, reset jumps,
 posture shares of eq. 11), and what a gait scientist looks at first: the swing knee's peak flexion, the ankle
 at heel contact, the vertical GRF of the right foot over stance (first peak, valley, second peak, in body
-weights; Winter: about 1.1 / 0.75 / 1.1), and the right heel's height above the ground in mid-stance (15-35 % of
-the stride; Winter's foot is flat then).
+weights; Winter: about 1.1 / 0.75 / 1.1), the right heel's height above the ground in mid-stance (15-35 % of
+the stride; Winter's foot is flat then), and how much of stance the right knee spends on its -0.1 rad extension
+stop with the mean torque the stop carries (the paper's own gait reaches that stop, Sect. 3.1).
 
-    python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
+    python docs/gait/measure_status.py configs/tuned_stiff.yaml > docs/gait_stiff/status_60s.jsonl
     python docs/gait/measure_status.py configs/tuned_ankle.yaml 8 > docs/gait_ankle/status_60s.jsonl
 
 An optional second argument S switches the resets on only after S seconds of reset-free walking
@@ -49,13 +50,24 @@ def stance_profile(t, cfg, t_from: float = 3.0) -> dict:
             prof.append(np.interp(u, np.linspace(0.0, 1.0, int(st.sum())), t.grf[st, 0, 1]) / w)
     if not prof:
         return {"swing_knee_peak": math.nan, "ankle_contact": math.nan, "grf_peak1": math.nan,
-                "grf_valley": math.nan, "grf_peak2": math.nan, "heel_midstance_mm": math.nan}
+                "grf_valley": math.nan, "grf_peak2": math.nan, "heel_midstance_mm": math.nan,
+                "knee_on_stop_pct": math.nan, "knee_stop_torque_Nm": math.nan}
     m = np.mean(prof, axis=0)
     i1 = int(np.argmax(m[:50]))
     i2 = 50 + int(np.argmax(m[50:]))
     return {"swing_knee_peak": float(np.mean(swing_knee_peaks(t, 0, t_from))), "ankle_contact": float(np.mean(ankle)),
             "grf_peak1": float(m[i1]), "grf_valley": float(m[i1:i2 + 1].min()), "grf_peak2": float(m[i2]),
-            "heel_midstance_mm": heel_midstance_mm(t, cfg, c)}
+            "heel_midstance_mm": heel_midstance_mm(t, cfg, c), **knee_stop_fields(t, cfg, c)}
+
+
+def knee_stop_fields(t, cfg, contacts) -> dict:
+    """The right knee on its extension stop in stance (:func:`cpgwalk.measures.knee_stop`, the paper's limit
+    law): share of stance samples [%] and mean stop torque [N m], from the first of ``contacts`` on."""
+    from cpgwalk.measures import knee_stop
+
+    k = knee_stop(t, cfg, contacts[0]) if len(contacts) else {"stance_fraction_on_stop": math.nan,
+                                                                "stance_stop_torque_Nm": math.nan}
+    return {"knee_on_stop_pct": 100.0 * k["stance_fraction_on_stop"], "knee_stop_torque_Nm": k["stance_stop_torque_Nm"]}
 
 
 def heel_midstance_mm(t, cfg, contacts) -> float:

@@ -1,7 +1,8 @@
 # The push-recovery task of examples/ppo_residual.py (shared by training, validation and held-out evaluation).
 # Not an RL Zoo file: the Zoo's per-algorithm hyper-parameters are in ppo.yml and sac.yml.
 env_id: cpgwalk/CPGWalk-v0
-env_kwargs:                  # keywords of gym.make (see help(cpgwalk.envs.walk.CPGWalkEnv)); config: the env default
+env_kwargs:                  # keywords of gym.make (see help(cpgwalk.envs.walk.CPGWalkEnv))
+  config: tuned_stiff        # pinned: the gait docs/rl/ was trained on (the default configs/tuned.yaml up to session 8)
   action_mode: residual
   frame_skip: 100            # 10 ms control period
   residual_scale: 0.2        # residual muscle input per unit action (env default)
