@@ -10,6 +10,8 @@ tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [
              [--popsize N] [--seed S]`` (``set``: base-config keys, ``tune_set``: tuning-config keys); hands on
              ``DIR/NAME/best.yaml``
 calibrate    ``cpgwalk calibrate-reset BASE --out DIR/NAME.yaml [--mode M] [--seconds S] [--dt DT]`` (App. A.2)
+desaturate   ``python -m optimize.desaturate BASE --out DIR/NAME.yaml``: the weights the clip of eq. 3 hides
+             lowered, the gait unchanged (:mod:`optimize.desaturate`)
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
              [--speed LO HI] [--resets-on S] --write DIR/NAME.yaml``
              where RUN is the last tune stage's folder; hands on the first candidate that passes
@@ -36,9 +38,10 @@ from typing import Any
 from cpgwalk.config import ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
-KINDS = ("tune", "calibrate", "verify", "finalize")
+KINDS = ("tune", "calibrate", "desaturate", "verify", "finalize")
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
+        "desaturate": {"name", "kind", "base"},
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
                    "pitch", "resets_on"},
         "finalize": {"name", "kind", "out", "set", "note"}}
@@ -64,7 +67,7 @@ def load_stages(path: Path) -> list[dict]:
         if not isinstance(name, str) or not name or "/" in name or name in names:
             raise ConfigError(f"{where}.name = {name!r}: expected a unique name without '/'")
         names.add(name)
-        if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in ("tune", "calibrate"):
+        if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in ("tune", "calibrate", "desaturate"):
             raise ConfigError(f"{where}.base: the first stage needs a config file, not 'previous'")
     return stages
 
@@ -98,6 +101,9 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
             if key in st:
                 cmd += [f"--{key}", str(st[key])]
         return cmd, dest
+    if kind == "desaturate":
+        dest = out / f"{name}.yaml"
+        return py + ["optimize.desaturate", base, "--out", str(dest)], dest
     if kind == "verify":
         if not tune_runs:
             raise ConfigError(f"stage {name}: verify needs a tune stage before it")

@@ -25,7 +25,8 @@ def _write(tmp_path: Path, stages: list) -> Path:
 
 @pytest.mark.parametrize("stages, msg", [
     ([], "non-empty list"),
-    ([{"name": "a", "kind": "bake"}], r"kind = 'bake': allowed values are tune, calibrate, verify, finalize"),
+    ([{"name": "a", "kind": "bake"}],
+     r"kind = 'bake': allowed values are tune, calibrate, desaturate, verify, finalize"),
     ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),
     ([{"name": "a", "kind": "tune", "tune_config": "t"}], "first stage needs a config file"),
     ([{"name": "a/b", "kind": "finalize", "out": "x"}], "unique name"),
