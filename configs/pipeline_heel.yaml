@@ -3,7 +3,8 @@
 # tuned_resets with its calibrated resets on from t = 0 in mode both (walking also required in mode none) and
 # the objective term `heel` on. Run by
 #   python -m optimize.pipeline configs/pipeline_heel.yaml --out runs/pipeline_heel --workers 2
-# Stage wall times on 2 cores are in the shipped config's header.
+# Stage wall times on 2 cores are in the shipped config's header. The term weights, tolerances, sigmas and seeds are
+# our choices (README: tuning pipeline), not the paper's.
 stages:
   - name: heel                  # the heel term at weight 40 (tol 20 mm), speed 40, effort 20; sigma 0.03
     kind: tune

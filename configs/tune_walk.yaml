@@ -1,4 +1,4 @@
-# Walking setup used to make configs/tuned.yaml (stage 1 of the README pipeline: tune without reset).
+# Walking setup used to make configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml) (stage 1 of the README pipeline: tune without reset).
 # Differs from configs/tune.yaml in: the space (all 45 weights, pulses, K_phi, posture), the rollout length
 # (10 s), the integration step (0.5 ms, verified at 0.1 ms afterwards) and the objective: fallen runs are scored
 # on the part they walked and the tolerances are wide, so that walking forward and falling late beats standing.

@@ -1,4 +1,4 @@
-# Stage-3c (long walks) used for configs/tuned.yaml: from the upright stage-3b best (runs/tune_walk3b/best.yaml),
+# Stage-3c (long walks) used for configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml): from the upright stage-3b best (runs/tune_walk3b/best.yaml),
 # 40 s rollouts so that the gait stays stable for a minute. Otherwise as configs/tune_walk_upright.yaml.
 space:
   # Groups: K_phi, pulses (= pulse_starts + pulse_widths), weights12 (the 12 weights the paper leaves

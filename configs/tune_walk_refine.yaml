@@ -1,4 +1,4 @@
-# Stage-2 refinement used for configs/tuned.yaml: starts from the stage-1 best (runs/tune_walk/best.yaml) and
+# Stage-2 refinement used for configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml): starts from the stage-1 best (runs/tune_walk/best.yaml) and
 # asks for 20 s walks at dt = 0.25 ms with a stronger trunk-pitch term, in smaller steps. Otherwise as
 # configs/tune_walk.yaml (stage 1).
 space:

@@ -1,4 +1,4 @@
-# Stage 5 (phase resetting) for configs/tuned.yaml. From the stage-3c gait with its reset phases calibrated
+# Stage 5 (phase resetting) for configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml). From the stage-3c gait with its reset phases calibrated
 # (App. A.2, `cpgwalk calibrate-reset`), K_phi, the reset phases, the pulses, the posture parameters and the 12
 # paper weights are tuned for walking with resets at foot off and contact (run with
 # --set nervous.phase_reset.mode=both) AND without reset (objective.also_mode: none, costs averaged), so that

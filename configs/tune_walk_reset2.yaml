@@ -1,4 +1,4 @@
-# Stage 5b (phase resetting, refinement) for configs/tuned.yaml: continues stage 5 (configs/tune_walk_reset.yaml)
+# Stage 5b (phase resetting, refinement) for configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml): continues stage 5 (configs/tune_walk_reset.yaml)
 # from its best config. Stage 5's best candidates walk 60 s at 0.1 ms in both modes, but with resets slightly
 # too slow (1.1 m/s) and with the trunk pitched up to 0.21 rad: here the speed term weighs 5x more and the
 # steps are smaller. Otherwise as configs/tune_walk_reset.yaml.

@@ -1,4 +1,4 @@
-# Stage 5c (phase resetting, speed) for configs/tuned.yaml: continues stage 5b (configs/tune_walk_reset2.yaml)
+# Stage 5c (phase resetting, speed) for configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml): continues stage 5b (configs/tune_walk_reset2.yaml)
 # from its best config. Its best walk 60 s at 0.1 ms in both modes, but with resets at 1.15 m/s (1.27 m/s
 # without): here only K_phi, the reset phases and the 8 posture parameters (v_com_ref among them) move, with
 # the speed target raised to 1.45 m/s so that the walk with resets reaches the 1.2-1.6 m/s band.

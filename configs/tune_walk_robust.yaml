@@ -1,4 +1,4 @@
-# Stage 6 (robustness with resets; the pipeline's last step, Sect. 3.3.2): from configs/tuned.yaml, K_phi,
+# Stage 6 (robustness with resets; the pipeline's last step, Sect. 3.3.2): from configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml), K_phi,
 # the reset phases, the posture parameters and the 12 paper weights are tuned with a push-robustness term
 # (four 0.1 s pushes of +6 and -8 N s at different phases), with resets at both events AND without reset.
 # Tried once (cpgwalk tune configs/tuned.yaml --out runs/tune_robust --tune-config configs/tune_walk_robust.yaml

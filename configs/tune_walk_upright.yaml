@@ -1,4 +1,4 @@
-# Stage-3 refinement used for configs/tuned.yaml: starts from the stage-2 best (runs/tune_walk2/best.yaml; run
+# Stage-3 refinement used for configs/tuned.yaml of that time (now configs/tuned_nonneutral.yaml): starts from the stage-2 best (runs/tune_walk2/best.yaml; run
 # runs/tune_walk3 used pitch weight 30, then runs/tune_walk3b continued from its best with 60) and
 # brings the trunk upright (strong pitch term) with the posture parameters and the weights. Otherwise as
 # configs/tune_walk_refine.yaml (stage 2).

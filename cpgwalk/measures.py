@@ -19,11 +19,15 @@ Definitions
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .sim import model as L
 from .sim.trajectory import Trajectory
+
+if TYPE_CHECKING:
+    from .config import Config
 
 
 def steps(traj: Trajectory, leg: int) -> tuple[np.ndarray, np.ndarray]:
@@ -229,7 +233,7 @@ def heel_midstance(traj: Trajectory, P: np.ndarray, t_from: float = 0.0, leg: in
     return float(np.mean(h)) if h else math.nan
 
 
-def knee_stop(traj: Trajectory, cfg, t_from: float = 0.0, leg: int = 0) -> dict[str, float]:
+def knee_stop(traj: Trajectory, cfg: Config, t_from: float = 0.0, leg: int = 0) -> dict[str, float]:
     """How much of ``leg``'s stance the knee spends pressed into its extension stop, and the torque the stop
     carries there (the paper's range-of-motion spring-damper, Sect. 2.1: beyond the knee's upper limit a torque
     ``-k (theta - hi) - c omega``, only ever pushing back into the range; the same law as the kernel's).

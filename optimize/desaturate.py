@@ -8,8 +8,12 @@ off by the clip at every phase: lowering it changes neither the input nor the ga
 so a tuner sees no slope along it. This tool lowers each such weight to the smallest value that keeps the sum at
 or above ``1 + margin`` over the whole support of its pulse (pulses in order of decreasing weight, one muscle at a
 time), for the muscles without posture input (VA, BFS, RF, BFL, GC: ``Pos_m = 0``, eq. 8-10), where the input is
-exactly ``Mov_m``. The clipped input is then the same at every phase, and so is the trajectory (tested bit for bit);
-the drive before the clip (:func:`cpgwalk.measures.mean_drive_sq`) falls. Our tool, not the paper's.
+exactly ``Mov_m``. The clipped input is then the same at every phase, and so is the trajectory (tested bit for bit)
+as long as no residual input is added (the env's residual action enters the same clip); the drive before the clip
+(:func:`cpgwalk.measures.mean_drive_sq`) falls. Weights it lowers to exactly 0 drop out of the env's ``"weights"``
+action set (the config's non-zero weights). The muscles with a posture input (IL, GM, TA, SO) saturate too but are
+left alone: their input varies with the trunk and COM state, so no weight is hidden at every instant. Our tool, not
+the paper's.
 """
 
 from __future__ import annotations
@@ -53,10 +57,24 @@ def phase_segments(starts, widths) -> list[tuple[bool, ...]]:
 
 def desaturated_weights(cfg: Config, muscles: tuple[str, ...] = NO_POSTURE,
                         margin: float = MARGIN) -> dict[str, list[float]]:
-    """The lowered weights (eq. 6) of ``muscles``: {muscle: [w_m1 .. w_m5]}; the others are not returned.
+    """The lowered weights (eq. 6) of ``muscles``.
 
     Each weight, largest first, is lowered by ``min over its pulse's segments of (sum - 1 - margin)`` when that is
     positive (never below 0); a weight whose pulse has any segment with a sum under ``1 + margin`` is unchanged.
+
+    Parameters
+    ----------
+    cfg : Config
+        Its pulses (``nervous.pulses``, rad) and weights (``nervous.weights``, dimensionless, >= 0).
+    muscles : tuple of str
+        A subset of :data:`NO_POSTURE`.
+    margin : float
+        The sum kept above 1 (dimensionless input units).
+
+    Returns
+    -------
+    dict
+        {muscle: [w_m1 .. w_m5]} (5 floats, dimensionless) for ``muscles``; the others are not returned.
     """
     unknown = [m for m in muscles if m not in NO_POSTURE]
     if unknown:
@@ -90,19 +108,21 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if a.out.exists() and a.out.is_dir():
             raise ConfigError(f"--out {a.out}: is a folder, expected a file")
+        if not a.out.parent.is_dir():
+            raise ConfigError(f"--out {a.out}: its folder {a.out.parent} does not exist")
         cfg = load_config(a.config)
         new = desaturate(cfg)
+        lines = [f"{a.config} with the weights hidden by the clip of eq. 3 lowered (python -m optimize.desaturate "
+                 f"{a.config} --out {a.out}); the gait is unchanged"]
+        for m in NO_POSTURE:
+            old, now = cfg.nervous.weights[m], new.nervous.weights[m]
+            if tuple(old) != tuple(now):
+                lines.append(f"  {m}: " + ", ".join(f"{x:.3f}" if x == y else f"{x:.3f} -> {y:.3f}"
+                                                    for x, y in zip(old, now, strict=True)))
+        dump_config(new, a.out, "\n".join(lines), reference_body=True)
     except (ConfigError, OSError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    lines = [f"{a.config} with the weights hidden by the clip of eq. 3 lowered (python -m optimize.desaturate "
-             f"{a.config} --out {a.out}); the gait is unchanged"]
-    for m in NO_POSTURE:
-        old, now = cfg.nervous.weights[m], new.nervous.weights[m]
-        if tuple(old) != tuple(now):
-            lines.append(f"  {m}: " + ", ".join(f"{x:.3f}" if x == y else f"{x:.3f} -> {y:.3f}"
-                                                for x, y in zip(old, now, strict=True)))
-    dump_config(new, a.out, "\n".join(lines), reference_body=True)
     print("\n".join(lines))
     print(f"wrote {a.out}")
     return 0

@@ -11,7 +11,8 @@ tune         ``cpgwalk tune BASE --tune-config FILE --out DIR/NAME [--set K=V] [
              ``DIR/NAME/best.yaml``
 calibrate    ``cpgwalk calibrate-reset BASE --out DIR/NAME.yaml [--mode M] [--seconds S] [--dt DT]`` (App. A.2)
 desaturate   ``python -m optimize.desaturate BASE --out DIR/NAME.yaml``: the weights the clip of eq. 3 hides
-             lowered, the gait unchanged (:mod:`optimize.desaturate`)
+             lowered, the gait unchanged (:mod:`optimize.desaturate`); hands on ``DIR/NAME.yaml`` (a verify
+             stage still checks the last *tune* stage's candidates, so put one between them)
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
              [--speed LO HI] [--resets-on S] --write DIR/NAME.yaml``
              where RUN is the last tune stage's folder; hands on the first candidate that passes

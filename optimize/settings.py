@@ -136,7 +136,7 @@ class Terms:
     assist: Term = _term(weight=0.0, target=0.0, tol=0.05)
     phase_spread: Term = _term(weight=0.0, target=0.0, tol=0.1)
     heel: Term = _term(weight=0.0, target=0.0, tol=0.02)
-    drive: Term = _term(weight=0.0, target=0.0, tol=1.0)
+    drive: Term = _term(weight=0.0, target=0.0, tol=1.0)  # our choice: the effort term's shape (input units^2)
 
 
 @dataclass(frozen=True)

@@ -71,6 +71,9 @@ def test_cli_writes_a_config_and_refuses_a_folder(tmp_path):
     r = subprocess.run([sys.executable, "-m", "optimize.desaturate", "tuned", "--out", str(tmp_path)], cwd=ROOT,
                        capture_output=True, text=True)
     assert r.returncode == 2 and "is a folder" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    r = subprocess.run([sys.executable, "-m", "optimize.desaturate", "tuned", "--out", str(out / "x.yaml")],
+                       cwd=ROOT, capture_output=True, text=True)  # its "folder" is a file
+    assert r.returncode == 2 and "does not exist" in r.stderr and len(r.stderr.strip().splitlines()) == 1
 
 
 def test_pipeline_stage_builds_the_command():
@@ -80,3 +83,17 @@ def test_pipeline_stage_builds_the_command():
                               [], None)
     assert cmd[-4:] == ["optimize.desaturate", "configs/tuned.yaml", "--out", str(Path("out") / "d.yaml")]
     assert dest == Path("out") / "d.yaml"
+
+
+def test_a_first_desaturate_stage_needs_a_config(tmp_path):
+    import yaml
+
+    from optimize.pipeline import load_stages
+
+    p = tmp_path / "stages.yaml"
+    p.write_text(yaml.safe_dump({"stages": [{"name": "d", "kind": "desaturate"}]}))
+    with pytest.raises(ConfigError, match="first stage needs a config file"):
+        load_stages(p)
+    p.write_text(yaml.safe_dump({"stages": [{"name": "d", "kind": "desaturate", "base": "x.yaml", "top": 3}]}))
+    with pytest.raises(ConfigError, match=r"unknown key.*top.*valid keys for desaturate are base, kind, name"):
+        load_stages(p)

@@ -163,6 +163,10 @@ def test_knee_stop_share_and_torque_by_hand():
     assert math.isnan(knee_stop(tr, cfg, t_from=1.0)["stance_fraction_on_stop"])
     left = knee_stop(tr, cfg, leg=1)  # the left foot never touches the ground here
     assert math.isnan(left["stance_stop_torque_Nm"])
+    q2, qd2, grf2 = q.copy(), qd.copy(), grf.copy()
+    q2[:, 7], qd2[:, 7], grf2[:, 1, 1] = [-0.07] * 5, [0.0] * 5, [0.0, 0.0, 0.0, 700.0, 700.0]  # the left knee
+    left = knee_stop(dataclasses.replace(tr, q=q2, qd=qd2, grf=grf2), cfg, leg=1)
+    assert left["stance_fraction_on_stop"] == 1.0 and left["stance_stop_torque_Nm"] == pytest.approx(-60.0)
 
 
 def test_mean_drive_sq_by_hand_and_the_tuning_term():

@@ -6,6 +6,7 @@ weights; Winter: about 1.1 / 0.75 / 1.1), the right heel's height above the grou
 the stride; Winter's foot is flat then), and how much of stance the right knee spends on its -0.1 rad extension
 stop with the mean torque the stop carries (the paper's own gait reaches that stop, Sect. 3.1).
 
+    python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
     python docs/gait/measure_status.py configs/tuned_stiff.yaml > docs/gait_stiff/status_60s.jsonl
     python docs/gait/measure_status.py configs/tuned_ankle.yaml 8 > docs/gait_ankle/status_60s.jsonl
 

@@ -6,7 +6,8 @@ env_kwargs:                  # keywords of gym.make (see help(cpgwalk.envs.walk.
   action_mode: residual
   frame_skip: 100            # 10 ms control period
   residual_scale: 0.2        # residual muscle input per unit action (env default)
-  reset_noise_scale: 0.0002  # the env default 5e-3 alone makes this gait fall in 11 of 16 starts (1e-3: 7 of 16)
+  reset_noise_scale: 0.0002  # the env default 5e-3 alone makes this gait fall in 9 of 16 starts (1e-3: 7 of 16;
+                             # docs/gait/start_noise.txt)
   reward_weights: {}         # env defaults: forward 1, alive 1, effort 0.1, action 0.1, fall 0
 episode_seconds: 6.0         # TimeLimit; success = 6 s without a fall
 push:                        # one horizontal push on the HAT per episode, uniform in these ranges
