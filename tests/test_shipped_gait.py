@@ -165,12 +165,17 @@ def test_the_ankle_gait_falls_with_resets_from_the_start():
     assert traj.status == "fell" and traj.t[-1] < 5.0
 
 
+def _assert_closer_to_winter(new: dict, stiff: dict, margin_rad: float = 0.04) -> None:
+    """Every joint's RMS against Winter App. A at least ``margin_rad`` below tuned_stiff's."""
+    for joint in ("hip", "knee", "ankle"):
+        assert new["rms"][joint] < stiff["rms"][joint] - margin_rad, joint
+
+
 def test_the_resets_gait_is_closer_to_winter_than_the_stiff_gait(walks):
     for mode in ("none", "both"):
         new, stiff = walks[(RESETS, mode)], walks[(STIFF, mode)]
         assert new["swing_knee_peak_rad"] < -0.55
-        for joint in ("hip", "knee", "ankle"):
-            assert new["rms"][joint] < stiff["rms"][joint] - 0.04, joint
+        _assert_closer_to_winter(new, stiff)
         assert new["mean_activation_sq"] < stiff["mean_activation_sq"]
 
 
@@ -180,8 +185,7 @@ def test_the_default_lowers_the_heel_of_the_resets_gait_and_is_closer_to_winter_
     for mode in ("none", "both"):
         new, old, stiff = walks[(DEFAULT, mode)], walks[(RESETS, mode)], walks[(STIFF, mode)]
         assert new["heel_midstance_m"] < old["heel_midstance_m"] - 0.010
-        for joint in ("hip", "knee", "ankle"):
-            assert new["rms"][joint] < stiff["rms"][joint] - 0.04, joint
+        _assert_closer_to_winter(new, stiff)
 
 
 @pytest.mark.parametrize("path, mode", [
