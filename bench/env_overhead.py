@@ -35,7 +35,7 @@ import numpy as np
 
 import cpgwalk  # noqa: F401  (registers the env)
 from cpgwalk import Simulator
-from cpgwalk.envs.walk import CPGWalkEnv
+from cpgwalk.envs.walk import DEFAULT_CONFIG, CPGWalkEnv
 from cpgwalk.io import atomic_write_text
 
 
@@ -100,7 +100,7 @@ def attribute(env: CPGWalkEnv, n: int) -> tuple[float, float]:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--config", default=None, help="config YAML (default: the env's default, configs/paper.yaml)")
+    p.add_argument("--config", default=None, help=f"config YAML (default: the env's default, {DEFAULT_CONFIG.name})")
     p.add_argument("--frame-skip", type=int, default=100, help="integration steps per control step (default 100)")
     p.add_argument("--action-mode", default="residual", help="env action mode (default residual)")
     p.add_argument("--steps", type=int, default=500, help="control steps per block (default 500)")

@@ -14,6 +14,7 @@ from __future__ import annotations
 import atexit
 import multiprocessing
 import os
+import signal
 from concurrent.futures import Executor, Future, ProcessPoolExecutor
 from typing import Any, Callable
 
@@ -40,8 +41,15 @@ class SerialExecutor(Executor):
         return f
 
 
+def _ignore_interrupt() -> None:
+    """Worker initializer: Ctrl-C reaches the whole foreground process group, but only the parent handles it
+    (it cancels what has not started, lets the running evaluations end and shuts the pool down). A worker that
+    took it too printed a KeyboardInterrupt traceback per process, from inside the pool's queue."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def local_pool(workers: int, start_method: str | None = None) -> ProcessPoolExecutor:
-    """A process pool of ``workers`` processes.
+    """A process pool of ``workers`` processes (which leave Ctrl-C to the parent).
 
     Parameters
     ----------
@@ -54,7 +62,7 @@ def local_pool(workers: int, start_method: str | None = None) -> ProcessPoolExec
     if workers < 1:
         raise ValueError(f"workers = {workers}: must be >= 1")
     ctx = multiprocessing.get_context(start_method) if start_method else None
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_ignore_interrupt)
 
 
 _POOLS: dict[int, ProcessPoolExecutor] = {}

@@ -16,8 +16,14 @@ desaturate   ``python -m optimize.desaturate BASE --out DIR/NAME.yaml``: the wei
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
              [--speed LO HI] [--resets-on S] --write DIR/NAME.yaml``
              where RUN is the last tune stage's folder; hands on the first candidate that passes
-finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages: the
-             shipped config, its header listing every stage's command and wall time
+finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages (those
+             of nested pipelines included): the shipped config, its header listing every stage's command and
+             wall time
+pipeline     ``python -m optimize.pipeline STAGES --out DIR/NAME --base BASE --final DIR/NAME.yaml``: another
+             stage file run as one stage, its first stage started from BASE instead of its own ``base`` and its
+             finalize stage writing ``DIR/NAME.yaml`` instead of its own ``out``; hands on ``DIR/NAME.yaml``.
+             So stage files chain into one command (``configs/pipeline_paper.yaml``: the shipped default
+             from ``configs/paper.yaml``)
 ============ =================================================================================================
 
 Every finished stage leaves ``DIR/NAME.done.json`` (command, wall time). Running the same command again skips
@@ -39,17 +45,25 @@ from typing import Any
 from cpgwalk.config import ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
-KINDS = ("tune", "calibrate", "desaturate", "verify", "finalize")
+KINDS = ("tune", "calibrate", "desaturate", "verify", "finalize", "pipeline")
+STARTS = ("tune", "calibrate", "desaturate", "pipeline")  # the kinds that start from a config file
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "desaturate": {"name", "kind", "base"},
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
                    "pitch", "resets_on"},
-        "finalize": {"name", "kind", "out", "set", "note"}}
+        "finalize": {"name", "kind", "out", "set", "note"},
+        "pipeline": {"name", "kind", "base", "stages"}}
 
 
-def load_stages(path: Path) -> list[dict]:
-    """The checked stage list of a stage file (one clear error naming the stage and key)."""
+def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
+    """The checked stage list of a stage file (one clear error naming the stage and key).
+
+    The stage files of ``pipeline`` stages are loaded and checked too (before any work is done); each must end
+    with a ``finalize`` stage (what it hands on), and a file may not include itself.
+    """
+    if path.resolve() in _open:
+        raise ConfigError(f"{path}: includes itself through {' -> '.join(str(p) for p in _open)}")
     data = read_yaml(path)
     stages = data.get("stages") if isinstance(data, dict) else None
     if not isinstance(stages, list) or not stages:
@@ -68,9 +82,40 @@ def load_stages(path: Path) -> list[dict]:
         if not isinstance(name, str) or not name or "/" in name or name in names:
             raise ConfigError(f"{where}.name = {name!r}: expected a unique name without '/'")
         names.add(name)
-        if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in ("tune", "calibrate", "desaturate"):
+        if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in STARTS:
             raise ConfigError(f"{where}.base: the first stage needs a config file, not 'previous'")
+        if st["kind"] == "pipeline":
+            sub = st.get("stages")
+            if not isinstance(sub, str) or not Path(sub).is_file():
+                raise ConfigError(f"{where}.stages = {sub!r}: expected the path of a stage file (YAML)")
+            nested = load_stages(Path(sub), _open + (path.resolve(),))
+            if nested[-1]["kind"] != "finalize":
+                raise ConfigError(f"{where}.stages = {sub!r}: its last stage must be a finalize stage (the config "
+                                  f"it hands on), not {nested[-1]['kind']!r}")
+            st["_nested"] = nested
     return stages
+
+
+def tune_run_dirs(stages: list[dict], out: Path) -> list[Path]:
+    """The folders of every tune stage of a checked stage list, those of nested pipelines included, in order."""
+    runs: list[Path] = []
+    for st in stages:
+        if st["kind"] == "tune":
+            runs.append(out / st["name"])
+        elif st["kind"] == "pipeline":
+            runs += tune_run_dirs(st["_nested"], out / st["name"])
+    return runs
+
+
+def _flat_walls(records: list[dict], prefix: str = "") -> list[tuple[str, str, float]]:
+    """(name, kind, wall time) of every stage record, nested pipeline stages as 'outer/inner'."""
+    rows = []
+    for r in records:
+        if r["kind"] == "pipeline" and r.get("stages"):
+            rows += _flat_walls(r["stages"], f"{prefix}{r['name']}/")
+        else:
+            rows.append((prefix + r["name"], r["kind"], r["wall_s"]))
+    return rows
 
 
 def _sets(d: dict | None, option: str = "--set") -> list[str]:
@@ -124,6 +169,11 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
         if st.get("speed"):
             cmd += ["--speed", *map(str, st["speed"])]
         return cmd, dest
+    if kind == "pipeline":
+        dest = out / f"{name}.yaml"
+        cmd = py + ["optimize.pipeline", str(st["stages"]), "--out", str(out / name), "--base", base,
+                    "--final", str(dest)] + wk
+        return cmd, dest
     dest = Path(st["out"])
     cmd = py + ["optimize.finalize", *map(str, tune_runs), "--out", str(dest)]
     if previous is not None:
@@ -134,15 +184,37 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
     return cmd, dest
 
 
+def _apply_chain_options(stages: list[dict], base: Path | None, final: Path | None, where: str) -> None:
+    """``--base`` / ``--final``: start the first stage from BASE, write the (last) finalize stage to FINAL."""
+    if base is not None:
+        if stages[0]["kind"] not in STARTS:
+            raise ConfigError(f"--base {base}: the first stage of {where} is a {stages[0]['kind']} stage, which "
+                              f"starts from no config")
+        stages[0]["base"] = str(base)
+    if final is not None:
+        fin = [st for st in stages if st["kind"] == "finalize"]
+        if not fin:
+            raise ConfigError(f"--final {final}: {where} has no finalize stage")
+        fin[-1]["out"] = str(final)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m optimize.pipeline", description=__doc__.split("\n\n")[0])
     ap.add_argument("stages", type=Path, help="stage file (YAML)")
     ap.add_argument("--out", required=True, type=Path, help="pipeline folder (created; reused to resume)")
     ap.add_argument("--workers", type=int, default=None, help="worker processes of the tune and verify stages")
+    ap.add_argument("--base", type=Path, default=None,
+                    help="start the first stage from this config instead of its own 'base' (how a pipeline "
+                         "stage chains stage files)")
+    ap.add_argument("--final", type=Path, default=None,
+                    help="write the finalize stage's config here instead of its own 'out'")
     ap.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     a = ap.parse_args(argv)
     try:
         stages = load_stages(a.stages)
+        _apply_chain_options(stages, a.base, a.final, str(a.stages))
+        if a.base is not None and not a.dry_run and not a.base.is_file():
+            raise ConfigError(f"--base {a.base}: no such file")
         if a.out.exists() and not a.out.is_dir():
             raise ConfigError(f"--out {a.out}: exists and is not a folder")
     except (ConfigError, OSError) as exc:
@@ -156,19 +228,23 @@ def main(argv: list[str] | None = None) -> int:
     for st in stages:
         cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)
         if st["kind"] == "finalize":  # the wall time of every stage goes into the shipped config's header
-            for r in record["stages"]:
-                cmd += ["--note", f"pipeline stage {r['name']} ({r['kind']}): {r['wall_s']:.0f} s wall"]
+            for name, kind, wall in _flat_walls(record["stages"]):
+                cmd += ["--note", f"pipeline stage {name} ({kind}): {wall:.0f} s wall"]
             cmd += ["--note", f"pipeline: python -m optimize.pipeline {a.stages} --out {a.out}; "
                               f"{sum(r['wall_s'] for r in record['stages']) / 60:.1f} min before this stage"]
         done = a.out / f"{st['name']}.done.json"
-        if st["kind"] == "tune":
-            tune_runs.append(a.out / st["name"])
+        if st["kind"] in ("tune", "pipeline"):
+            tune_runs += tune_run_dirs([st], a.out)
         if done.exists():
             info = json.loads(done.read_text())
             print(f"[{st['name']}] done earlier ({info['wall_s']:.0f} s)")
         elif a.dry_run:
             print(" ".join(cmd))
             info = {"command": cmd, "wall_s": 0.0}
+            if st["kind"] == "pipeline":  # the nested stage file's commands, as it would run them
+                rc = main(cmd[cmd.index("optimize.pipeline") + 1:] + ["--dry-run"])
+                if rc != 0:
+                    return rc
         else:
             if st["kind"] == "tune" and (a.out / st["name"] / "run.json").exists():
                 cmd = [sys.executable, "-m", "cpgwalk.cli", "tune", "--resume", str(a.out / st["name"])]
@@ -181,6 +257,8 @@ def main(argv: list[str] | None = None) -> int:
                       file=sys.stderr)
                 return rc if rc in (1, 2, 130) else 1
             info = {"command": cmd, "wall_s": wall}
+            if st["kind"] == "pipeline":  # the nested stages' own wall times, for the shipped config's header
+                info["stages"] = json.loads((a.out / st["name"] / "pipeline.json").read_text())["stages"]
             atomic_write_text(done, json.dumps(info, indent=1))
         record["stages"].append({"name": st["name"], "kind": st["kind"], **info})
         previous = hands_on

@@ -26,7 +26,7 @@ def _write(tmp_path: Path, stages: list) -> Path:
 @pytest.mark.parametrize("stages, msg", [
     ([], "non-empty list"),
     ([{"name": "a", "kind": "bake"}],
-     r"kind = 'bake': allowed values are tune, calibrate, desaturate, verify, finalize"),
+     r"kind = 'bake': allowed values are tune, calibrate, desaturate, verify, finalize, pipeline"),
     ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),
     ([{"name": "a", "kind": "tune", "tune_config": "t"}], "first stage needs a config file"),
     ([{"name": "a/b", "kind": "finalize", "out": "x"}], "unique name"),
@@ -153,6 +153,32 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     assert not alive, f"pool workers still running after the run ended: {alive}"
 
 
+def test_ctrl_c_on_the_process_group_prints_one_line_and_no_worker_traceback(tmp_path):
+    """Ctrl-C in a terminal reaches the parent AND its pool workers (one process group). Only the parent may
+    handle it: before, each worker printed a KeyboardInterrupt traceback from inside the pool's queue."""
+    import os
+    import signal
+    import time
+
+    run = tmp_path / "run"
+    code = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "  # as a terminal does
+            "from cpgwalk.cli import main; sys.exit(main(sys.argv[1:]))")
+    p = subprocess.Popen([sys.executable, "-c", code, "tune", str(ROOT / "configs" / "paper.yaml"),
+                          "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
+                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT, start_new_session=True)
+    t0 = time.time()
+    while not ((run / "log.csv").exists() and len((run / "log.csv").read_text().splitlines()) >= 2) \
+            and time.time() - t0 < 120 and p.poll() is None:
+        time.sleep(0.2)
+    assert _children(p.pid), "the run should have a worker pool"
+    os.killpg(p.pid, signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert "Traceback" not in err + out and "KeyboardInterrupt" not in err + out, err[-2000:]
+    assert err.strip().splitlines() == [f"cpgwalk tune: interrupted; resume with cpgwalk tune --resume {run}"]
+
+
 def test_walk_with_resets_on_is_the_reset_free_walk_until_the_switch():
     """``walk_with_resets_on``: bit for bit the reset-free walk (same K_phi) until the switch, no reset before
     it, resets after it; ``resets_on_s`` 0 is the plain rollout."""
@@ -196,3 +222,104 @@ def test_resets_on_options_are_checked_and_passed_on(tmp_path):
     st = {"name": "v", "kind": "verify", "calibrate": True, "resets_on": 8.0}
     cmd, _ = stage_command(st, Path("out"), None, [Path("out/t")], None)
     assert cmd[cmd.index("--resets-on") + 1] == "8.0"
+
+
+# --- stage kind 'pipeline': stage files chained into one command (configs/pipeline_paper.yaml) -------------
+
+def _smoke_file(path: Path, name: str, base: str, out: str, seed: int) -> Path:
+    path.write_text(yaml.safe_dump({"stages": [
+        {"name": name, "kind": "tune", "base": base, "tune_config": str(ROOT / "configs" / "tune_smoke.yaml"),
+         "generations": 1, "popsize": 2, "seed": seed, "set": {"nervous.phase_reset.mode": "none"}},
+        {"name": "ship", "kind": "finalize", "out": out}]}))
+    return path
+
+
+def test_bad_nested_stage_files_are_refused_before_any_work(tmp_path):
+    from cpgwalk.config import ConfigError
+
+    paper = str(ROOT / "configs" / "paper.yaml")
+    with pytest.raises(ConfigError, match=r"stages\[0\].stages = 'nope.yaml': expected the path of a stage file"):
+        load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": "nope.yaml"}]))
+    with pytest.raises(ConfigError, match="first stage needs a config file"):
+        load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "stages": paper}]))
+    no_final = tmp_path / "no_final.yaml"
+    no_final.write_text(yaml.safe_dump({"stages": [{"name": "t", "kind": "tune", "base": paper, "tune_config": "x"}]}))
+    with pytest.raises(ConfigError, match="its last stage must be a finalize stage"):
+        load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(no_final)}]))
+    loop = tmp_path / "loop.yaml"
+    loop.write_text(yaml.safe_dump({"stages": [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(loop)},
+                                               {"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
+    with pytest.raises(ConfigError, match="includes itself"):
+        load_stages(loop)
+    # a bad key deep in a nested file names that file and stage
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"stages": [{"name": "t", "kind": "tune", "base": paper, "tune_config": "x",
+                                               "seeds": 3}, {"name": "f", "kind": "finalize", "out": "x"}]}))
+    with pytest.raises(ConfigError, match=r"bad.yaml: stages\[0\]: unknown key\(s\) seeds"):
+        load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(bad)}]))
+
+
+def test_chain_options_are_checked_in_one_line(tmp_path):
+    sub = _smoke_file(tmp_path / "sub.yaml", "t", str(ROOT / "configs" / "paper.yaml"), str(tmp_path / "o.yaml"), 1)
+    verify_first = tmp_path / "v.yaml"
+    verify_first.write_text(yaml.safe_dump({"stages": [{"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
+    for args, msg in (([str(sub), "--base", str(tmp_path / "missing.yaml")], "--base " + str(tmp_path / "missing.yaml")
+                       + ": no such file"),
+                      ([str(verify_first), "--base", str(sub)], "a finalize stage, which starts from no config")):
+        r = subprocess.run([sys.executable, "-m", "optimize.pipeline", *args, "--out", str(tmp_path / "p")],
+                           capture_output=True, text=True, cwd=ROOT)
+        assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+        assert not (tmp_path / "p").exists()
+
+
+def test_shipped_chain_from_paper_threads_every_link(tmp_path):
+    """configs/pipeline_paper.yaml (dry run): each link starts from the config the link before hands on, each
+    link's finalize writes into the chain's folder (not into configs/), and the last finalize lists the tune
+    stages of all six links."""
+    out = tmp_path / "p"
+    r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(ROOT / "configs" / "pipeline_paper.yaml"),
+                        "--out", str(out), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    lines = [ln for ln in r.stdout.splitlines() if not ln.startswith("pipeline finished")]
+    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel"]
+    heads = [ln for ln in lines if ln.split()[2] == "optimize.pipeline"]
+    assert [h.split("--out ")[1].split()[0] for h in heads] == [str(out / k) for k in links]
+    bases = [h.split("--base ")[1].split()[0] for h in heads]
+    assert bases == ["configs/paper.yaml"] + [str(out / f"{k}.yaml") for k in links[:-1]]
+    for k, base in zip(links, bases, strict=True):  # the link's first command starts from that base
+        first = lines[lines.index(next(h for h in heads if f"--out {out / k} " in h)) + 1]
+        assert f"tune {base} " in first, first
+    finals = [ln for ln in lines if "optimize.finalize" in ln]
+    assert len(finals) == 7
+    assert all(f"--out {out}" in ln for ln in finals)  # nothing is written to configs/
+    n_tune = sum(1 for ln in lines if "cpgwalk.cli tune " in ln)
+    last = finals[-1].split("optimize.finalize ")[1].split(" --out")[0].split()
+    assert len(last) == n_tune == 26 and last[0] == str(out / "nonneutral" / "walk") and last[-1] == str(
+        out / "heel" / "speed")
+    assert f"--config {out / 'heel.yaml'}" in finals[-1]
+    assert not out.exists()
+
+
+def test_two_link_chain_runs_hands_on_and_resumes(tmp_path):
+    a = _smoke_file(tmp_path / "a.yaml", "t1", str(ROOT / "configs" / "paper.yaml"), "not/used/a.yaml", 3)
+    b = _smoke_file(tmp_path / "b.yaml", "t2", "not/used/b.yaml", "not/used/b.yaml", 4)
+    chain = _write(tmp_path, [
+        {"name": "a", "kind": "pipeline", "base": str(ROOT / "configs" / "paper.yaml"), "stages": str(a)},
+        {"name": "b", "kind": "pipeline", "stages": str(b)},
+        {"name": "ship", "kind": "finalize", "out": str(tmp_path / "final.yaml")}])
+    out = tmp_path / "p"
+    cmd = [sys.executable, "-m", "optimize.pipeline", str(chain), "--out", str(out), "--workers", "1"]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert not Path(ROOT / "not").exists()  # each link's own 'out' is replaced by the chain's
+    run_b = json.loads((out / "b" / "t2" / "run.json").read_text())
+    assert Path(run_b["config_path"]) == (out / "a.yaml").resolve()  # link b starts from link a's output
+    head = (tmp_path / "final.yaml").read_text()
+    assert "from " + str(ROOT / "configs" / "paper.yaml") in head or "from configs/paper.yaml" in head
+    for line in ("pipeline stage a/t1 (tune):", "pipeline stage b/t2 (tune):", "pipeline stage b/ship (finalize):",
+                 f"{out / 'a' / 't1'}:", f"{out / 'b' / 't2'}:"):
+        assert line in head, line
+    assert load_config(tmp_path / "final.yaml").nervous.weights == load_config(
+        out / "b" / "t2" / "best.yaml").nervous.weights
+    r2 = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert r2.returncode == 0 and r2.stdout.count("done earlier") == 3, r2.stdout

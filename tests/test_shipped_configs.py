@@ -142,7 +142,8 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
     assert {n for n, k in kinds.items() if k == "tune"} == {n for n in shipped.names() if n.startswith("tune")
                                                              and not n.startswith("tuned")}
     assert {n for n, k in kinds.items() if k == "pipeline"} == {"pipeline_neutral", "pipeline_human", "pipeline_ankle",
-                                                                   "pipeline_resets", "pipeline_heel"}
+                                                                   "pipeline_resets", "pipeline_heel",
+                                                                   "pipeline_nonneutral", "pipeline_paper"}
 
 
 def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, capsys):

@@ -1,0 +1,77 @@
+# The eight tuning stages that made configs/tuned_nonneutral.yaml from configs/paper.yaml (its header; README:
+# tuning pipeline, steps 1-4), as one stage file. Run by
+#   python -m optimize.pipeline configs/pipeline_nonneutral.yaml --out runs/pipeline_nonneutral --workers 2
+# It is the first link of configs/pipeline_paper.yaml (the shipped default from configs/paper.yaml in one command).
+# The stages were first run as separate commands (session 1-2, 26.4 min of tuning); the stage settings below
+# are theirs. On today's code the first stage's second generation differs from the recorded log in the 12th
+# digit of the cost (the config schema and the objective gained fields since), so this file does not give
+# tuned_nonneutral bit for bit; its calibrate stage does give the recorded phases from the recorded stage-3c
+# config (docs/tuning/calibrated_stage5_start.yaml). The term weights, sigmas and seeds are our choices.
+stages:
+  - name: walk                  # reset-free walking from the paper's App. A values, dt 0.5 ms
+    kind: tune
+    base: configs/paper.yaml
+    set: {nervous.phase_reset.mode: none}
+    tune_config: configs/tune_walk.yaml
+    generations: 400
+    popsize: 32
+    seed: 1
+  - name: walk2                 # the same at dt 0.25 ms
+    kind: tune
+    tune_config: configs/tune_walk_refine.yaml
+    generations: 40
+    popsize: 24
+    seed: 2
+  - name: walk3                 # trunk pitch weighted (upright)
+    kind: tune
+    tune_config: configs/tune_walk_upright.yaml
+    generations: 40
+    popsize: 24
+    seed: 3
+  - name: walk3b
+    kind: tune
+    tune_config: configs/tune_walk_upright.yaml
+    generations: 30
+    popsize: 24
+    seed: 4
+  - name: walk3c                # longer walks
+    kind: tune
+    tune_config: configs/tune_walk_long.yaml
+    generations: 20
+    popsize: 24
+    seed: 6
+  - name: calibrate             # App. A.2: phi_off / phi_contact from 20 s of reset-free walking at 0.1 ms
+    kind: calibrate
+    mode: both
+    seconds: 20
+    dt: 1.0e-4
+  - name: reset1                # resets at foot off and contact AND without reset (objective.also_mode)
+    kind: tune
+    set: {nervous.phase_reset.mode: both}
+    tune_config: configs/tune_walk_reset.yaml
+    generations: 80
+    popsize: 24
+    seed: 11
+  - name: reset2
+    kind: tune
+    set: {nervous.phase_reset.mode: both}
+    tune_config: configs/tune_walk_reset2.yaml
+    generations: 40
+    popsize: 24
+    seed: 12
+  - name: reset3
+    kind: tune
+    set: {nervous.phase_reset.mode: both}
+    tune_config: configs/tune_walk_reset3.yaml
+    generations: 30
+    popsize: 16
+    seed: 13
+  - name: verify                # 60 s at 0.1 ms in modes none and both
+    kind: verify
+    top: 16
+    seconds: 60
+    modes: [none, both]
+  - name: finalize
+    kind: finalize
+    out: runs/pipeline_nonneutral/tuned_nonneutral.yaml
+    set: {nervous.phase_reset.mode: both}
