@@ -2,11 +2,15 @@
 # tuning pipeline, steps 1-4), as one stage file. Run by
 #   python -m optimize.pipeline configs/pipeline_nonneutral.yaml --out runs/pipeline_nonneutral --workers 2
 # It is the first link of configs/pipeline_paper.yaml (the shipped default from configs/paper.yaml in one command).
-# The stages were first run as separate commands (session 1-2, 26.4 min of tuning); the stage settings below
+# The stages were first run as separate commands (2026-12-13, 26.4 min of tuning); the stage settings below
 # are theirs. On today's code the first stage's second generation differs from the recorded log in the 12th
 # digit of the cost (the config schema and the objective gained fields since), so this file does not give
 # tuned_nonneutral bit for bit; its calibrate stage does give the recorded phases from the recorded stage-3c
-# config (docs/tuning/calibrated_stage5_start.yaml). The term weights, sigmas and seeds are our choices.
+# config (docs/tuning/calibrated_stage5_start.yaml). Two settings differ from a plain reading of the header:
+# stage walk3 ran with the trunk-pitch weight 30 (its recorded tune.yaml; configs/tune_walk_upright.yaml has
+# had 60 since stage walk3b), set here by tune_set; and the recorded first stage ended after 294 of its 400
+# generations (its run.json still says 'running': the session ended), while here it runs all 400.
+# The term weights, sigmas and seeds are our choices.
 stages:
   - name: walk                  # reset-free walking from the paper's App. A values, dt 0.5 ms
     kind: tune
@@ -22,9 +26,10 @@ stages:
     generations: 40
     popsize: 24
     seed: 2
-  - name: walk3                 # trunk pitch weighted (upright)
-    kind: tune
+  - name: walk3                 # trunk pitch weighted (upright); the pitch weight was 30 when this stage ran
+    kind: tune                  #  (docs/tuning/tune_walk3/tune.yaml), 60 from stage 3b on (the file's value now)
     tune_config: configs/tune_walk_upright.yaml
+    tune_set: {objective.terms.pitch.weight: 30.0}
     generations: 40
     popsize: 24
     seed: 3

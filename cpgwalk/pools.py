@@ -41,11 +41,27 @@ class SerialExecutor(Executor):
         return f
 
 
-def _ignore_interrupt() -> None:
-    """Worker initializer: Ctrl-C reaches the whole foreground process group, but only the parent handles it
-    (it cancels what has not started, lets the running evaluations end and shuts the pool down). A worker that
-    took it too printed a KeyboardInterrupt traceback per process, from inside the pool's queue."""
+def _worker_init() -> None:
+    """Worker initializer.
+
+    * Ctrl-C reaches the whole foreground process group, but only the parent handles it (it cancels what has
+      not started, lets the running evaluations end and shuts the pool down). A worker that took it too printed
+      a KeyboardInterrupt traceback per process, from inside the pool's queue.
+    * A worker whose parent is gone (``kill -9``, or a wrapper that killed it) exits within a second, instead of
+      waiting on the pool's queue for ever (it no longer dies of the Ctrl-C it ignores).
+    """
+    import threading
+    import time
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = os.getppid()
+
+    def _watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=_watch, name="cpgwalk-parent-watch", daemon=True).start()
 
 
 def local_pool(workers: int, start_method: str | None = None) -> ProcessPoolExecutor:
@@ -62,7 +78,7 @@ def local_pool(workers: int, start_method: str | None = None) -> ProcessPoolExec
     if workers < 1:
         raise ValueError(f"workers = {workers}: must be >= 1")
     ctx = multiprocessing.get_context(start_method) if start_method else None
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_ignore_interrupt)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
 
 
 _POOLS: dict[int, ProcessPoolExecutor] = {}

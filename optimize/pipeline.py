@@ -84,6 +84,9 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
         names.add(name)
         if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in STARTS:
             raise ConfigError(f"{where}.base: the first stage needs a config file, not 'previous'")
+        if st["kind"] in ("verify", "finalize") and not tune_run_dirs(stages[:i], Path(".")):
+            raise ConfigError(f"{where}: a {st['kind']} stage needs a tune stage before it (in this file or in a "
+                              f"pipeline stage before it)")
         if st["kind"] == "pipeline":
             sub = st.get("stages")
             if not isinstance(sub, str) or not Path(sub).is_file():
@@ -184,12 +187,59 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
     return cmd, dest
 
 
+def _tune_elapsed(run: Path) -> float:
+    """The tuning wall time of a run folder over all its sessions [s] (``log.csv``'s last ``elapsed_s``; 0 if none)."""
+    try:
+        rows = (run / "log.csv").read_text().strip().splitlines()
+        head, last = rows[0].split(","), rows[-1].split(",")
+        return float(last[head.index("elapsed_s")]) if len(rows) > 1 else 0.0
+    except (OSError, ValueError, IndexError):
+        return 0.0
+
+
+def _run_stage(cmd: list[str]) -> int:
+    """Run one stage's command and return its exit code (130: interrupted).
+
+    Ctrl-C reaches the stage's process too (one process group), which ends itself consistently (a tune stage
+    checkpoints and shuts its pool down), so this waits for it instead of killing it. SIGTERM to this process
+    alone is passed on to the stage, then waited for the same way.
+    """
+    import signal
+
+    child = subprocess.Popen(cmd)
+
+    def _forward(*_: Any) -> None:
+        if child.poll() is None:
+            child.send_signal(signal.SIGTERM)
+        raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGTERM, _forward) if threading_main() else None
+    try:
+        while True:
+            try:
+                return child.wait()
+            except KeyboardInterrupt:  # the stage got it too: wait until it has ended itself
+                try:
+                    child.wait()
+                except KeyboardInterrupt:  # a second Ctrl-C: stop the stage now
+                    child.kill()
+                    child.wait()
+                return 130
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGTERM, old)
+
+
+def threading_main() -> bool:
+    """True in the main thread (the only one that may set signal handlers)."""
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
+
+
 def _apply_chain_options(stages: list[dict], base: Path | None, final: Path | None, where: str) -> None:
     """``--base`` / ``--final``: start the first stage from BASE, write the (last) finalize stage to FINAL."""
-    if base is not None:
-        if stages[0]["kind"] not in STARTS:
-            raise ConfigError(f"--base {base}: the first stage of {where} is a {stages[0]['kind']} stage, which "
-                              f"starts from no config")
+    if base is not None:  # load_stages made sure the first stage starts from a config (verify/finalize need a tune)
         stages[0]["base"] = str(base)
     if final is not None:
         fin = [st for st in stages if st["kind"] == "finalize"]
@@ -207,7 +257,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="start the first stage from this config instead of its own 'base' (how a pipeline "
                          "stage chains stage files)")
     ap.add_argument("--final", type=Path, default=None,
-                    help="write the finalize stage's config here instead of its own 'out'")
+                    help="write the last finalize stage's config here instead of its own 'out'")
     ap.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     a = ap.parse_args(argv)
     try:
@@ -226,11 +276,18 @@ def main(argv: list[str] | None = None) -> int:
     tune_runs: list[Path] = []
     record: dict[str, Any] = {"stages_file": str(a.stages), "stages": []}
     for st in stages:
-        cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)
+        try:
+            cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)
+        except ConfigError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
         if st["kind"] == "finalize":  # the wall time of every stage goes into the shipped config's header
             for name, kind, wall in _flat_walls(record["stages"]):
                 cmd += ["--note", f"pipeline stage {name} ({kind}): {wall:.0f} s wall"]
-            cmd += ["--note", f"pipeline: python -m optimize.pipeline {a.stages} --out {a.out}; "
+            how = f"python -m optimize.pipeline {a.stages} --out {a.out}"
+            how += f" --base {a.base}" if a.base is not None else ""
+            how += f" --final {a.final}" if a.final is not None else ""
+            cmd += ["--note", f"pipeline: {how}; "
                               f"{sum(r['wall_s'] for r in record['stages']) / 60:.1f} min before this stage"]
         done = a.out / f"{st['name']}.done.json"
         if st["kind"] in ("tune", "pipeline"):
@@ -248,17 +305,25 @@ def main(argv: list[str] | None = None) -> int:
         else:
             if st["kind"] == "tune" and (a.out / st["name"] / "run.json").exists():
                 cmd = [sys.executable, "-m", "cpgwalk.cli", "tune", "--resume", str(a.out / st["name"])]
+                cmd += ["--workers", str(a.workers)] if a.workers else []
             print(f"[{st['name']}] {' '.join(cmd)}", flush=True)
             t0 = time.perf_counter()
-            rc = subprocess.call(cmd)
+            rc = _run_stage(cmd)
             wall = time.perf_counter() - t0
+            if rc == 130:
+                print(f"optimize.pipeline: interrupted in stage {st['name']}; run the same command to continue",
+                      file=sys.stderr)
+                return 130
             if rc != 0:
                 print(f"error: stage {st['name']} exited with {rc}; fix it and run the same command to continue",
                       file=sys.stderr)
-                return rc if rc in (1, 2, 130) else 1
+                return rc if rc in (1, 2) else 1
             info = {"command": cmd, "wall_s": wall}
-            if st["kind"] == "pipeline":  # the nested stages' own wall times, for the shipped config's header
-                info["stages"] = json.loads((a.out / st["name"] / "pipeline.json").read_text())["stages"]
+            if st["kind"] == "pipeline":  # the nested stages' own wall times (all sessions), for the header
+                nested = json.loads((a.out / st["name"] / "pipeline.json").read_text())
+                info["stages"], info["wall_s"] = nested["stages"], max(wall, nested["total_wall_s"])
+            elif st["kind"] == "tune":  # a resumed stage: its log counts the earlier sessions too
+                info["wall_s"] = max(wall, _tune_elapsed(a.out / st["name"]))
             atomic_write_text(done, json.dumps(info, indent=1))
         record["stages"].append({"name": st["name"], "kind": st["kind"], **info})
         previous = hands_on

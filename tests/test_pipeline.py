@@ -153,6 +153,81 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     assert not alive, f"pool workers still running after the run ended: {alive}"
 
 
+def _descendants(pid: int) -> set[int]:
+    out, todo = set(), [pid]
+    while todo:
+        kids = _children(todo.pop()) if Path(f"/proc/{pid}").exists() else set()
+        todo += sorted(kids - out)
+        out |= kids
+    return out
+
+
+def _running(pids: set[int]) -> set[int]:
+    return {w for w in pids if Path(f"/proc/{w}").exists()
+            and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]}
+
+
+def _start_tune(run: Path, prefix: list[str], **kw) -> subprocess.Popen:
+    import time
+
+    p = subprocess.Popen(prefix, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT, **kw)
+    t0 = time.time()
+    while not ((run / "log.csv").exists() and len((run / "log.csv").read_text().splitlines()) >= 2) \
+            and time.time() - t0 < 120 and p.poll() is None:
+        time.sleep(0.2)
+    return p
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="needs Linux /proc")
+def test_pool_workers_exit_when_their_parent_is_killed(tmp_path):
+    """kill -9 of a tuning run leaves no worker behind: they ignore Ctrl-C (the parent handles it), so they
+    watch their parent instead and exit when it is gone."""
+    import signal
+    import time
+
+    run = tmp_path / "run"
+    p = _start_tune(run, [sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "paper.yaml"),
+                          "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
+                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"])
+    workers = _children(p.pid)
+    assert workers, "the run should have a worker pool"
+    p.send_signal(signal.SIGKILL)
+    p.communicate(timeout=60)
+    t0 = time.time()
+    while _running(workers) and time.time() - t0 < 10:
+        time.sleep(0.2)
+    assert not _running(workers), f"pool workers still running after their parent was killed: {workers}"
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="needs Linux /proc")
+def test_ctrl_c_on_a_pipeline_waits_for_its_stage_and_leaves_nothing_running(tmp_path):
+    """Ctrl-C on `optimize.pipeline` reaches the pipeline, its tune stage and the stage's workers. The pipeline
+    waits until the stage has ended itself (checkpoint written, pool shut down) and says how to continue;
+    before, it killed the stage 0.25 s later and left the stage's workers running."""
+    import os
+    import signal
+
+    stages = _write(tmp_path, [
+        {"name": "smoke", "kind": "tune", "base": str(ROOT / "configs" / "paper.yaml"),
+         "tune_config": str(ROOT / "configs" / "tune_smoke.yaml"), "generations": 200, "popsize": 4, "seed": 3},
+        {"name": "ship", "kind": "finalize", "out": str(tmp_path / "final.yaml")}])
+    code = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "
+            "from optimize.pipeline import main; sys.exit(main(sys.argv[1:]))")
+    run = tmp_path / "p" / "smoke"
+    p = _start_tune(run, [sys.executable, "-c", code, str(stages), "--out", str(tmp_path / "p"), "--workers", "2"],
+                    start_new_session=True)
+    everything = _descendants(p.pid)
+    assert len(everything) >= 3, "pipeline -> tune -> two workers"
+    os.killpg(p.pid, signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err[-2000:]
+    assert err.strip().splitlines()[-1] == ("optimize.pipeline: interrupted in stage smoke; run the same command "
+                                            "to continue")
+    assert json.loads((run / "run.json").read_text())["status"] == "interrupted"  # the stage ended itself
+    assert not _running(everything), f"still running after the pipeline ended: {_running(everything)}"
+
+
 def test_ctrl_c_on_the_process_group_prints_one_line_and_no_worker_traceback(tmp_path):
     """Ctrl-C in a terminal reaches the parent AND its pool workers (one process group). Only the parent may
     handle it: before, each worker printed a KeyboardInterrupt traceback from inside the pool's queue."""
@@ -246,6 +321,11 @@ def test_bad_nested_stage_files_are_refused_before_any_work(tmp_path):
     no_final.write_text(yaml.safe_dump({"stages": [{"name": "t", "kind": "tune", "base": paper, "tune_config": "x"}]}))
     with pytest.raises(ConfigError, match="its last stage must be a finalize stage"):
         load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(no_final)}]))
+    verify_first = tmp_path / "verify_first.yaml"
+    verify_first.write_text(yaml.safe_dump({"stages": [{"name": "v", "kind": "verify"},
+                                                       {"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
+    with pytest.raises(ConfigError, match=r"verify_first.yaml: stages\[0\]: a verify stage needs a tune stage"):
+        load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(verify_first)}]))
     loop = tmp_path / "loop.yaml"
     loop.write_text(yaml.safe_dump({"stages": [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(loop)},
                                                {"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
@@ -261,11 +341,11 @@ def test_bad_nested_stage_files_are_refused_before_any_work(tmp_path):
 
 def test_chain_options_are_checked_in_one_line(tmp_path):
     sub = _smoke_file(tmp_path / "sub.yaml", "t", str(ROOT / "configs" / "paper.yaml"), str(tmp_path / "o.yaml"), 1)
-    verify_first = tmp_path / "v.yaml"
-    verify_first.write_text(yaml.safe_dump({"stages": [{"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
+    finalize_only = tmp_path / "f.yaml"
+    finalize_only.write_text(yaml.safe_dump({"stages": [{"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
     for args, msg in (([str(sub), "--base", str(tmp_path / "missing.yaml")], "--base " + str(tmp_path / "missing.yaml")
                        + ": no such file"),
-                      ([str(verify_first), "--base", str(sub)], "a finalize stage, which starts from no config")):
+                      ([str(finalize_only), "--base", str(sub)], "a finalize stage needs a tune stage before it")):
         r = subprocess.run([sys.executable, "-m", "optimize.pipeline", *args, "--out", str(tmp_path / "p")],
                            capture_output=True, text=True, cwd=ROOT)
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
@@ -291,7 +371,9 @@ def test_shipped_chain_from_paper_threads_every_link(tmp_path):
         assert f"tune {base} " in first, first
     finals = [ln for ln in lines if "optimize.finalize" in ln]
     assert len(finals) == 7
-    assert all(f"--out {out}" in ln for ln in finals)  # nothing is written to configs/
+    written = [ln.split("optimize.finalize ")[1].split(" --out ")[1].split()[0] for ln in finals]
+    assert written[:6] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
+    assert written[6] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
     n_tune = sum(1 for ln in lines if "cpgwalk.cli tune " in ln)
     last = finals[-1].split("optimize.finalize ")[1].split(" --out")[0].split()
     assert len(last) == n_tune == 26 and last[0] == str(out / "nonneutral" / "walk") and last[-1] == str(
@@ -301,8 +383,9 @@ def test_shipped_chain_from_paper_threads_every_link(tmp_path):
 
 
 def test_two_link_chain_runs_hands_on_and_resumes(tmp_path):
-    a = _smoke_file(tmp_path / "a.yaml", "t1", str(ROOT / "configs" / "paper.yaml"), "not/used/a.yaml", 3)
-    b = _smoke_file(tmp_path / "b.yaml", "t2", "not/used/b.yaml", "not/used/b.yaml", 4)
+    unused = tmp_path / "unused"
+    a = _smoke_file(tmp_path / "a.yaml", "t1", str(ROOT / "configs" / "paper.yaml"), str(unused / "a.yaml"), 3)
+    b = _smoke_file(tmp_path / "b.yaml", "t2", str(unused / "b_base.yaml"), str(unused / "b.yaml"), 4)
     chain = _write(tmp_path, [
         {"name": "a", "kind": "pipeline", "base": str(ROOT / "configs" / "paper.yaml"), "stages": str(a)},
         {"name": "b", "kind": "pipeline", "stages": str(b)},
@@ -311,7 +394,7 @@ def test_two_link_chain_runs_hands_on_and_resumes(tmp_path):
     cmd = [sys.executable, "-m", "optimize.pipeline", str(chain), "--out", str(out), "--workers", "1"]
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr[-2000:]
-    assert not Path(ROOT / "not").exists()  # each link's own 'out' is replaced by the chain's
+    assert not unused.exists()  # each link's own 'out' is replaced by the chain's, its own base by --base
     run_b = json.loads((out / "b" / "t2" / "run.json").read_text())
     assert Path(run_b["config_path"]) == (out / "a.yaml").resolve()  # link b starts from link a's output
     head = (tmp_path / "final.yaml").read_text()
@@ -323,3 +406,15 @@ def test_two_link_chain_runs_hands_on_and_resumes(tmp_path):
         out / "b" / "t2" / "best.yaml").nervous.weights
     r2 = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     assert r2.returncode == 0 and r2.stdout.count("done earlier") == 3, r2.stdout
+    # a link interrupted after its inner stages: the link resumes inside (nothing recomputed) and the shipped
+    # header keeps the inner stages' wall times of the first session
+    first = json.loads((out / "b.done.json").read_text())
+    (out / "b.done.json").unlink()
+    (out / "ship.done.json").unlink()
+    r3 = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert r3.returncode == 0 and r3.stdout.count("done earlier") == 1 + 2, r3.stdout  # a; b's t2 and ship
+    again = json.loads((out / "b.done.json").read_text())
+    assert [x["wall_s"] for x in again["stages"]] == [x["wall_s"] for x in first["stages"]]
+    assert again["wall_s"] >= sum(x["wall_s"] for x in first["stages"]) - 1e-9
+    head = (tmp_path / "final.yaml").read_text()
+    assert f"pipeline stage b/t2 (tune): {first['stages'][0]['wall_s']:.0f} s wall" in head
