@@ -55,6 +55,8 @@ stages:
   - name: alone                 # the weaning candidates that walked the whole 10 s without the harness, checked
     kind: verify                #  for 12 s without it (from wean2's best.yaml, which falls alone, the last stage
     top: 12                     #  had 0 of 432 candidates walking)
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     seconds: 12
     modes: [none]
     unassisted: true
@@ -87,6 +89,8 @@ stages:
     seed: 38
   - name: verify
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]

@@ -18,6 +18,8 @@ stages:
     seed: 44
   - name: verify_heel           # 60 s at 0.1 ms in every mode, resets calibrated and on from t = 0
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]
@@ -35,6 +37,8 @@ stages:
     seed: 45
   - name: verify_speed          # as verify_heel, and the issue's speed bound (1.3-1.5 m/s) in every mode
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]

@@ -57,6 +57,8 @@ stages:
     seed: 4
   - name: verify
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]

@@ -20,6 +20,8 @@ stages:
     seed: 1
   - name: verify                # 60 s at 0.1 ms in every mode, phases calibrated at 0.1 ms, jumps <= 0.05 rad
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]

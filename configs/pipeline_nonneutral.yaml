@@ -73,6 +73,8 @@ stages:
     seed: 13
   - name: verify                # 60 s at 0.1 ms in modes none and both
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 16
     seconds: 60
     modes: [none, both]

@@ -16,6 +16,8 @@ stages:
     seed: 41
   - name: verify0               # 60 s at 0.1 ms in every mode, resets calibrated and on from t = 0
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]
@@ -32,6 +34,8 @@ stages:
     seed: 42
   - name: verify_speed
     kind: verify
+    first: true                 # stop at the first candidate that passes (optimize.verify --first: the same
+                                #  candidate is written as by the full table, which ends there)
     top: 12
     seconds: 60
     modes: [both, none, 'off', contact]

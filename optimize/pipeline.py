@@ -14,7 +14,7 @@ desaturate   ``python -m optimize.desaturate BASE --out DIR/NAME.yaml``: the wei
              lowered, the gait unchanged (:mod:`optimize.desaturate`); hands on ``DIR/NAME.yaml`` (a verify
              stage still checks the last *tune* stage's candidates, so put one between them)
 verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--calibrate] [--unassisted]
-             [--speed LO HI] [--resets-on S] --write DIR/NAME.yaml``
+             [--speed LO HI] [--resets-on S] [--first] --write DIR/NAME.yaml``
              where RUN is the last tune stage's folder; hands on the first candidate that passes
 finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages (those
              of nested pipelines included): the shipped config, its header listing every stage's command and
@@ -51,7 +51,7 @@ KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "gene
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "desaturate": {"name", "kind", "base"},
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
-                   "pitch", "resets_on"},
+                   "pitch", "resets_on", "first"},
         "finalize": {"name", "kind", "out", "set", "note"},
         "pipeline": {"name", "kind", "base", "stages"}}
 
@@ -169,6 +169,8 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
             cmd += ["--calibrate"]
         if st.get("unassisted"):
             cmd += ["--unassisted"]
+        if st.get("first"):
+            cmd += ["--first"]
         if st.get("speed"):
             cmd += ["--speed", *map(str, st["speed"])]
         return cmd, dest

@@ -249,6 +249,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--resets-on", type=float, default=0.0, metavar="S",
                     help="with --calibrate: every reset mode walks without resets until S seconds, then switches them "
                          "on (the robustness protocol's resets_on_s; 0: resets from the start)")
+    ap.add_argument("--first", action="store_true",
+                    help="check one candidate at a time, lowest tuning cost first, and stop at the first that "
+                         "passes: the same candidate is written as without it, the table ends there")
     ap.add_argument("--unassisted", action="store_true",
                     help="check each candidate with the step-1 support (nervous.tracking.support) removed, "
                          "ranked by the evaluations that walked without it (objective.unassisted_weight runs)")
@@ -263,27 +266,40 @@ def main(argv: list[str] | None = None) -> int:
         cands = candidates(a.run, a.top, unassisted=a.unassisted)
         if not cands:
             raise ConfigError(f"{a.run}/evals.csv: no walking evaluation to check")
-        jobs = [RolloutJob(with_mode(cfg, m, a.dt), a.seconds, tag=(i, m))
-                for i, (_, _, _, cfg) in enumerate(cands) for m in a.modes]
+        all_jobs = [RolloutJob(with_mode(cfg, m, a.dt), a.seconds, tag=(i, m))
+                    for i, (_, _, _, cfg) in enumerate(cands) for m in a.modes]
     except (ConfigError, OSError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    res: dict = {}
     calibrated: dict = {}
-    if a.calibrate:
-        from cpgwalk.sim.batch import map_jobs
 
-        out = map_jobs(calibrated_job, [(with_mode(j.config, "none", a.dt), j.tag[1], a.seconds, 3.0, a.resets_on)
-                                        for j in jobs],
-                       workers=a.workers, progress=True, desc="calibrate + walk")
-        res = {j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)}
-        calibrated = {j.tag: o["config"] for j, o in zip(jobs, out, strict=True)}
+    def check(jobs: list) -> None:
+        """Walk ``jobs`` (every mode of some candidates) into ``res`` (and ``calibrated``)."""
+        if a.calibrate:
+            from cpgwalk.sim.batch import map_jobs
+
+            out = map_jobs(calibrated_job, [(with_mode(j.config, "none", a.dt), j.tag[1], a.seconds, 3.0,
+                                             a.resets_on) for j in jobs],
+                           workers=a.workers, progress=True, desc="calibrate + walk")
+            res.update({j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)})
+            calibrated.update({j.tag: o["config"] for j, o in zip(jobs, out, strict=True)})
+        else:
+            res.update({r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)})
+
+    if a.calibrate:
         box = Box(speed_mps=tuple(a.speed), pitch_max_abs_rad=a.pitch, reset_jump_max_rad=a.max_jump)
     else:
-        res = {r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)}
         box = Box(speed_mps=tuple(a.speed), pitch_max_abs_rad=a.pitch)
+    if not a.first:
+        check(all_jobs)
     chosen = None
     print(f"{'gen':>4} {'idx':>3} {'cost':>8}  " + "  ".join(f"{m:>28}" for m in a.modes) + "  verdict")
     for i, (g, k, cost, cfg) in enumerate(cands):
+        if a.first:
+            if chosen is not None:
+                break
+            check([j for j in all_jobs if j.tag[0] == i])
         cells, fails = [], []
         for m in a.modes:
             s = res[(i, m)]

@@ -153,6 +153,33 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     assert not alive, f"pool workers still running after the run ended: {alive}"
 
 
+def test_verify_first_writes_the_same_candidate_and_checks_fewer(tmp_path):
+    """optimize.verify --first checks one candidate at a time and stops at the first that passes: the written
+    config is byte for byte the one the full table chooses; with no candidate passing, both exit with 1."""
+    run = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "tuned.yaml"),
+                        "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
+                        "--generations", "1", "--popsize", "4", "--workers", "1", "--quiet", "--tune-set",
+                        "cma.sigma0=0.005", "--set", "nervous.phase_reset.mode=none"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    for speed, rc in ((("0.5", "2.5"), 0), (("5.0", "6.0"), 1)):
+        outs, rows = [], []
+        for extra in ([], ["--first"]):
+            out = tmp_path / f"v{len(outs)}_{speed[0]}.yaml"
+            r = subprocess.run([sys.executable, "-m", "optimize.verify", str(run), "--top", "3", "--seconds", "4",
+                                "--modes", "none", "--speed", *speed, "--pitch", "0.4", "--workers", "1",
+                                "--write", str(out), *extra],
+                               capture_output=True, text=True, cwd=ROOT)
+            assert r.returncode == rc, r.stdout + r.stderr[-2000:]
+            outs.append(out.read_bytes() if out.exists() else None)
+            rows.append([ln for ln in r.stdout.splitlines() if ln[:4].strip().isdigit()])
+        assert outs[0] == outs[1] and (outs[0] is not None) == (rc == 0)
+        assert rows[1] == rows[0][:len(rows[1])]  # the same verdicts, in the same order
+        stop = next((i + 1 for i, row in enumerate(rows[0]) if row.endswith("PASS")), len(rows[0]))
+        assert len(rows[1]) == stop  # --first ends the table at the first pass
+
+
 def _descendants(pid: int) -> set[int]:
     out, todo = set(), [pid]
     while todo:
@@ -296,7 +323,9 @@ def test_resets_on_options_are_checked_and_passed_on(tmp_path):
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
     st = {"name": "v", "kind": "verify", "calibrate": True, "resets_on": 8.0}
     cmd, _ = stage_command(st, Path("out"), None, [Path("out/t")], None)
-    assert cmd[cmd.index("--resets-on") + 1] == "8.0"
+    assert cmd[cmd.index("--resets-on") + 1] == "8.0" and "--first" not in cmd
+    cmd, _ = stage_command({**st, "first": True}, Path("out"), None, [Path("out/t")], None)
+    assert "--first" in cmd
 
 
 # --- stage kind 'pipeline': stage files chained into one command (configs/pipeline_paper.yaml) -------------

@@ -299,7 +299,7 @@ def test_in_a_headless_browser(browser, run_dir):
     time.sleep(0.3)  # the panels are rebuilt after the resize
     png = drv.get_screenshot_as_png()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
-    if os.access(SCREENSHOT.parent, os.W_OK):
+    if os.environ.get("CPGWALK_UPDATE_SCREENSHOT") == "1":  # a test run leaves the docs alone unless asked
         from cpgwalk.io import atomic_write_bytes
 
         atomic_write_bytes(SCREENSHOT, png)
