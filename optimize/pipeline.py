@@ -23,7 +23,8 @@ pipeline     ``python -m optimize.pipeline STAGES --out DIR/NAME --base BASE --f
              stage file run as one stage, its first stage started from BASE instead of its own ``base`` and its
              finalize stage writing ``DIR/NAME.yaml`` instead of its own ``out``; hands on ``DIR/NAME.yaml``.
              So stage files chain into one command (``configs/pipeline_paper.yaml``: the shipped default
-             from ``configs/paper.yaml``)
+             from ``configs/paper.yaml``). ``stage_set: {STAGE.KEY: value}`` overrides keys of the linked
+             file's stages (``--stage-set``), so a chain states its deviations without editing that file
 ============ =================================================================================================
 
 Every finished stage leaves ``DIR/NAME.done.json`` (command, wall time). Running the same command again skips
@@ -53,7 +54,23 @@ KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "gene
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
                    "pitch", "resets_on", "first"},
         "finalize": {"name", "kind", "out", "set", "note"},
-        "pipeline": {"name", "kind", "base", "stages"}}
+        "pipeline": {"name", "kind", "base", "stages", "stage_set"}}
+
+
+def apply_stage_set(stages: list[dict], items: dict, where: str) -> None:
+    """Override keys of named stages: ``{"STAGE.KEY": value}`` (a chain's deviations from a linked file)."""
+    if not isinstance(items, dict):
+        raise ConfigError(f"{where}: expected a mapping STAGE.KEY: value, got {items!r}")
+    by_name = {st["name"]: st for st in stages}
+    for path, value in items.items():
+        name, _, key = str(path).partition(".")
+        if name not in by_name:
+            raise ConfigError(f"{where}: {path!r}: no stage named {name!r} (stages: {', '.join(by_name)})")
+        st = by_name[name]
+        if key not in KEYS[st["kind"]] or key in ("name", "kind"):
+            raise ConfigError(f"{where}: {path!r}: {key!r} is not a key of a {st['kind']} stage (valid: "
+                              f"{', '.join(sorted(KEYS[st['kind']] - {'name', 'kind'}))})")
+        st[key] = value
 
 
 def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
@@ -92,6 +109,8 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
             if not isinstance(sub, str) or not Path(sub).is_file():
                 raise ConfigError(f"{where}.stages = {sub!r}: expected the path of a stage file (YAML)")
             nested = load_stages(Path(sub), _open + (path.resolve(),))
+            if "stage_set" in st:
+                apply_stage_set(nested, st["stage_set"], f"{where}.stage_set")
             if nested[-1]["kind"] != "finalize":
                 raise ConfigError(f"{where}.stages = {sub!r}: its last stage must be a finalize stage (the config "
                                   f"it hands on), not {nested[-1]['kind']!r}")
@@ -178,6 +197,8 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
         dest = out / f"{name}.yaml"
         cmd = py + ["optimize.pipeline", str(st["stages"]), "--out", str(out / name), "--base", base,
                     "--final", str(dest)] + wk
+        for k, v in (st.get("stage_set") or {}).items():
+            cmd += ["--stage-set", f"{k}={json.dumps(v)}"]
         return cmd, dest
     dest = Path(st["out"])
     cmd = py + ["optimize.finalize", *map(str, tune_runs), "--out", str(dest)]
@@ -260,10 +281,23 @@ def main(argv: list[str] | None = None) -> int:
                          "stage chains stage files)")
     ap.add_argument("--final", type=Path, default=None,
                     help="write the last finalize stage's config here instead of its own 'out'")
+    ap.add_argument("--stage-set", action="append", default=[], metavar="STAGE.KEY=JSON",
+                    help="override one key of one stage (repeatable; how a pipeline stage's stage_set reaches the "
+                         "linked file), e.g. 'verify.speed=[1.0, 1.6]'")
     ap.add_argument("--dry-run", action="store_true", help="print the commands, run nothing")
     a = ap.parse_args(argv)
     try:
         stages = load_stages(a.stages)
+        items = {}
+        for item in a.stage_set:
+            k, eq, v = item.partition("=")
+            try:
+                items[k] = json.loads(v)
+            except json.JSONDecodeError:
+                items[k] = None if not eq else v  # a bare word (a mode name, a path)
+            if not eq:
+                raise ConfigError(f"--stage-set {item!r}: expected STAGE.KEY=JSON")
+        apply_stage_set(stages, items, "--stage-set")
         _apply_chain_options(stages, a.base, a.final, str(a.stages))
         if a.base is not None and not a.dry_run and not a.base.is_file():
             raise ConfigError(f"--base {a.base}: no such file")

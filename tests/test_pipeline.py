@@ -368,6 +368,30 @@ def test_bad_nested_stage_files_are_refused_before_any_work(tmp_path):
         load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": str(bad)}]))
 
 
+def test_stage_set_is_checked_against_the_linked_file(tmp_path):
+    from cpgwalk.config import ConfigError
+
+    paper = str(ROOT / "configs" / "paper.yaml")
+    sub = str(ROOT / "configs" / "pipeline_heel.yaml")
+    for items, msg in (({"verfy.speed": [1, 2]}, "no stage named 'verfy'"),
+                       ({"verify_heel.sped": [1, 2]}, "'sped' is not a key of a verify stage"),
+                       ({"heel.kind": "verify"}, "'kind' is not a key of a tune stage")):
+        with pytest.raises(ConfigError, match=msg):
+            load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": sub,
+                                           "stage_set": items}]))
+    st = load_stages(_write(tmp_path, [{"name": "a", "kind": "pipeline", "base": paper, "stages": sub,
+                                        "stage_set": {"verify_heel.speed": [1.1, 1.7]}}]))
+    assert st[0]["_nested"][1]["speed"] == [1.1, 1.7]
+    r = subprocess.run([sys.executable, "-m", "optimize.pipeline", sub, "--out", str(tmp_path / "p"), "--dry-run",
+                        "--stage-set", "verify_heel.speed=[1.1, 1.7]", "--stage-set", "heel.seed=9"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert "--speed 1.1 1.7" in r.stdout and "--seed 9" in r.stdout
+    r = subprocess.run([sys.executable, "-m", "optimize.pipeline", sub, "--out", str(tmp_path / "p"), "--dry-run",
+                        "--stage-set", "verify_heel.speed"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 2 and "expected STAGE.KEY=JSON" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
 def test_chain_options_are_checked_in_one_line(tmp_path):
     sub = _smoke_file(tmp_path / "sub.yaml", "t", str(ROOT / "configs" / "paper.yaml"), str(tmp_path / "o.yaml"), 1)
     finalize_only = tmp_path / "f.yaml"
@@ -408,6 +432,10 @@ def test_shipped_chain_from_paper_threads_every_link(tmp_path):
     assert len(last) == n_tune == 26 and last[0] == str(out / "nonneutral" / "walk") and last[-1] == str(
         out / "heel" / "speed")
     assert f"--config {out / 'heel.yaml'}" in finals[-1]
+    # the chain's stage_set reaches the linked file: the stiff link's verify takes the chain's speed box
+    stiff_verify = next(ln for ln in lines if "optimize.verify" in ln and f"{out / 'stiff' / 'neutral'}" in ln)
+    assert "--speed 1.0 1.6" in stiff_verify, stiff_verify
+    assert "--stage-set verify.speed=[1.0, 1.6]" in next(h for h in heads if f"--out {out / 'stiff'} " in h)
     assert not out.exists()
 
 
