@@ -22,6 +22,14 @@ from pathlib import Path
 from cpgwalk.config import dump_config, load_config
 
 
+def tune_elapsed(run: Path) -> float:
+    """The tuning wall time of a run folder over all its sessions [s]: the last ``elapsed_s`` of its
+    ``log.csv`` (0 before the first generation)."""
+    with open(run / "log.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    return float(rows[-1]["elapsed_s"]) if rows else 0.0
+
+
 def run_summary(run: Path) -> str:
     meta = json.loads((run / "run.json").read_text())
     rows = list(csv.DictReader(open(run / "log.csv")))
@@ -71,8 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     parts = []
     for r in a.runs:
         parts.append(run_summary(r))
-        rows = list(csv.DictReader(open(r / "log.csv")))
-        total += float(rows[-1]["elapsed_s"]) if rows else 0.0
+        total += tune_elapsed(r)
     header = (f"Produced by cpgwalk tune (CMA-ES) from {start}, in these stages (README: tuning pipeline):\n"
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"

@@ -46,6 +46,8 @@ from typing import Any
 from cpgwalk.config import ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
+from .finalize import tune_elapsed
+
 KINDS = ("tune", "calibrate", "desaturate", "verify", "finalize", "pipeline")
 STARTS = ("tune", "calibrate", "desaturate", "pipeline")  # the kinds that start from a config file
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
@@ -210,16 +212,6 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
     return cmd, dest
 
 
-def _tune_elapsed(run: Path) -> float:
-    """The tuning wall time of a run folder over all its sessions [s] (``log.csv``'s last ``elapsed_s``; 0 if none)."""
-    try:
-        rows = (run / "log.csv").read_text().strip().splitlines()
-        head, last = rows[0].split(","), rows[-1].split(",")
-        return float(last[head.index("elapsed_s")]) if len(rows) > 1 else 0.0
-    except (OSError, ValueError, IndexError):
-        return 0.0
-
-
 def _run_stage(cmd: list[str]) -> int:
     """Run one stage's command and return its exit code (130: interrupted).
 
@@ -228,6 +220,7 @@ def _run_stage(cmd: list[str]) -> int:
     alone is passed on to the stage, then waited for the same way.
     """
     import signal
+    import threading
 
     child = subprocess.Popen(cmd)
 
@@ -236,28 +229,20 @@ def _run_stage(cmd: list[str]) -> int:
             child.send_signal(signal.SIGTERM)
         raise KeyboardInterrupt
 
-    old = signal.signal(signal.SIGTERM, _forward) if threading_main() else None
+    main_thread = threading.current_thread() is threading.main_thread()  # only it may set signal handlers
+    old = signal.signal(signal.SIGTERM, _forward) if main_thread else None
     try:
-        while True:
-            try:
-                return child.wait()
-            except KeyboardInterrupt:  # the stage got it too: wait until it has ended itself
-                try:
-                    child.wait()
-                except KeyboardInterrupt:  # a second Ctrl-C: stop the stage now
-                    child.kill()
-                    child.wait()
-                return 130
+        return child.wait()
+    except KeyboardInterrupt:  # the stage got it too: wait until it has ended itself
+        try:
+            child.wait()
+        except KeyboardInterrupt:  # a second Ctrl-C: stop the stage now
+            child.kill()
+            child.wait()
+        return 130
     finally:
         if old is not None:
             signal.signal(signal.SIGTERM, old)
-
-
-def threading_main() -> bool:
-    """True in the main thread (the only one that may set signal handlers)."""
-    import threading
-
-    return threading.current_thread() is threading.main_thread()
 
 
 def _apply_chain_options(stages: list[dict], base: Path | None, final: Path | None, where: str) -> None:
@@ -291,12 +276,12 @@ def main(argv: list[str] | None = None) -> int:
         items = {}
         for item in a.stage_set:
             k, eq, v = item.partition("=")
+            if not eq:
+                raise ConfigError(f"--stage-set {item!r}: expected STAGE.KEY=JSON")
             try:
                 items[k] = json.loads(v)
             except json.JSONDecodeError:
-                items[k] = None if not eq else v  # a bare word (a mode name, a path)
-            if not eq:
-                raise ConfigError(f"--stage-set {item!r}: expected STAGE.KEY=JSON")
+                items[k] = v  # a bare word (a mode name, a path)
         apply_stage_set(stages, items, "--stage-set")
         _apply_chain_options(stages, a.base, a.final, str(a.stages))
         if a.base is not None and not a.dry_run and not a.base.is_file():
@@ -312,11 +297,7 @@ def main(argv: list[str] | None = None) -> int:
     tune_runs: list[Path] = []
     record: dict[str, Any] = {"stages_file": str(a.stages), "stages": []}
     for st in stages:
-        try:
-            cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)
-        except ConfigError as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
+        cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)  # load_stages checked the order
         if st["kind"] == "finalize":  # the wall time of every stage goes into the shipped config's header
             for name, kind, wall in _flat_walls(record["stages"]):
                 cmd += ["--note", f"pipeline stage {name} ({kind}): {wall:.0f} s wall"]
@@ -359,7 +340,7 @@ def main(argv: list[str] | None = None) -> int:
                 nested = json.loads((a.out / st["name"] / "pipeline.json").read_text())
                 info["stages"], info["wall_s"] = nested["stages"], max(wall, nested["total_wall_s"])
             elif st["kind"] == "tune":  # a resumed stage: its log counts the earlier sessions too
-                info["wall_s"] = max(wall, _tune_elapsed(a.out / st["name"]))
+                info["wall_s"] = max(wall, tune_elapsed(a.out / st["name"]))
             atomic_write_text(done, json.dumps(info, indent=1))
         record["stages"].append({"name": st["name"], "kind": st["kind"], **info})
         previous = hands_on

@@ -130,17 +130,9 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     import time
 
     run = tmp_path / "run"
-    p = subprocess.Popen([sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "paper.yaml"),
+    p = _start_tune(run, [sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "paper.yaml"),
                           "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
-                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
-    t0 = time.time()
-    def one_generation_done() -> bool:  # both pool workers started and computed (none is still spawning)
-        log = run / "log.csv"
-        return log.exists() and len(log.read_text().splitlines()) >= 2
-
-    while not one_generation_done() and time.time() - t0 < 120 and p.poll() is None:
-        time.sleep(0.2)
+                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"])
     workers = _children(p.pid)
     assert workers, "the run should have a worker pool"
     p.send_signal(signal.SIGTERM)
@@ -148,8 +140,7 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     assert p.returncode == 130, err
     assert "resume with cpgwalk tune --resume" in err and "Traceback" not in err
     time.sleep(1.0)
-    alive = {w for w in workers if Path(f"/proc/{w}").exists()
-             and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]}
+    alive = _running(workers)
     assert not alive, f"pool workers still running after the run ended: {alive}"
 
 
@@ -183,7 +174,8 @@ def test_verify_first_writes_the_same_candidate_and_checks_fewer(tmp_path):
 def _descendants(pid: int) -> set[int]:
     out, todo = set(), [pid]
     while todo:
-        kids = _children(todo.pop()) if Path(f"/proc/{pid}").exists() else set()
+        p = todo.pop()
+        kids = _children(p) if Path(f"/proc/{p}").exists() else set()
         todo += sorted(kids - out)
         out |= kids
     return out
@@ -195,6 +187,8 @@ def _running(pids: set[int]) -> set[int]:
 
 
 def _start_tune(run: Path, prefix: list[str], **kw) -> subprocess.Popen:
+    """Start a tuning run (``prefix``: its command) and return once one generation is logged: both pool
+    workers started and computed, none is still spawning."""
     import time
 
     p = subprocess.Popen(prefix, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT, **kw)
@@ -255,24 +249,20 @@ def test_ctrl_c_on_a_pipeline_waits_for_its_stage_and_leaves_nothing_running(tmp
     assert not _running(everything), f"still running after the pipeline ended: {_running(everything)}"
 
 
+@pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="needs Linux /proc")
 def test_ctrl_c_on_the_process_group_prints_one_line_and_no_worker_traceback(tmp_path):
     """Ctrl-C in a terminal reaches the parent AND its pool workers (one process group). Only the parent may
     handle it: before, each worker printed a KeyboardInterrupt traceback from inside the pool's queue."""
     import os
     import signal
-    import time
 
     run = tmp_path / "run"
     code = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "  # as a terminal does
             "from cpgwalk.cli import main; sys.exit(main(sys.argv[1:]))")
-    p = subprocess.Popen([sys.executable, "-c", code, "tune", str(ROOT / "configs" / "paper.yaml"),
+    p = _start_tune(run, [sys.executable, "-c", code, "tune", str(ROOT / "configs" / "paper.yaml"),
                           "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
                           "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT, start_new_session=True)
-    t0 = time.time()
-    while not ((run / "log.csv").exists() and len((run / "log.csv").read_text().splitlines()) >= 2) \
-            and time.time() - t0 < 120 and p.poll() is None:
-        time.sleep(0.2)
+                    start_new_session=True)
     assert _children(p.pid), "the run should have a worker pool"
     os.killpg(p.pid, signal.SIGINT)
     out, err = p.communicate(timeout=60)

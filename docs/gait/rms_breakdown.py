@@ -24,8 +24,9 @@ import numpy as np
 
 
 def breakdown(sim: np.ndarray, ref: np.ndarray, pct: np.ndarray, toe_off_pct: float) -> dict[str, float]:
-    """The error measures above for one joint: ``sim`` and ``ref`` (101,) [rad] on ``pct`` (101,), the 0-100 %
-    grid; ``toe_off_pct`` splits stance from swing [%]."""
+    """The error measures above for one joint but ``rms`` (the status table's, ``cpgwalk.plots.rms_vs_winter``):
+    ``sim`` and ``ref`` (101,) [rad] on ``pct`` (101,), the 0-100 % grid; ``toe_off_pct`` splits stance from
+    swing [%]."""
     d = sim - ref
     sq = d ** 2
     total = float(np.sum(sq))
@@ -33,8 +34,7 @@ def breakdown(sim: np.ndarray, ref: np.ndarray, pct: np.ndarray, toe_off_pct: fl
     lags = np.arange(-50, 50)
     per = [float(np.sqrt(np.mean((np.roll(sim[:-1], -lag) - ref[:-1]) ** 2))) for lag in lags]  # sim[i + lag]
     k = int(np.argmin(per))
-    return {"rms": float(np.sqrt(np.mean(sq))),
-            "stance_share": float(np.sum(sq[stance]) / total), "swing_share": float(np.sum(sq[~stance]) / total),
+    return {"stance_share": float(np.sum(sq[stance]) / total), "swing_share": float(np.sum(sq[~stance]) / total),
             "offset": float(np.mean(d)), "rms_without_offset": float(np.sqrt(np.mean((d - d.mean()) ** 2))),
             "lag_pct": float(lags[k]), "rms_at_best_lag": per[k],
             "range_sim": float(np.ptp(sim)), "range_winter": float(np.ptp(ref))}
@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     from cpgwalk import Simulator, load_config
     from cpgwalk.config import ConfigError
-    from cpgwalk.plots import WINTER_TO_PCT, mean_joint_cycle
+    from cpgwalk.plots import WINTER_TO_PCT, mean_joint_cycle, rms_vs_winter
     from cpgwalk.reference import winter_cycle
 
     try:
@@ -60,8 +60,10 @@ def main(argv: list[str] | None = None) -> int:
     for name, cfg in zip(a.configs, cfgs, strict=True):
         traj = Simulator(cfg).rollout(a.seconds)
         cyc = mean_joint_cycle(traj, 3.0)
+        rms = rms_vs_winter(cyc)
         for j in ("hip", "knee", "ankle"):
-            b = breakdown(np.interp(ref["pct"], cyc["pct"], cyc[j]), ref[j], ref["pct"], WINTER_TO_PCT)
+            b = {"rms": rms[j], **breakdown(np.interp(ref["pct"], cyc["pct"], cyc[j]), ref[j], ref["pct"],
+                                            WINTER_TO_PCT)}
             print(f"{name} {j:5s} {b['rms']:.3f}  {b['stance_share']:5.0%} {b['swing_share']:5.0%} {b['offset']:+.3f}"
                   f"  {b['rms_without_offset']:.3f}      {b['lag_pct']:+3.0f}  {b['rms_at_best_lag']:.3f}"
                   f"    {b['range_sim']:.2f} / {b['range_winter']:.2f}")
