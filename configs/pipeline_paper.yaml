@@ -1,10 +1,10 @@
 # The shipped default configs/tuned.yaml from the paper's App. A values (configs/paper.yaml) in one command
-# (issue 14, item 4): the six stage files that made it, chained (stage kind `pipeline`: each starts from the
+# (issue 14, item 4): the seven stage files that made it, chained (stage kind `pipeline`: each starts from the
 # config the one before hands on, and its finalize stage writes into this pipeline's folder). Run by
 #   python -m optimize.pipeline configs/pipeline_paper.yaml --out runs/pipeline_paper --workers 2
 # Resumable: the same command again skips finished stages (at any depth) and resumes an interrupted tune stage.
 # Wall times of the links when each was run alone on this 2-core machine: 26.4 + 21.8 + 21.3 + 38.9 + 11.5 + 18.2
-# = about 138 min, against the issue's 60 min budget. Two links set a few weights by hand at their start
+# + 3.5 = about 142 min, against the issue's 60 min budget. Two links set a few weights by hand at their start
 # (configs/pipeline_human.yaml: RF's late-swing pulses cut; configs/pipeline_ankle.yaml: SO's and GC's pulse 5
 # cut, TA's swing pulse lowered): those values were read off the gaits the links first ran on, so on a chain
 # that has drifted from them they are the same numbers, not the same edit. The final finalize stage writes the
@@ -31,9 +31,12 @@ stages:
   - name: resets                # -> tuned_resets (resets from t = 0)
     kind: pipeline
     stages: configs/pipeline_resets.yaml
-  - name: heel                  # -> tuned (heel strike, speed 1.3-1.5 m/s)
+  - name: heel                  # -> tuned_heel (heel strike, speed 1.3-1.5 m/s; the default of sessions 9-10)
     kind: pipeline
     stages: configs/pipeline_heel.yaml
+  - name: cocontraction         # -> tuned (co-contraction lowered, no CMA-ES; session 11)
+    kind: pipeline
+    stages: configs/pipeline_cocontraction.yaml
   - name: finalize
     kind: finalize
     out: runs/pipeline_paper/tuned.yaml

@@ -1,16 +1,12 @@
-# Produced by cpgwalk tune (CMA-ES) from configs/tuned_resets.yaml, in these stages (README: tuning pipeline):
-# runs/pipeline_heel/heel: 64 parameters, popsize 24, seed 44, dt 0.00025 s; 40 generations, 960 evaluations, 321 s wall, best cost 667.3
-#   command: cpgwalk tune configs/tuned_resets.yaml --tune-config configs/tune_ankle.yaml --out runs/pipeline_heel/heel --tune-set objective.resets_on_s=0.0 --tune-set cma.sigma0=0.03 --tune-set objective.terms.heel.weight=40.0 --tune-set objective.terms.heel.tol=0.02 --tune-set objective.terms.speed.weight=40.0 --tune-set objective.terms.effort.weight=20.0 --workers 2 --generations 40 --popsize 24 --seed 44
-# runs/pipeline_heel/speed: 64 parameters, popsize 24, seed 45, dt 0.00025 s; 40 generations, 960 evaluations, 415 s wall, best cost 880.8
-#   command: cpgwalk tune runs/pipeline_heel/verify_heel.yaml --tune-config configs/tune_ankle.yaml --out runs/pipeline_heel/speed --tune-set objective.resets_on_s=0.0 --tune-set cma.sigma0=0.03 --tune-set objective.terms.heel.weight=40.0 --tune-set objective.terms.heel.tol=0.02 --tune-set objective.terms.speed.weight=80.0 --tune-set objective.terms.effort.weight=100.0 --workers 2 --generations 40 --popsize 24 --seed 45
-# total tuning wall time: 736 s (12.3 min) on this 2-core machine
-# then: python -m optimize.finalize runs/pipeline_heel/heel runs/pipeline_heel/speed --out runs/pipeline_heel/tuned.yaml --config runs/pipeline_heel/verify_speed.yaml --set nervous.phase_reset.mode=both --note 'the chain from configs/paper.yaml: tuned_nonneutral (26.4 min), tuned_stiff (pipeline_neutral, 21.8 min), tuned_knee (pipeline_human, 21.3 min), tuned_ankle (pipeline_ankle, 38.9 min), tuned_resets (pipeline_resets, 11.5 min), then this pipeline' --note 'pipeline stage heel (tune): 327 s wall' --note 'pipeline stage verify_heel (verify): 147 s wall' --note 'pipeline stage speed (tune): 421 s wall' --note 'pipeline stage verify_speed (verify): 194 s wall' --note 'pipeline: python -m optimize.pipeline configs/pipeline_heel.yaml --out runs/pipeline_heel; 18.2 min before this stage'
-# the chain from configs/paper.yaml: tuned_nonneutral (26.4 min), tuned_stiff (pipeline_neutral, 21.8 min), tuned_knee (pipeline_human, 21.3 min), tuned_ankle (pipeline_ankle, 38.9 min), tuned_resets (pipeline_resets, 11.5 min), then this pipeline
-# pipeline stage heel (tune): 327 s wall
-# pipeline stage verify_heel (verify): 147 s wall
-# pipeline stage speed (tune): 421 s wall
-# pipeline stage verify_speed (verify): 194 s wall
-# pipeline: python -m optimize.pipeline configs/pipeline_heel.yaml --out runs/pipeline_heel; 18.2 min before this stage
+# Produced by optimize.cocontraction from configs/tuned_heel.yaml, in these stages (README: tuning pipeline):
+# runs/pipeline_cocontraction/lower: co-contraction homotopy, 31 kept steps, 210 s wall, shipped step step_031.yaml
+#   command: python -m optimize.cocontraction configs/tuned_heel.yaml --out runs/pipeline_cocontraction/lower --write runs/pipeline_cocontraction/lower.yaml --workers 2 --speed 1.31 1.5 --rms-slack 0.01
+# total tuning wall time: 210 s (3.5 min) on this 2-core machine
+# then: python -m optimize.finalize runs/pipeline_cocontraction/lower --out runs/pipeline_cocontraction/tuned.yaml --config runs/pipeline_cocontraction/lower.yaml --set nervous.phase_reset.mode=both --set name=tuned --note 'pipeline stage lower (cocontraction): 211 s wall' --note 'pipeline: python -m optimize.pipeline configs/pipeline_cocontraction.yaml --out runs/pipeline_cocontraction; 3.5 min before this stage'
+# pipeline stage lower (cocontraction): 211 s wall
+# pipeline: python -m optimize.pipeline configs/pipeline_cocontraction.yaml --out runs/pipeline_cocontraction; 3.5 min before this stage
+# then copied to configs/tuned.yaml, and integrator.fast_dt_s set to 0.5 ms, the choice of its own fidelity study
+# (python bench/fidelity.py --json docs/fidelity/fidelity_tuned.json --config configs/tuned.yaml; 0.25 ms before)
 name: tuned
 body: body/winter_h0918.yaml
 nervous:
@@ -43,51 +39,51 @@ nervous:
     - 0.00019139469235263568
     - 1.0106787200707985
     VA:
-    - 1.5050171050438605
-    - 1.3783262531228275
-    - 0.19722686780942666
-    - 0.003240341483776515
-    - 0.5486899627667109
+    - 0.7553128117417036
+    - 0.8305793798529314
+    - 0.21285056874832625
+    - 0.0005483265354578071
+    - 0.23774269114194158
     BFS:
-    - 0.4331790637941652
-    - 0.3725609034683058
-    - 1.563100090118991
-    - 0.34209909435389274
-    - 0.8477991895593417
+    - 0.1781239078744479
+    - 0.153197625632579
+    - 0.6427491994008199
+    - 0.2844494402983172
+    - 0.34861635143303504
     TA:
-    - 0.03655114591558982
-    - 0.3131916271523936
-    - 0.38942269182291905
-    - 0.8973653312875414
-    - 0.0008635402675601631
+    - 0.028126106782046363
+    - 0.2790739317119985
+    - 0.40729873150759766
+    - 0.8237576242411807
+    - 0.023763349744380716
     SO:
-    - 0.1694693603966876
-    - 0.8638367588910556
-    - 0.36277376521887306
-    - 0.008912763806727567
-    - 0.13351486158214898
+    - 0.54954042611066
+    - 1.2177027952273614
+    - 0.35369413812602823
+    - 0.0011421219401550697
+    - 0.017109199352353117
     RF:
-    - 0.34289520611866825
-    - 0.7627772300882107
-    - 1.4946331749800186
-    - 0.32625129975007183
-    - 0.3379920912648834
+    - 0.21372486749773534
+    - 0.47543523362783136
+    - 1.0776377372587582
+    - 0.271804904931803
+    - 0.21066878052494553
     BFL:
-    - 0.1983783953802615
-    - 0.012586145455958951
-    - 0.03642363376325909
-    - 0.06818514904950922
-    - 0.5316674493418918
+    - 0.16961352805012359
+    - 0.010761154364844903
+    - 0.03135093126020973
+    - 0.05858317899562103
+    - 0.5150809845810875
     GC:
-    - 0.907567292321785
-    - 0.6352970075071428
-    - 0.7831216240224189
-    - 0.0024852234594725975
-    - 0.029616837242600495
+    - 0.8673470105707609
+    - 0.5446877718114366
+    - 0.7428333925267683
+    - 0.0021307684635653184
+    - 0.03325821497638602
   phase_reset:
     mode: both
-    phi_off_rad: 3.8754853183762026
-    phi_contact_rad: 0.40257596227177195
+    phi_off_rad: 3.8842392299637147
+    phi_contact_rad: 0.41494588534469595
     tau_tactile_s: 0.05
     min_swing_s: 0.1
     min_stance_s: 0.1
@@ -120,7 +116,7 @@ integrator:
   method: rk4
   dt_s: 0.0001
   record_dt_s: 0.001
-  fast_dt_s: 0.00025                  # bench/fidelity.py choice.per_config (docs/fidelity/fidelity_tuned.json)
+  fast_dt_s: 0.0005                   # bench/fidelity.py choice.per_config (docs/fidelity/fidelity_tuned.json)
 scenario:
   duration_s: 10.0
   initial_state: winter_heel_contact

@@ -56,3 +56,44 @@ def emg_onoff(timing_set: str = "primary") -> dict[str, list[tuple[float, float]
         if m in out and r["timing_set"] == timing_set:
             out[m].append((float(r["on_pct"]), float(r["off_pct"])))
     return out
+
+
+WINTER_APPENDIX_A_MASS_KG = 56.7
+"""Body mass of Winter's App. A subject [kg] (Winter Fig. A.1, as read by the 1755/migera note, which checks it
+against Table A.6's potential energies; ``shared/reference/gait/README.md`` Sect. 1)."""
+
+
+@lru_cache(maxsize=None)
+def winter_moments() -> dict[str, np.ndarray]:
+    """Winter's App. A net joint moments of the right leg over one cycle (Table A.5, every third frame).
+
+    Winter's signs are the model's joint-coordinate signs (Sect. 2.1: a link turning anticlockwise relative to its
+    proximal link, seen with progression to the right, increases the angle): the moment on the thigh is + for
+    flexion, the one on the leg + for knee extension, the one on the foot + for dorsiflexion.
+
+    Returns
+    -------
+    dict with ``pct`` (24,) % of the cycle from right heel contact and ``hip``, ``knee``, ``ankle`` (24,) [N m]
+    for Winter's 56.7 kg subject (:data:`WINTER_APPENDIX_A_MASS_KG`).
+    """
+    rows = [r for r in _read_csv("winter_appendixA_grf_moments_sparse.csv") if r["moment_hip_on_thigh_Nm"]]
+    out = {"pct": np.array([float(r["pct_stride_from_HCR28"]) for r in rows]),
+           "hip": np.array([float(r["moment_hip_on_thigh_Nm"]) for r in rows]),
+           "knee": np.array([float(r["moment_knee_on_leg_Nm"]) for r in rows]),
+           "ankle": np.array([float(r["moment_ankle_on_foot_Nm"]) for r in rows])}
+    for v in out.values():
+        v.flags.writeable = False
+    return out
+
+
+@lru_cache(maxsize=None)
+def winter_leg_length_m() -> float:
+    """Thigh plus shank length of Winter's App. A subject [m]: the medians over the 106 frames of the distances
+    hip -> knee and knee -> ankle marker (``winter_appendixA_markers_smoothed_wn35b.csv``)."""
+    rows = _read_csv("winter_appendixA_markers_smoothed_wn35b.csv")
+
+    def pts(name: str) -> np.ndarray:
+        return np.array([[float(r[f"{name}_x_m"]), float(r[f"{name}_y_m"])] for r in rows])
+
+    hip, knee, ankle = pts("hip"), pts("knee"), pts("ankle")
+    return float(np.median(np.linalg.norm(hip - knee, axis=1)) + np.median(np.linalg.norm(knee - ankle, axis=1)))

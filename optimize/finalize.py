@@ -22,9 +22,17 @@ from pathlib import Path
 from cpgwalk.config import dump_config, load_config
 
 
+def is_cocontraction_run(run: Path) -> bool:
+    """Is ``run`` the folder of an ``optimize.cocontraction`` run (not of a ``cpgwalk tune`` run)?"""
+    return (run / "state.json").is_file() and not (run / "log.csv").exists()
+
+
 def tune_elapsed(run: Path) -> float:
     """The tuning wall time of a run folder over all its sessions [s]: the last ``elapsed_s`` of its
-    ``log.csv`` (0 before the first generation)."""
+    ``log.csv`` (0 before the first generation); for a cocontraction run, ``wall_s`` of its ``run.json``."""
+    if is_cocontraction_run(run):
+        p = run / "run.json"
+        return float(json.loads(p.read_text())["wall_s"]) if p.exists() else 0.0
     with open(run / "log.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
     return float(rows[-1]["elapsed_s"]) if rows else 0.0
@@ -32,6 +40,9 @@ def tune_elapsed(run: Path) -> float:
 
 def run_summary(run: Path) -> str:
     meta = json.loads((run / "run.json").read_text())
+    if is_cocontraction_run(run):
+        return (f"{run}: co-contraction homotopy, {meta['kept_steps']} kept steps, {meta['wall_s']:.0f} s wall, "
+                f"shipped step {meta['passed']}\n  command: {meta['command']}")
     rows = list(csv.DictReader(open(run / "log.csv")))
     last = rows[-1] if rows else {}
     cmds = [" ".join(s.get("command", [])) for s in meta.get("sessions", [])]
@@ -49,7 +60,8 @@ def _start_config(run: Path) -> str:
     import json
 
     try:
-        p = Path(json.loads((run / "run.json").read_text())["config_path"])
+        meta = json.loads((run / "run.json").read_text())
+        p = Path(meta["config"] if is_cocontraction_run(run) else meta["config_path"])
     except (OSError, ValueError, KeyError):
         return "an unrecorded config"
     try:
@@ -80,7 +92,9 @@ def main(argv: list[str] | None = None) -> int:
     for r in a.runs:
         parts.append(run_summary(r))
         total += tune_elapsed(r)
-    header = (f"Produced by cpgwalk tune (CMA-ES) from {start}, in these stages (README: tuning pipeline):\n"
+    tool = ("optimize.cocontraction" if all(is_cocontraction_run(r) for r in a.runs) else "cpgwalk tune (CMA-ES)"
+            if not any(is_cocontraction_run(r) for r in a.runs) else "cpgwalk tune (CMA-ES) and optimize.cocontraction")
+    header = (f"Produced by {tool} from {start}, in these stages (README: tuning pipeline):\n"
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"
               + f"\nthen: {shlex.join(['python', '-m', 'optimize.finalize', *typed])}"

@@ -19,6 +19,9 @@ verify       ``python -m optimize.verify RUN --top K --seconds S --modes ... [--
 finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS`` over all tune stages (those
              of nested pipelines included): the shipped config, its header listing every stage's command and
              wall time
+cocontraction ``python -m optimize.cocontraction BASE --out DIR/NAME --write DIR/NAME.yaml [options]``: the
+             gait's co-contraction lowered muscle by muscle while it keeps walking (:mod:`optimize.cocontraction`);
+             hands on ``DIR/NAME.yaml``; its folder counts as a run for the final finalize stage
 pipeline     ``python -m optimize.pipeline STAGES --out DIR/NAME --base BASE --final DIR/NAME.yaml``: another
              stage file run as one stage, its first stage started from BASE instead of its own ``base`` and its
              finalize stage writing ``DIR/NAME.yaml`` instead of its own ``out``; hands on ``DIR/NAME.yaml``.
@@ -48,11 +51,14 @@ from cpgwalk.io import atomic_write_text
 
 from .finalize import tune_elapsed
 
-KINDS = ("tune", "calibrate", "desaturate", "verify", "finalize", "pipeline")
-STARTS = ("tune", "calibrate", "desaturate", "pipeline")  # the kinds that start from a config file
+KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "verify", "finalize", "pipeline")
+STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "pipeline")  # the kinds that start from a config
+COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt", "speed", "pitch", "max_jump",
+                         "rms_slack", "final_seconds", "final_dt", "final_modes")
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "desaturate": {"name", "kind", "base"},
+        "cocontraction": {"name", "kind", "base", *COCONTRACTION_OPTIONS},
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
                    "pitch", "resets_on", "first"},
         "finalize": {"name", "kind", "out", "set", "note"},
@@ -103,9 +109,12 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
         names.add(name)
         if i == 0 and st.get("base", "previous") == "previous" and st["kind"] in STARTS:
             raise ConfigError(f"{where}.base: the first stage needs a config file, not 'previous'")
-        if st["kind"] in ("verify", "finalize") and not tune_run_dirs(stages[:i], Path(".")):
-            raise ConfigError(f"{where}: a {st['kind']} stage needs a tune stage before it (in this file or in a "
+        if st["kind"] == "verify" and not tune_run_dirs(stages[:i], Path(".")):
+            raise ConfigError(f"{where}: a verify stage needs a tune stage before it (in this file or in a "
                               f"pipeline stage before it)")
+        if st["kind"] == "finalize" and not tune_run_dirs(stages[:i], Path("."), RUN_KINDS):
+            raise ConfigError(f"{where}: a finalize stage needs a tune or cocontraction stage before it (in this "
+                              f"file or in a pipeline stage before it)")
         if st["kind"] == "pipeline":
             sub = st.get("stages")
             if not isinstance(sub, str) or not Path(sub).is_file():
@@ -120,15 +129,20 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
     return stages
 
 
-def tune_run_dirs(stages: list[dict], out: Path) -> list[Path]:
-    """The folders of every tune stage of a checked stage list, those of nested pipelines included, in order."""
+def tune_run_dirs(stages: list[dict], out: Path, kinds: tuple[str, ...] = ("tune",)) -> list[Path]:
+    """The folders of every stage of ``kinds`` (tune stages by default) of a checked stage list, those of nested
+    pipelines included, in order."""
     runs: list[Path] = []
     for st in stages:
-        if st["kind"] == "tune":
+        if st["kind"] in kinds:
             runs.append(out / st["name"])
         elif st["kind"] == "pipeline":
-            runs += tune_run_dirs(st["_nested"], out / st["name"])
+            runs += tune_run_dirs(st["_nested"], out / st["name"], kinds)
     return runs
+
+
+RUN_KINDS = ("tune", "cocontraction")
+"""Stage kinds whose folders the finalize stage lists (their commands and wall times go into the header)."""
 
 
 def _flat_walls(records: list[dict], prefix: str = "") -> list[tuple[str, str, float]]:
@@ -150,8 +164,10 @@ def _sets(d: dict | None, option: str = "--set") -> list[str]:
 
 
 def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Path],
-                  workers: int | None) -> tuple[list[str], Path]:
-    """(command, the config it hands on) of one stage."""
+                  workers: int | None, runs: list[Path] | None = None) -> tuple[list[str], Path]:
+    """(command, the config it hands on) of one stage; ``tune_runs``: the tune stages' folders so far (a verify
+    stage checks the last), ``runs``: those and the cocontraction stages' (a finalize stage lists them; default
+    ``tune_runs``)."""
     py = [sys.executable, "-m"]
     kind, name = st["kind"], st["name"]
     base = str(previous) if st.get("base", "previous") == "previous" else str(st["base"])
@@ -174,6 +190,14 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
     if kind == "desaturate":
         dest = out / f"{name}.yaml"
         return py + ["optimize.desaturate", base, "--out", str(dest)], dest
+    if kind == "cocontraction":
+        dest = out / f"{name}.yaml"
+        cmd = py + ["optimize.cocontraction", base, "--out", str(out / name), "--write", str(dest)] + wk
+        for key in COCONTRACTION_OPTIONS:
+            if key in st:
+                v = st[key]
+                cmd += [f"--{key.replace('_', '-')}", *(map(str, v) if isinstance(v, list) else [str(v)])]
+        return cmd, dest
     if kind == "verify":
         if not tune_runs:
             raise ConfigError(f"stage {name}: verify needs a tune stage before it")
@@ -203,7 +227,7 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
             cmd += ["--stage-set", f"{k}={json.dumps(v)}"]
         return cmd, dest
     dest = Path(st["out"])
-    cmd = py + ["optimize.finalize", *map(str, tune_runs), "--out", str(dest)]
+    cmd = py + ["optimize.finalize", *map(str, tune_runs if runs is None else runs), "--out", str(dest)]
     if previous is not None:
         cmd += ["--config", str(previous)]
     cmd += _sets(st.get("set"))
@@ -295,9 +319,11 @@ def main(argv: list[str] | None = None) -> int:
         a.out.mkdir(parents=True, exist_ok=True)
     previous: Path | None = None
     tune_runs: list[Path] = []
+    runs: list[Path] = []
     record: dict[str, Any] = {"stages_file": str(a.stages), "stages": []}
     for st in stages:
-        cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers)  # load_stages checked the order
+        cmd, hands_on = stage_command(st, a.out, previous, tune_runs, a.workers, runs)  # load_stages checked
+        # the order
         if st["kind"] == "finalize":  # the wall time of every stage goes into the shipped config's header
             for name, kind, wall in _flat_walls(record["stages"]):
                 cmd += ["--note", f"pipeline stage {name} ({kind}): {wall:.0f} s wall"]
@@ -307,8 +333,9 @@ def main(argv: list[str] | None = None) -> int:
             cmd += ["--note", f"pipeline: {how}; "
                               f"{sum(r['wall_s'] for r in record['stages']) / 60:.1f} min before this stage"]
         done = a.out / f"{st['name']}.done.json"
-        if st["kind"] in ("tune", "pipeline"):
+        if st["kind"] in ("tune", "cocontraction", "pipeline"):
             tune_runs += tune_run_dirs([st], a.out)
+            runs += tune_run_dirs([st], a.out, RUN_KINDS)
         if done.exists():
             info = json.loads(done.read_text())
             print(f"[{st['name']}] done earlier ({info['wall_s']:.0f} s)")
@@ -340,6 +367,8 @@ def main(argv: list[str] | None = None) -> int:
                 nested = json.loads((a.out / st["name"] / "pipeline.json").read_text())
                 info["stages"], info["wall_s"] = nested["stages"], max(wall, nested["total_wall_s"])
             elif st["kind"] == "tune":  # a resumed stage: its log counts the earlier sessions too
+                info["wall_s"] = max(wall, tune_elapsed(a.out / st["name"]))
+            elif st["kind"] == "cocontraction":  # the same for a resumed cocontraction run (its run.json)
                 info["wall_s"] = max(wall, tune_elapsed(a.out / st["name"]))
             atomic_write_text(done, json.dumps(info, indent=1))
         record["stages"].append({"name": st["name"], "kind": st["kind"], **info})

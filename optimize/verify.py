@@ -64,7 +64,8 @@ class Box:
 def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
     """Calibrate ``cfg``'s reset phases on its reset-free walk of ``seconds`` (App. A.2), then walk ``seconds``
     in ``mode`` with them: ``{"summary": ..., "config": calibrated config}`` (summary gains ``reset_jump_rad``,
-    the mean |phase jump| after the 3 s transient, or after ``resets_on_s`` if later).
+    the mean |phase jump| after the 3 s transient, or after ``resets_on_s`` if later, and for a walk that did not
+    fall ``rms_hip_rad``, ``rms_knee_rad``, ``rms_ankle_rad`` against Winter App. A).
 
     ``args`` is ``(cfg, mode, seconds, transient_s, resets_on_s)``; with ``resets_on_s`` > 0 the walk in ``mode``
     switches its resets on only at that time (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`)."""
@@ -82,6 +83,10 @@ def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
     cc = calibrated_config(cfg, cal, mode)
     traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
     s = summarize(traj, transient_s=transient)
+    if traj.status == "walking":  # RMS of hip, knee, ankle against Winter App. A (the status table's measure)
+        from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+
+        s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
     j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
     s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
     return {"summary": s, "config": cc}

@@ -1,5 +1,6 @@
 """optimize.desaturate: the weights that the clip of eq. 3 hides are lowered, by hand on a pulse layout, and the
-shipped default walks bit for bit the same with them (the drive before the clip falls, the effort does not)."""
+default of sessions 9-10 (tuned_heel) walks bit for bit the same with them (the drive before the clip falls, the
+effort does not)."""
 
 from __future__ import annotations
 
@@ -48,12 +49,12 @@ def test_desaturated_weights_by_hand():
         desaturated_weights(cfg, muscles=("SO",))
 
 
-def test_the_default_walks_bit_for_bit_the_same_with_lower_drive():
+def test_the_heel_gait_walks_bit_for_bit_the_same_with_lower_drive():
     from cpgwalk.measures import mean_drive_sq
 
-    cfg = load_config("tuned", {"integrator.dt_s": 2.5e-4})
+    cfg = load_config("tuned_heel", {"integrator.dt_s": 2.5e-4})
     new = desaturate(cfg)
-    assert new.nervous.weights["VA"] != cfg.nervous.weights["VA"]  # the default has hidden weights
+    assert new.nervous.weights["VA"] != cfg.nervous.weights["VA"]  # tuned_heel has hidden weights
     a, b = Simulator(cfg).rollout(3.0), Simulator(new).rollout(3.0)
     assert np.array_equal(a.q, b.q) and np.array_equal(a.act, b.act)
     assert mean_drive_sq(b) < mean_drive_sq(a) - 2.0

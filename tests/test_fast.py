@@ -27,10 +27,12 @@ def test_fast_step_is_the_studys_choice_and_checked():
         v = study["choice"]["per_step"][f"{study['choice']['per_config'][name]:g}"]
         assert not [r for r in v["reasons"] if r.startswith(name + ":") or r.startswith(name + "/")]
     assert study["choice"]["fast_dt_s"] == min(study["choice"]["per_config"].values())  # one step for all
-    for name, study_file in (("tuned_resets", "fidelity_resets.json"), ("tuned", "fidelity_tuned.json")):
+    for name, study_file, key in (("tuned_resets", "fidelity_resets.json", "tuned_resets"),
+                                  ("tuned", "fidelity_tuned.json", "tuned"),
+                                  ("tuned_heel", "fidelity_heel.json", "tuned")):  # run when it was the default
         own = json.loads((ROOT / "docs" / "fidelity" / study_file).read_text())  # each gait's own study
-        assert load_config(name).integrator.fast_dt_s == own["choice"]["per_config"][name]
-        v = own["choice"]["per_step"][f"{own['choice']['per_config'][name]:g}"]
+        assert load_config(name).integrator.fast_dt_s == own["choice"]["per_config"][key]
+        v = own["choice"]["per_step"][f"{own['choice']['per_config'][key]:g}"]
         assert v["passes"] and not v["reasons"]
     old = json.loads((ROOT / "docs" / "fidelity" / "fidelity_tuned_nonneutral.json").read_text())
     assert load_config("tuned_nonneutral").integrator.fast_dt_s == old["choice"]["fast_dt_s"]

@@ -26,7 +26,7 @@ def _write(tmp_path: Path, stages: list) -> Path:
 @pytest.mark.parametrize("stages, msg", [
     ([], "non-empty list"),
     ([{"name": "a", "kind": "bake"}],
-     r"kind = 'bake': allowed values are tune, calibrate, desaturate, verify, finalize, pipeline"),
+     r"kind = 'bake': allowed values are tune, calibrate, desaturate, cocontraction, verify, finalize, pipeline"),
     ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),
     ([{"name": "a", "kind": "tune", "tune_config": "t"}], "first stage needs a config file"),
     ([{"name": "a/b", "kind": "finalize", "out": "x"}], "unique name"),
@@ -388,7 +388,8 @@ def test_chain_options_are_checked_in_one_line(tmp_path):
     finalize_only.write_text(yaml.safe_dump({"stages": [{"name": "f", "kind": "finalize", "out": "x.yaml"}]}))
     for args, msg in (([str(sub), "--base", str(tmp_path / "missing.yaml")], "--base " + str(tmp_path / "missing.yaml")
                        + ": no such file"),
-                      ([str(finalize_only), "--base", str(sub)], "a finalize stage needs a tune stage before it")):
+                      ([str(finalize_only), "--base", str(sub)],
+                       "a finalize stage needs a tune or cocontraction stage before it")):
         r = subprocess.run([sys.executable, "-m", "optimize.pipeline", *args, "--out", str(tmp_path / "p")],
                            capture_output=True, text=True, cwd=ROOT)
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
@@ -398,30 +399,31 @@ def test_chain_options_are_checked_in_one_line(tmp_path):
 def test_shipped_chain_from_paper_threads_every_link(tmp_path):
     """configs/pipeline_paper.yaml (dry run): each link starts from the config the link before hands on, each
     link's finalize writes into the chain's folder (not into configs/), and the last finalize lists the tune
-    stages of all six links."""
+    tune stages of all links and the cocontraction stage of the last."""
     out = tmp_path / "p"
     r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(ROOT / "configs" / "pipeline_paper.yaml"),
                         "--out", str(out), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     lines = [ln for ln in r.stdout.splitlines() if not ln.startswith("pipeline finished")]
-    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel"]
+    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction"]
     heads = [ln for ln in lines if ln.split()[2] == "optimize.pipeline"]
     assert [h.split("--out ")[1].split()[0] for h in heads] == [str(out / k) for k in links]
     bases = [h.split("--base ")[1].split()[0] for h in heads]
     assert bases == ["configs/paper.yaml"] + [str(out / f"{k}.yaml") for k in links[:-1]]
     for k, base in zip(links, bases, strict=True):  # the link's first command starts from that base
         first = lines[lines.index(next(h for h in heads if f"--out {out / k} " in h)) + 1]
-        assert f"tune {base} " in first, first
+        tool = "optimize.cocontraction" if k == "cocontraction" else "tune"
+        assert f"{tool} {base} " in first, first
     finals = [ln for ln in lines if "optimize.finalize" in ln]
-    assert len(finals) == 7
+    assert len(finals) == 8
     written = [ln.split("optimize.finalize ")[1].split(" --out ")[1].split()[0] for ln in finals]
-    assert written[:6] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
-    assert written[6] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
+    assert written[:7] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
+    assert written[7] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
     n_tune = sum(1 for ln in lines if "cpgwalk.cli tune " in ln)
     last = finals[-1].split("optimize.finalize ")[1].split(" --out")[0].split()
-    assert len(last) == n_tune == 26 and last[0] == str(out / "nonneutral" / "walk") and last[-1] == str(
-        out / "heel" / "speed")
-    assert f"--config {out / 'heel.yaml'}" in finals[-1]
+    assert len(last) == n_tune + 1 == 27 and last[0] == str(out / "nonneutral" / "walk")
+    assert last[-2:] == [str(out / "heel" / "speed"), str(out / "cocontraction" / "lower")]
+    assert f"--config {out / 'cocontraction.yaml'}" in finals[-1]
     # the chain's stage_set reaches the linked file: the stiff link's verify takes the chain's speed box
     stiff_verify = next(ln for ln in lines if "optimize.verify" in ln and f"{out / 'stiff' / 'neutral'}" in ln)
     assert "--speed 1.0 1.6" in stiff_verify, stiff_verify

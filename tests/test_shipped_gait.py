@@ -1,10 +1,15 @@
 """The shipped gaits (configs/tuned.yaml, configs/tuned_stiff.yaml, configs/tuned_knee.yaml, ...) at the reference
 step of 0.1 ms, 60 s from the shipped initial state.
 
-The default configs/tuned.yaml (configs/pipeline_heel.yaml, from tuned_resets, issue 14) walks 60 s in every mode
-with neutral resets from t = 0 within the bounds of ``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5 m/s), with
-its heel lower in mid-stance than tuned_resets' and closer to Winter than tuned_stiff at every joint; what this file
-expects of the default is in the ``DEFAULT_*`` block below, the one place to re-pin when it changes.
+The default configs/tuned.yaml (configs/pipeline_cocontraction.yaml, from tuned_heel, session 11) walks 60 s in every
+mode with neutral resets from t = 0 within the bounds of ``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5
+m/s), at least 0.5 less effort (sum of a^2) than tuned_heel with every joint within 0.015 rad of tuned_heel's RMS
+against Winter; what this file expects of the default is in the ``DEFAULT_*`` block below, the one place to re-pin
+when it changes.
+
+configs/tuned_heel.yaml (configs/pipeline_heel.yaml, from tuned_resets; the default of sessions 9-10) walks 60 s in
+every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with its heel lower in mid-stance than tuned_resets' and
+closer to Winter than tuned_stiff at every joint.
 
 configs/tuned_stiff.yaml, the default configs/tuned.yaml up to session 8 (tests that pass): it walks 60 s in every
 phase-reset mode (none, off, contact, both) at 1.2-1.6 m/s with a gait cycle of 0.95-1.05 s and the trunk pitch
@@ -44,10 +49,11 @@ CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 DEFAULT = CONFIGS / "tuned.yaml"
 DEFAULT_WALK = (1.3, 0.3, 100)  # its 60 s walks: lowest speed [m/s] (issue 14's bound), largest |trunk pitch| [rad],
 #                                 fewest cycles
-DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.18, knee 0.33, ankle 0.26 rad, effort 5.0 (its speed, 1.32 m/s, passes)"
+DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1 (its speed, 1.31 m/s, passes)"
 """The strict-xfail reason of its issue-14 bounds; None once it meets them."""
 # ----
 
+HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10, the start of the default's pipeline
 STIFF = CONFIGS / "tuned_stiff.yaml"  # the default up to session 8
 KNEE = CONFIGS / "tuned_knee.yaml"
 ANKLE = CONFIGS / "tuned_ankle.yaml"
@@ -81,7 +87,7 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, STIFF, KNEE, ANKLE, RESETS) for mode in MODES]
+    jobs = [(path, mode) for path in (DEFAULT, HEEL, STIFF, KNEE, ANKLE, RESETS) for mode in MODES]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
@@ -96,7 +102,7 @@ def knee_summaries(walks) -> dict:
     return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
-@pytest.mark.parametrize("path", [DEFAULT, STIFF], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [DEFAULT, HEEL, STIFF], ids=lambda p: p.stem)
 def test_the_shipped_config_is_the_reference_step_and_flat_ground(path):
     cfg = load_config(path)
     assert cfg.integrator.dt_s == 1e-4 and cfg.integrator.method == "rk4"
@@ -128,7 +134,8 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
-NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, KNEE: (1.0, 0.2, 100), ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
+NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, HEEL: (1.3, 0.3, 100), KNEE: (1.0, 0.2, 100), ANKLE: (1.0, 0.3, 40),
+                 RESETS: (1.2, 0.3, 100)}
 
 
 @pytest.mark.parametrize("path, mode", [pytest.param(path, mode, id=f"{path.stem}-{mode}")
@@ -179,12 +186,25 @@ def test_the_resets_gait_is_closer_to_winter_than_the_stiff_gait(walks):
         assert new["mean_activation_sq"] < stiff["mean_activation_sq"]
 
 
-def test_the_default_lowers_the_heel_of_the_resets_gait_and_is_closer_to_winter_than_the_stiff_gait(walks):
-    """Why configs/pipeline_heel.yaml's gait became the default: a heel at least 10 mm lower in mid-stance than
-    tuned_resets' (README: 58 against 73-77 mm), and joint angles closer to Winter than tuned_stiff's."""
+def test_the_heel_gait_lowers_the_heel_of_the_resets_gait_and_is_closer_to_winter_than_the_stiff_gait(walks):
+    """Why configs/pipeline_heel.yaml's gait became the default of session 9: a heel at least 10 mm lower in
+    mid-stance than tuned_resets' (README: 58 against 73-77 mm), and joint angles closer to Winter than
+    tuned_stiff's."""
     for mode in ("none", "both"):
-        new, old, stiff = walks[(DEFAULT, mode)], walks[(RESETS, mode)], walks[(STIFF, mode)]
+        new, old, stiff = walks[(HEEL, mode)], walks[(RESETS, mode)], walks[(STIFF, mode)]
         assert new["heel_midstance_m"] < old["heel_midstance_m"] - 0.010
+        _assert_closer_to_winter(new, stiff)
+
+
+def test_the_default_lowers_the_effort_of_the_heel_gait_at_its_kinematics(walks):
+    """Why configs/pipeline_cocontraction.yaml's gait became the default (session 11): at least 0.5 less sum of a^2
+    than tuned_heel (README: 4.10 against 4.99), every joint's RMS against Winter within 0.015 rad of tuned_heel's
+    (the homotopy allowed 0.01 in its checks), and still closer to Winter than tuned_stiff."""
+    for mode in MODES:
+        new, old, stiff = walks[(DEFAULT, mode)], walks[(HEEL, mode)], walks[(STIFF, mode)]
+        assert new["mean_activation_sq"] < old["mean_activation_sq"] - 0.5
+        for joint in ("hip", "knee", "ankle"):
+            assert new["rms"][joint] <= old["rms"][joint] + 0.015, joint
         _assert_closer_to_winter(new, stiff)
 
 
@@ -192,6 +212,7 @@ def test_the_default_lowers_the_heel_of_the_resets_gait_and_is_closer_to_winter_
     pytest.param(path, mode, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [],
                  id=f"{path.stem}-{mode}")
     for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
+                         (HEEL, "issue 14 open: RMS hip 0.18, knee 0.33, ankle 0.26 rad, effort 5.0"),
                          (STIFF, "issue 14 open: the default up to session 8 is stiff-kneed (README, status)"),
                          (KNEE, "issue 14 open: toe walking in stance, knee peak 0.37 rad, effort 6.4"),
                          (ANKLE, "issue 14 open: knee RMS 0.34, ankle 0.31 rad, effort 4.8, 1.12-1.14 m/s"),

@@ -10,7 +10,7 @@
   RMS: how much of the error is timing (over the 100 distinct samples 0-99 %, since 100 % is 0 % again);
 * ``range_sim`` / ``range_winter``: peak-to-peak range [rad].
 
-    python docs/gait/rms_breakdown.py tuned tuned_stiff > docs/gait/rms_breakdown.txt
+    python docs/gait/rms_breakdown.py tuned tuned_heel tuned_stiff > docs/gait/rms_breakdown.txt
 
 Each config walks 20 s at its own step in its own reset mode from the shipped initial state; cycles from 3 s on.
 """

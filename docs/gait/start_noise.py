@@ -4,7 +4,7 @@ length) with seeds 0-15 and a zero residual action; a fall ends an episode (``te
 the seeds that fell with their fall times. Our choices: the three scales (the env default 5e-3, 1e-3 and the RL
 task's 2e-4), 16 seeds, 6 s. Output of record: ``docs/gait/start_noise.txt``.
 
-    python docs/gait/start_noise.py tuned tuned_stiff
+    python docs/gait/start_noise.py tuned tuned_heel tuned_stiff > docs/gait/start_noise.txt
 """
 
 from __future__ import annotations

@@ -1,0 +1,174 @@
+"""The co-contraction homotopy (:mod:`optimize.cocontraction`): its target, its steps, resume and bad input.
+
+Small runs (6 s checks at 0.5 ms, one round, one step size) from tuned_heel (the start of the shipped default's
+pipeline, configs/pipeline_cocontraction.yaml); what is checked:
+
+* the target weights reproduce the least-effort profile they were fitted to (the NNLS fit, r2 > 0.8), and they
+  lower the drive of the muscles that co-contract most (BFS, RF) below the gait's own weights;
+* every kept step moved exactly one muscle's weights the stated fraction of the way, and the kept gait passes the
+  check it was kept on (re-run here);
+* a run interrupted after its first kept step and resumed gives the same files as one run straight through;
+* bad options and a mismatched resume give one clear line (exit code 2) and write nothing.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from cpgwalk.config import MUSCLES, load_config
+from optimize import cocontraction as cc
+from optimize.verify import Box
+
+SMALL = dict(steps=[0.25], rounds=1, modes=["both", "none"], seconds=6.0, dt=5e-4,
+             box=Box(speed_mps=(1.2, 1.6), pitch_max_abs_rad=0.3, reset_jump_max_rad=0.05), workers=1,
+             rms_slack=0.02)
+
+
+def test_phase_profile_by_hand():
+    phi = np.array([[0.1, 3.3], [3.3, 0.1], [6.2, 6.2]])
+    vals = np.zeros((3, 18))
+    vals[:, 0] = (1.0, 3.0, 5.0)  # right IL
+    vals[:, 9] = (7.0, 9.0, 11.0)  # left IL
+    p = cc.phase_profile(phi, vals, n_bins=2)  # bin 0: phi < pi, bin 1: phi >= pi
+    assert p[0, 0] == pytest.approx((1.0 + 9.0) / 2)
+    assert p[0, 1] == pytest.approx((3.0 + 5.0 + 7.0 + 11.0) / 4)
+    with pytest.raises(ValueError, match="bins"):
+        cc.phase_profile(phi, vals, n_bins=50)
+
+
+def test_floor_target_lowers_the_co_contracting_muscles():
+    cfg = load_config("tuned_heel", {"integrator.dt_s": 5e-4})
+    W_star, info = cc.floor_target(cfg, seconds=6.0)
+    assert info["r2"] > 0.8 and info["floor"] < 0.6 * info["effort"]
+    W = cc.weights_of(cfg)
+    assert W_star.shape == (9, 5) and np.all(W_star >= 0.0)
+    for m in ("BFS", "RF"):
+        i = MUSCLES.index(m)
+        assert W_star[i].sum() < 0.5 * W[i].sum(), m
+    np.testing.assert_array_equal(cc.weights_of(cc.with_weights(cfg, W_star)), W_star)
+
+
+@pytest.fixture(scope="module")
+def straight(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cc") / "straight"
+    files, rms_max = cc.run(load_config("tuned_heel"), out, **SMALL)
+    return out, files, rms_max
+
+
+def test_kept_steps_move_one_muscle_and_pass_their_check(straight):
+    out, files, rms_max = straight
+    assert len(files) >= 2, "no step kept (the small run should keep at least one)"
+    rows = [json.loads(line) for line in (out / "steps.jsonl").read_text().splitlines()]
+    assert [r["step"] for r in rows] == list(range(len(files)))
+    for prev, row in zip(files[:-1], rows[1:], strict=True):
+        a, b = cc.weights_of(load_config(prev)), cc.weights_of(load_config(out / row["file"]))
+        moved = [m for m in range(9) if not np.array_equal(a[m], b[m])]
+        assert moved == [MUSCLES.index(row["muscle"])]
+        assert row["lam"] == 0.25
+    last = load_config(files[-1])
+    ok, _, meas = cc.check(last, SMALL["modes"], SMALL["seconds"], SMALL["dt"], SMALL["box"], 1, rms_max)
+    assert ok, meas
+    first = np.mean([v["effort"] for v in rows[0]["check"].values()])
+    assert np.mean([v["effort"] for v in rows[-1]["check"].values()]) < first
+
+
+def test_interrupted_and_resumed_run_is_the_same(straight, tmp_path, monkeypatch):
+    out0, files0, _ = straight
+    out = tmp_path / "resumed"
+    real = cc.check
+    calls = {"n": 0, "kept": 0}
+
+    def interrupting(*args, **kw):
+        r = real(*args, **kw)
+        calls["n"] += 1
+        calls["kept"] += bool(r[0]) and calls["n"] > 1
+        if calls["kept"] == 1:
+            raise KeyboardInterrupt
+        return r
+
+    monkeypatch.setattr(cc, "check", interrupting)
+    with pytest.raises(KeyboardInterrupt):
+        cc.run(load_config("tuned_heel"), out, **SMALL)
+    monkeypatch.setattr(cc, "check", real)
+    files, _ = cc.run(load_config("tuned_heel"), out, **SMALL)
+    assert [f.name for f in files] == [f.name for f in files0]
+    for a, b in zip(files, files0, strict=True):
+        assert a.read_text() == b.read_text()
+
+
+def test_a_run_stopped_before_its_state_was_written_logs_each_step_once(straight, tmp_path, monkeypatch):
+    out0, files0, _ = straight
+    out = tmp_path / "late"
+    real = cc.atomic_write_text
+    calls = {"n": 0}
+
+    def dying(path, text):
+        if path.name == "state.json" and '"steps": 1,' in text and calls["n"] == 0:
+            calls["n"] += 1
+            raise KeyboardInterrupt  # step_001.yaml and its log line exist; state.json still says 0 steps
+        return real(path, text)
+
+    monkeypatch.setattr(cc, "atomic_write_text", dying)
+    with pytest.raises(KeyboardInterrupt):
+        cc.run(load_config("tuned_heel"), out, **SMALL)
+    assert (out / "step_001.yaml").exists() and len((out / "steps.jsonl").read_text().splitlines()) == 2
+    monkeypatch.setattr(cc, "atomic_write_text", real)
+    cc.run(load_config("tuned_heel"), out, **SMALL)
+    assert (out / "steps.jsonl").read_text() == (out0 / "steps.jsonl").read_text()
+
+
+def test_bad_options_are_one_clear_line(tmp_path, capsys):
+    assert cc.main(["tuned_heel", "--out", str(tmp_path / "x"), "--steps", "0", "1.5"]) == 2
+    assert "--steps" in capsys.readouterr().err
+    assert cc.main(["tuned_heel", "--out", str(tmp_path / "x"), "--seconds", "4"]) == 2
+    assert "--seconds 4.0" in capsys.readouterr().err
+    f = tmp_path / "file"
+    f.write_text("")
+    assert cc.main(["tuned_heel", "--out", str(f)]) == 2
+    assert "is not a folder" in capsys.readouterr().err
+    assert cc.main(["tuned_heel", "--out", str(tmp_path / "y"), "--write", str(tmp_path / "no" / "w.yaml")]) == 2
+    assert "--write" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+
+
+def test_a_resume_with_other_options_is_refused(straight, tmp_path):
+    out0, _, _ = straight
+    with pytest.raises(cc.ConfigError, match="seconds = 6.0, now 8.0"):
+        cc.run(load_config("tuned_heel"), out0, **{**SMALL, "seconds": 8.0})
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    (bad / "state.json").write_text("{not json")
+    with pytest.raises(cc.ConfigError, match="not a cocontraction state file"):
+        cc.run(load_config("tuned_heel"), bad, **SMALL)
+
+
+def test_a_start_that_fails_its_own_check_is_refused(tmp_path):
+    with pytest.raises(cc.ConfigError, match="the start does not pass"):
+        cc.run(load_config("tuned_heel"), tmp_path / "z", **{**SMALL, "box": Box(speed_mps=(1.6, 2.0))})
+
+
+def test_the_command_writes_its_gait_and_finalize_lists_the_run(tmp_path, capsys):
+    from optimize.finalize import main as finalize
+
+    out, gait, shipped = tmp_path / "run", tmp_path / "gait.yaml", tmp_path / "shipped.yaml"
+    small = ["--steps", "0.25", "--rounds", "1", "--seconds", "6", "--dt", "5e-4", "--final-seconds", "6",
+             "--final-dt", "5e-4", "--speed", "1.2", "1.6", "--rms-slack", "0.02", "--workers", "1"]
+    assert cc.main(["tuned_heel", "--out", str(out), "--write", str(gait), *small]) == 0
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["kept_steps"] >= 1 and meta["passed"] == f"step_{meta['kept_steps']:03d}.yaml"
+    assert meta["final_check"][0]["passed"] and meta["wall_s"] > 0.0
+    # the written gait is the passing step with its phases calibrated at the final check's step
+    assert cc.weights_of(load_config(gait)).tolist() == cc.weights_of(load_config(out / meta["passed"])).tolist()
+    assert load_config(gait).integrator.dt_s == 5e-4
+    assert finalize([str(out), "--out", str(shipped), "--config", str(gait)]) == 0
+    head = shipped.read_text().split("\nname:")[0]
+    assert "Produced by optimize.cocontraction from tuned_heel" in head
+    assert f"co-contraction homotopy, {meta['kept_steps']} kept steps" in head
+    assert "python -m optimize.cocontraction" in head
+    assert load_config(shipped).integrator.dt_s == 1e-4  # finalize ships at the reference step
+    capsys.readouterr()
+    assert cc.main(["tuned_heel", "--out", str(out), *small[:-2], "--workers", "1", "--min-gain", "-1"]) == 2
+    assert "--min-gain -1.0" in capsys.readouterr().err
