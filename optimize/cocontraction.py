@@ -5,7 +5,7 @@ sum of a^2 5.0, the least for its own moments 1.75; ``docs/gait/effort_floor.py`
 antagonists driven together by the pulses of eq. 5-6. A tuner's effort term found no way down (the walking
 region around such a gait is narrow, README "Toward a human-like gait"), so this tool gives it a direction:
 
-1. **Target.** The gait walks ``--profile-seconds`` (12 s) in its own reset mode at ``--dt``; from 2 s on, every
+1. **Target.** The gait walks 12 s in its own reset mode at ``--dt``; from 2 s on, every
    2nd recorded sample, static optimisation (:func:`cpgwalk.sim.statics.trajectory_effort_floor`) finds the
    least-effort activations that produce its net joint moments at its kinematics. They are binned by each leg's
    oscillator phase (legs pooled, 100 bins); the posture input's share (the recorded ``Pos_m`` binned the same
@@ -29,7 +29,8 @@ region around such a gait is narrow, README "Toward a human-like gait"), so this
 
 Nothing here is random, so a run is deterministic, serial or parallel. ``DIR`` holds ``steps.jsonl`` (one line
 per kept step: round, muscle, lam, the check's measures), ``step_NNN.yaml`` (each kept gait), ``state.json``
-(where the run is) and ``run.json`` (arguments, wall time, the final check). Running the same command again
+(where the run is), ``run.json`` (arguments, wall time, the final check) and ``best.yaml`` (the gait that passed
+the final check, as ``--write``). Running the same command again
 continues where it stopped.
 """
 
@@ -45,7 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from cpgwalk.config import MUSCLES, Config, ConfigError, dump_config, load_config, replace
-from cpgwalk.io import atomic_write_text
+from cpgwalk.io import atomic_write_text, json_safe
 
 from .pulses import TWO_PI, filtered_pulses, nnls_weights
 from .verify import Box
@@ -164,18 +165,26 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
     ``rms_slack`` [rad]: a step is kept only if each joint's RMS against Winter stays within the start's (its
     largest over ``modes``) plus this slack. ``min_gain``: the run stops when a round lowered the effort of the
     profile walk by less than this."""
-    args = {"steps": list(steps), "rounds": rounds, "modes": list(modes), "seconds": seconds, "dt": dt,
+    import hashlib
+
+    from cpgwalk.config import to_dict
+
+    start_hash = hashlib.sha256(json.dumps(json_safe(to_dict(cfg)), sort_keys=True).encode()).hexdigest()[:16]
+    args = {"start_config": start_hash, "steps": list(steps), "rounds": rounds, "modes": list(modes),
+            "seconds": seconds, "dt": dt,
             "speed": list(box.speed_mps), "pitch": box.pitch_max_abs_rad, "max_jump": box.reset_jump_max_rad,
             "rms_slack": rms_slack if math.isfinite(rms_slack) else None, "min_gain": min_gain,
             "profile_seconds": profile_seconds}
     out.mkdir(parents=True, exist_ok=True)
     st = _load_state(out)
+    args = json_safe(args)  # as state.json holds them (an infinite bound is null there)
     if st is not None:
         for key, v in args.items():
             if st.get("args", {}).get(key) != v:
-                raise ConfigError(f"{out / 'state.json'}: this run was started with {key} = "
-                                  f"{st.get('args', {}).get(key)!r}, now {v!r}; resume with the same options or "
-                                  f"pick another --out")
+                what = "another start config" if key == "start_config" else (
+                    f"{key} = {st.get('args', {}).get(key)!r}, now {v!r}")
+                raise ConfigError(f"{out / 'state.json'}: this run was started with {what}; resume with the same "
+                                  f"config and options or pick another --out")
     if st is None:
         ok, start, meas = check(cfg, modes, seconds, dt, box, workers)
         if not ok:
@@ -184,16 +193,22 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
         rms_max = {j: max(v["rms"][j] for v in meas.values()) + rms_slack for j in ("hip", "knee", "ankle")}
         dump_config(start, out / "step_000.yaml", "cocontraction: the start, its reset phases calibrated")
         with open(out / "steps.jsonl", "w") as fh:
-            fh.write(json.dumps({"step": 0, "round": 0, "muscle": None, "lam": 0.0, "file": "step_000.yaml",
-                                 "check": meas}) + "\n")
+            fh.write(json.dumps(json_safe({"step": 0, "round": 0, "muscle": None, "lam": 0.0,
+                                           "file": "step_000.yaml", "check": meas})) + "\n")
         st = {"round": 0, "order": None, "pos": 0, "target": None, "steps": 0, "current": "step_000.yaml",
               "done": False, "rms_max": rms_max, "args": args}
-        atomic_write_text(out / "state.json", json.dumps(st))
+        atomic_write_text(out / "state.json", json.dumps(json_safe(st)))
     rms_max = st.get("rms_max") if math.isfinite(rms_slack) else None
     log = out / "steps.jsonl"
     # a run stopped after a step's files were written but before state.json was: that step is taken again, so
     # its log line goes (state.json is the record of what was kept)
-    rows = [line for line in log.read_text().splitlines() if json.loads(line)["step"] <= st["steps"]]
+    rows = []
+    for line in log.read_text().splitlines():
+        try:
+            if json.loads(line)["step"] <= st["steps"]:
+                rows.append(line)
+        except (json.JSONDecodeError, KeyError, TypeError):
+            pass  # a line torn by a kill while it was appended: its step was not recorded as kept
     atomic_write_text(log, "".join(r + "\n" for r in rows))
     while not st["done"]:
         cur = load_config(out / st["current"])
@@ -217,7 +232,7 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
             if st.get("kept_in_round", 0) == 0:
                 st["done"] = True
             st.update(round=st["round"] + 1, order=None, pos=0, target=None)
-            atomic_write_text(out / "state.json", json.dumps(st))
+            atomic_write_text(out / "state.json", json.dumps(json_safe(st)))
             continue
         m = st["order"][st["pos"]]
         W0, W_star = weights_of(cur), np.asarray(st["target"])
@@ -232,8 +247,9 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
                 dump_config(kept, out / name, f"cocontraction round {st['round'] + 1}: {MUSCLES[m]} moved "
                             f"{lam:g} of the way to its least-effort weights")
                 with open(log, "a") as fh:
-                    fh.write(json.dumps({"step": st["steps"], "round": st["round"] + 1, "muscle": MUSCLES[m],
-                                         "lam": lam, "file": name, "check": meas}) + "\n")
+                    fh.write(json.dumps(json_safe({"step": st["steps"], "round": st["round"] + 1,
+                                                   "muscle": MUSCLES[m], "lam": lam, "file": name,
+                                                   "check": meas})) + "\n")
                 st["current"] = name
                 st["kept_in_round"] = st.get("kept_in_round", 0) + 1
                 e = np.mean([v["effort"] for v in meas.values()])
@@ -244,8 +260,8 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
             print(f"  {MUSCLES[m]}: no step kept (at lam {steps[-1]:g}: " + "; ".join(
                 f"{md}: {', '.join(v['fails'])}" for md, v in meas.items() if v["fails"]) + ")", flush=True)
         st["pos"] += 1
-        atomic_write_text(out / "state.json", json.dumps(st))
-    atomic_write_text(out / "state.json", json.dumps(st))
+        atomic_write_text(out / "state.json", json.dumps(json_safe(st)))
+    atomic_write_text(out / "state.json", json.dumps(json_safe(st)))
     return [out / f"step_{i:03d}.yaml" for i in range(st["steps"] + 1)], rms_max
 
 
@@ -270,7 +286,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m optimize.cocontraction", description=__doc__.split("\n\n")[0])
     ap.add_argument("config", help="config file or shipped name (a walking gait)")
     ap.add_argument("--out", required=True, type=Path, help="run folder (created; an existing one is resumed)")
-    ap.add_argument("--write", type=Path, help="write the lowest-effort step that passes the final check here")
+    ap.add_argument("--write", type=Path, help="write the last kept step that passes the final check here (the "
+                                                "steps are checked from the last back)")
     ap.add_argument("--steps", type=float, nargs="+", default=[0.5, 0.25, 0.1, 0.05],
                     help="fractions of the way to the target tried per muscle, largest first")
     ap.add_argument("--rounds", type=int, default=20, help="at most this many rounds")
@@ -293,6 +310,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if not a.steps or not all(0.0 < s <= 1.0 for s in a.steps):
             raise ConfigError(f"--steps {a.steps}: each must lie in (0, 1]")
+        if a.steps != sorted(a.steps, reverse=True):
+            raise ConfigError(f"--steps {a.steps}: give them largest first (the first that passes is kept)")
+        if not 0.0 < a.speed[0] < a.speed[1]:
+            raise ConfigError(f"--speed {a.speed[0]} {a.speed[1]}: expected 0 < LO < HI [m/s]")
         if a.rounds < 1:
             raise ConfigError(f"--rounds {a.rounds}: must be at least 1")
         for flag, v in (("--seconds", a.seconds), ("--final-seconds", a.final_seconds)):
@@ -320,17 +341,19 @@ def main(argv: list[str] | None = None) -> int:
         best, best_cfg, table = final_check(files, a.final_modes, a.final_seconds, a.final_dt, fbox, a.workers,
                                             rms_max)
         wall = prev.get("wall_s", 0.0) + time.time() - t0
-        atomic_write_text(a.out / "run.json", json.dumps(
+        atomic_write_text(a.out / "run.json", json.dumps(json_safe(
             {"command": " ".join(["python -m optimize.cocontraction", *map(str, argv if argv is not None
                                                                             else sys.argv[1:])]),
              "config": str(a.config), "wall_s": wall, "kept_steps": len(files) - 1,
-             "passed": best.name if best else None, "final_check": table}, indent=1))
+             "passed": best.name if best else None, "final_check": table}), indent=1))
         if best is None:
             print("error: no kept step passes the final check", file=sys.stderr)
             return 1
+        note = (f"{a.config} with its co-contraction lowered ({best.name} of python -m optimize.cocontraction, "
+                f"{wall / 60:.1f} min)")
+        dump_config(best_cfg, a.out / "best.yaml", note, reference_body=True)  # as a tune run's (for finalize)
         if a.write is not None:
-            dump_config(best_cfg, a.write, f"{a.config} with its co-contraction lowered ({best.name} of "
-                        f"python -m optimize.cocontraction, {wall / 60:.1f} min)", reference_body=True)
+            dump_config(best_cfg, a.write, note, reference_body=True)
             print(f"wrote {a.write} ({best.name})")
     except (ConfigError, OSError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)

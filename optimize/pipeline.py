@@ -103,6 +103,15 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
         if unknown:
             raise ConfigError(f"{where}: unknown key(s) {', '.join(unknown)}; valid keys for {st['kind']} are "
                               f"{', '.join(sorted(KEYS[st['kind']]))}")
+        if st["kind"] == "cocontraction":
+            for key in sorted(set(st) & set(COCONTRACTION_OPTIONS)):
+                v, lists = st[key], key in ("steps", "modes", "speed", "final_modes")
+                ok = (isinstance(v, list) and v and all(isinstance(x, (str if "modes" in key else (int, float)))
+                                                         for x in v)) if lists else (
+                    isinstance(v, (int, float)) and not isinstance(v, bool))
+                if not ok:
+                    raise ConfigError(f"{where}.{key} = {v!r}: expected "
+                                      + ("a non-empty list" if lists else "a number"))
         name = st.get("name")
         if not isinstance(name, str) or not name or "/" in name or name in names:
             raise ConfigError(f"{where}.name = {name!r}: expected a unique name without '/'")

@@ -93,7 +93,9 @@ def test_interrupted_and_resumed_run_is_the_same(straight, tmp_path, monkeypatch
     with pytest.raises(KeyboardInterrupt):
         cc.run(load_config("tuned_heel"), out, **SMALL)
     monkeypatch.setattr(cc, "check", real)
+    start_written = (out / "step_000.yaml").stat().st_mtime_ns
     files, _ = cc.run(load_config("tuned_heel"), out, **SMALL)
+    assert (out / "step_000.yaml").stat().st_mtime_ns == start_written  # resumed, not started over
     assert [f.name for f in files] == [f.name for f in files0]
     for a, b in zip(files, files0, strict=True):
         assert a.read_text() == b.read_text()
@@ -115,9 +117,21 @@ def test_a_run_stopped_before_its_state_was_written_logs_each_step_once(straight
     with pytest.raises(KeyboardInterrupt):
         cc.run(load_config("tuned_heel"), out, **SMALL)
     assert (out / "step_001.yaml").exists() and len((out / "steps.jsonl").read_text().splitlines()) == 2
+    with open(out / "steps.jsonl", "a") as fh:
+        fh.write('{"step": 2, "rou')  # and a line torn by the kill
     monkeypatch.setattr(cc, "atomic_write_text", real)
     cc.run(load_config("tuned_heel"), out, **SMALL)
     assert (out / "steps.jsonl").read_text() == (out0 / "steps.jsonl").read_text()
+
+
+def test_rounds_recompute_the_target_and_stop_on_a_small_gain(tmp_path, capsys):
+    out = tmp_path / "two"
+    files, _ = cc.run(load_config("tuned_heel"), out, **{**SMALL, "rounds": 3, "min_gain": 10.0})
+    st = json.loads((out / "state.json").read_text())
+    assert st["done"] and st["round"] == 1  # round 2 saw its effort fall by less than 10 and stopped
+    assert "down by less than 10 over the last round; stop" in capsys.readouterr().out
+    rows = [json.loads(line) for line in (out / "steps.jsonl").read_text().splitlines()]
+    assert {r["round"] for r in rows[1:]} == {1} and len(files) == len(rows)
 
 
 def test_bad_options_are_one_clear_line(tmp_path, capsys):
@@ -131,6 +145,10 @@ def test_bad_options_are_one_clear_line(tmp_path, capsys):
     assert "is not a folder" in capsys.readouterr().err
     assert cc.main(["tuned_heel", "--out", str(tmp_path / "y"), "--write", str(tmp_path / "no" / "w.yaml")]) == 2
     assert "--write" in capsys.readouterr().err
+    assert cc.main(["tuned_heel", "--out", str(tmp_path / "x"), "--steps", "0.1", "0.5"]) == 2
+    assert "largest first" in capsys.readouterr().err
+    assert cc.main(["tuned_heel", "--out", str(tmp_path / "x"), "--speed", "1.5", "1.3"]) == 2
+    assert "--speed 1.5 1.3" in capsys.readouterr().err
     assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
 
 
@@ -138,6 +156,8 @@ def test_a_resume_with_other_options_is_refused(straight, tmp_path):
     out0, _, _ = straight
     with pytest.raises(cc.ConfigError, match="seconds = 6.0, now 8.0"):
         cc.run(load_config("tuned_heel"), out0, **{**SMALL, "seconds": 8.0})
+    with pytest.raises(cc.ConfigError, match="another start config"):
+        cc.run(load_config("tuned"), out0, **SMALL)
     bad = tmp_path / "bad"
     bad.mkdir()
     (bad / "state.json").write_text("{not json")
@@ -163,6 +183,7 @@ def test_the_command_writes_its_gait_and_finalize_lists_the_run(tmp_path, capsys
     # the written gait is the passing step with its phases calibrated at the final check's step
     assert cc.weights_of(load_config(gait)).tolist() == cc.weights_of(load_config(out / meta["passed"])).tolist()
     assert load_config(gait).integrator.dt_s == 5e-4
+    assert (out / "best.yaml").read_text() == gait.read_text()  # finalize's default --config of a run
     assert finalize([str(out), "--out", str(shipped), "--config", str(gait)]) == 0
     head = shipped.read_text().split("\nname:")[0]
     assert "Produced by optimize.cocontraction from tuned_heel" in head

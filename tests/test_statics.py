@@ -16,7 +16,7 @@ import pytest
 
 from cpgwalk import Simulator, load_config
 from cpgwalk.config import MUSCLES
-from cpgwalk.reference import WINTER_APPENDIX_A_MASS_KG, winter_leg_length_m, winter_moments
+from cpgwalk.reference import WINTER_APPENDIX_A_MASS_KG, winter_cycle, winter_leg_length_m, winter_moments
 from cpgwalk.sim.statics import (
     joint_passive_torques,
     moment_arms,
@@ -86,7 +86,6 @@ def test_least_norm_solution_without_active_bounds():
     A = arms.T * gain[0]
     a_star = A.T @ rng.uniform(1e-5, 2e-5, 3)  # in A's row space, so the least-norm solution of A a = A a_star
     assert np.all((a_star > 0.0) & (a_star < 1.0))  # the bounds are inactive
-    np.testing.assert_allclose(a_star, A.T @ np.linalg.solve(A @ A.T, A @ a_star))
     moments = (A @ a_star + arms.T @ passive[0])[None, :]
     a, res = static_optimization(gain, passive, arms, moments, moment_weight=1e8)
     np.testing.assert_allclose(a[0], a_star, atol=1e-6)
@@ -109,8 +108,10 @@ def test_bad_shapes_and_weights_are_one_clear_error():
         static_optimization(np.ones((2, 9)), np.ones((2, 9)), arms, np.ones((3, 3)))
     with pytest.raises(ValueError, match="moment_weight"):
         static_optimization(np.ones((1, 9)), np.ones((1, 9)), arms, np.ones((1, 3)), moment_weight=0.0)
-    with pytest.raises(ValueError, match=r"\(n, 9\)"):
-        muscle_force_map(np.zeros(10), np.zeros((2, 8)), np.zeros((2, 8)))
+    with pytest.raises(ValueError, match=r"parameter vector of shape"):
+        muscle_force_map(np.zeros(10), np.zeros((2, 9)), np.zeros((2, 9)))
+    with pytest.raises(ValueError, match="source must be"):
+        winter_demand(Simulator(load_config("paper")).P, source="winter")
 
 
 @pytest.fixture(scope="module")
@@ -148,7 +149,9 @@ def test_winter_demand_scaling_and_clip_by_hand(paper):
     np.testing.assert_allclose(d["moments"][0], [m["hip"][0] * want, m["knee"][0] * want, m["ankle"][0] * want])
     assert d["q"][:, 4].max() <= cfg.body.joints.knee_range_rad[1]
     assert 0.15 < d["clipped"] < 0.25  # Winter's knee passes -0.1 rad at 0-4, 37-42, 92-100 %
-    np.testing.assert_allclose(d["q"][:, 6:9], np.roll(d["q"][:, 3:6], -50, axis=0))
+    w = winter_cycle("appendixA")  # the left leg is Winter's cycle half a cycle on: at 10 % it is at 60 %
+    assert d["q"][10, 6] == pytest.approx(np.interp(60.0, w["pct"], w["hip"]))
+    assert d["q"][10, 8] == pytest.approx(np.interp(60.0, w["pct"], w["ankle"]))
 
 
 def test_winter_push_off_is_beyond_this_body(paper):

@@ -23,13 +23,22 @@ from scipy.optimize import lsq_linear
 from ..core import layout as L
 from ..core.muscles import joint_torques, muscle_forces
 
-__all__ = ["moment_arms", "muscle_force_map", "joint_passive_torques", "static_optimization"]
+__all__ = ["moment_arms", "muscle_force_map", "joint_passive_torques", "static_optimization", "winter_demand",
+           "winter_effort_floor", "trajectory_effort_floor"]
+
+
+def _check_P(P: np.ndarray) -> np.ndarray:
+    """``P`` as a float copy, or one clear error if it is not the model's parameter vector."""
+    P = np.array(P, dtype=float)
+    if P.shape != (L.NP,):
+        raise ValueError(f"P must be the model's parameter vector of shape ({L.NP},) (Simulator.P), got {P.shape}")
+    return P
 
 
 def _passive_params(P: np.ndarray) -> np.ndarray:
     """A copy of ``P`` with the Sect. 2.4 tracking scaffold and the diagnostic joint servo off (their terms are
     not part of eq. 1 or of the joints' law)."""
-    P = np.array(P, dtype=float)
+    P = _check_P(P)
     P[L.P_TRACK_KP] = P[L.P_TRACK_KD] = 0.0
     P[L.P_SERVO_KP] = P[L.P_SERVO_KD] = 0.0
     return P
@@ -46,7 +55,7 @@ def _check_q(q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def moment_arms(P: np.ndarray) -> np.ndarray:
     """(9, 3) constant moment arms ``r_mj`` [m] of one leg's muscles (rows in ``config.MUSCLES`` order; columns
     hip, knee, ankle; ``r > 0``: the muscle's tension increases the joint angle)."""
-    return np.asarray(P[L.P_R:L.P_R + 3 * L.NMUS_LEG], dtype=float).reshape(L.NMUS_LEG, 3).copy()
+    return _check_P(P)[L.P_R:L.P_R + 3 * L.NMUS_LEG].reshape(L.NMUS_LEG, 3).copy()
 
 
 def muscle_force_map(P: np.ndarray, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -165,6 +174,9 @@ def winter_demand(P: np.ndarray, n: int = 100, source: str = "appendixA") -> dic
 
     if not (isinstance(n, int) and n >= 8):
         raise ValueError(f"n must be an integer >= 8, got {n!r}")
+    if source not in ("appendixA", "normative"):
+        raise ValueError(f"source must be 'appendixA' or 'normative', got {source!r}")
+    P = _check_P(P)
     cycle_s = (97 - 28) / 69.9  # App. A: right heel contact at frames 28 and 97, 69.9 frames/s
     w = winter_cycle(source)
     pct = np.arange(n) * (100.0 / n)
