@@ -48,7 +48,7 @@ import numpy as np
 from cpgwalk.config import MUSCLES, Config, ConfigError, dump_config, load_config, replace
 from cpgwalk.io import atomic_write_text, json_safe
 
-from .pulses import TWO_PI, filtered_pulses, nnls_weights
+from .pulses import TWO_PI, filtered_pulses, nnls_weights, phase_profile
 from .verify import Box
 
 T_FROM = 2.0  # s, our choice: after the start transient
@@ -66,21 +66,6 @@ def with_weights(cfg: Config, W: np.ndarray) -> Config:
     return replace(cfg, **{f"nervous.weights.{m}": [float(v) for v in W[i]] for i, m in enumerate(MUSCLES)})
 
 
-def phase_profile(phi: np.ndarray, values: np.ndarray, n_bins: int = N_BINS) -> np.ndarray:
-    """(9, n_bins) mean of ``values`` (n, 18) per phase bin of each leg's own oscillator ``phi`` (n, 2), legs
-    pooled (columns ``9 * leg + m``)."""
-    total = np.zeros((len(MUSCLES), n_bins))
-    count = np.zeros(n_bins)
-    for leg in (0, 1):
-        k = (np.mod(phi[:, leg], TWO_PI) / TWO_PI * n_bins).astype(int) % n_bins
-        np.add.at(count, k, 1.0)
-        for m in range(len(MUSCLES)):
-            np.add.at(total[m], k, values[:, 9 * leg + m])
-    if (count == 0).any():
-        raise ValueError("phase_profile: some phase bins hold no sample (walk longer or use fewer bins)")
-    return total / count
-
-
 def floor_target(cfg: Config, seconds: float = 12.0) -> tuple[np.ndarray, dict]:
     """Target weights ``W*`` (9, 5) for ``cfg``'s own pulses from the least-effort activations of its gait
     (step 1 of the module docstring), and ``{"effort", "floor", "r2", "status"}`` of that walk."""
@@ -95,8 +80,8 @@ def floor_target(cfg: Config, seconds: float = 12.0) -> tuple[np.ndarray, dict]:
                           f"({traj.status} at {traj.end_time:.2f} s)")
     f = trajectory_effort_floor(sim.P, traj.q[sel], traj.qd[sel], traj.force[sel])
     phi = traj.phi[sel]
-    target_a = phase_profile(phi, f["a"])
-    pos = phase_profile(phi, traj.pos[sel])
+    target_a = phase_profile(phi, f["a"], N_BINS)
+    pos = phase_profile(phi, traj.pos[sel], N_BINS)
     rho, omega = cfg.body.muscles.rho_rad_s, cfg.nervous.omega_rad_s
     freq = np.fft.rfftfreq(N_BINS, d=(TWO_PI / omega) / N_BINS)
     H = rho ** 2 / (rho + 1j * TWO_PI * freq) ** 2  # eq. 2 at the gait cycle

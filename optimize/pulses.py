@@ -111,8 +111,24 @@ def fit_pulses(A: np.ndarray, rho: float, omega: float, x0: tuple[np.ndarray, np
                     1.0 - rss / tss if tss > 0 else math.nan, math.sqrt(rss / A.size))
 
 
+def phase_profile(phi: np.ndarray, values: np.ndarray, n_bins: int = 100) -> np.ndarray:
+    """(9, n_bins) mean of ``values`` (n, 18) per phase bin of each leg's own oscillator ``phi`` (n, 2) [rad], legs
+    pooled (columns ``9 * leg + m``; bin k covers ``[2 pi k / n_bins, 2 pi (k + 1) / n_bins)``)."""
+    total = np.zeros((len(MUSCLES), n_bins))
+    count = np.zeros(n_bins)
+    for leg in (0, 1):
+        k = (np.mod(phi[:, leg], TWO_PI) / TWO_PI * n_bins).astype(int) % n_bins
+        np.add.at(count, k, 1.0)
+        for m in range(len(MUSCLES)):
+            np.add.at(total[m], k, values[:, 9 * leg + m])
+    if (count == 0).any():
+        raise ValueError("phase_profile: some phase bins hold no sample (walk longer or use fewer bins)")
+    return total / count
+
+
 def activation_profile(traj, n_bins: int = 100, t_from: float = 0.0, source: str = "act") -> np.ndarray:
-    """(9, n_bins) mean activation of each muscle per phase bin of its leg's own oscillator, legs pooled.
+    """(9, n_bins) mean activation of each muscle per phase bin of its leg's own oscillator, legs pooled
+    (:func:`phase_profile`).
 
     ``source``: ``act`` (the activation driving eq. 1) or ``track`` (the tracking part only, Sect. 2.4).
     """
@@ -120,16 +136,7 @@ def activation_profile(traj, n_bins: int = 100, t_from: float = 0.0, source: str
     sel = traj.t >= t_from
     if not sel.any():
         raise ValueError(f"activation_profile: no samples after t = {t_from} s")
-    total = np.zeros((len(MUSCLES), n_bins))
-    count = np.zeros(n_bins)
-    for leg in (0, 1):
-        k = (np.mod(traj.phi[sel, leg], TWO_PI) / TWO_PI * n_bins).astype(int) % n_bins
-        np.add.at(count, k, 1.0)
-        for m in range(len(MUSCLES)):
-            np.add.at(total[m], k, series[sel, 9 * leg + m])
-    if (count == 0).any():
-        raise ValueError("activation_profile: some phase bins hold no sample (walk longer or use fewer bins)")
-    return total / count
+    return phase_profile(traj.phi[sel], series[sel], n_bins)
 
 
 def fitted_config(cfg: Config, fit: PulseFit) -> Config:

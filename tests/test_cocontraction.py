@@ -20,6 +20,7 @@ import pytest
 
 from cpgwalk.config import MUSCLES, load_config
 from optimize import cocontraction as cc
+from optimize.pulses import phase_profile
 from optimize.verify import Box
 
 SMALL = dict(steps=[0.25], rounds=1, modes=["both", "none"], seconds=6.0, dt=5e-4,
@@ -32,11 +33,11 @@ def test_phase_profile_by_hand():
     vals = np.zeros((3, 18))
     vals[:, 0] = (1.0, 3.0, 5.0)  # right IL
     vals[:, 9] = (7.0, 9.0, 11.0)  # left IL
-    p = cc.phase_profile(phi, vals, n_bins=2)  # bin 0: phi < pi, bin 1: phi >= pi
+    p = phase_profile(phi, vals, n_bins=2)  # bin 0: phi < pi, bin 1: phi >= pi
     assert p[0, 0] == pytest.approx((1.0 + 9.0) / 2)
     assert p[0, 1] == pytest.approx((3.0 + 5.0 + 7.0 + 11.0) / 4)
     with pytest.raises(ValueError, match="bins"):
-        cc.phase_profile(phi, vals, n_bins=50)
+        phase_profile(phi, vals, n_bins=50)
 
 
 def test_floor_target_lowers_the_co_contracting_muscles():
