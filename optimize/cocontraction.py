@@ -48,7 +48,8 @@ import numpy as np
 from cpgwalk.config import MUSCLES, Config, ConfigError, dump_config, load_config, replace
 from cpgwalk.io import atomic_write_text, json_safe
 
-from .pulses import TWO_PI, filtered_pulses, nnls_weights, phase_profile
+from .pulses import activation_filter, filtered_pulses, nnls_weights, phase_profile
+from .records import config_hash
 from .verify import Box
 
 T_FROM = 2.0  # s, our choice: after the start transient
@@ -83,9 +84,7 @@ def floor_target(cfg: Config, seconds: float = 12.0) -> tuple[np.ndarray, dict]:
     target_a = phase_profile(phi, f["a"], N_BINS)
     pos = phase_profile(phi, traj.pos[sel], N_BINS)
     rho, omega = cfg.body.muscles.rho_rad_s, cfg.nervous.omega_rad_s
-    freq = np.fft.rfftfreq(N_BINS, d=(TWO_PI / omega) / N_BINS)
-    H = rho ** 2 / (rho + 1j * TWO_PI * freq) ** 2  # eq. 2 at the gait cycle
-    pos_a = np.fft.irfft(np.fft.rfft(pos, axis=1) * H, n=N_BINS, axis=1)
+    pos_a = activation_filter(pos, rho, omega)
     T = np.maximum(0.0, target_a - pos_a)
     pu = cfg.nervous.pulses
     B = filtered_pulses(np.asarray(pu.start_rad), np.asarray(pu.width_rad), N_BINS, rho, omega)
@@ -150,12 +149,7 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
     ``rms_slack`` [rad]: a step is kept only if each joint's RMS against Winter stays within the start's (its
     largest over ``modes``) plus this slack. ``min_gain``: the run stops when a round lowered the effort of the
     profile walk by less than this."""
-    import hashlib
-
-    from cpgwalk.config import to_dict
-
-    start_hash = hashlib.sha256(json.dumps(json_safe(to_dict(cfg)), sort_keys=True).encode()).hexdigest()[:16]
-    args = {"start_config": start_hash, "steps": list(steps), "rounds": rounds, "modes": list(modes),
+    args = {"start_config": config_hash(cfg), "steps": list(steps), "rounds": rounds, "modes": list(modes),
             "seconds": seconds, "dt": dt,
             "speed": list(box.speed_mps), "pitch": box.pitch_max_abs_rad, "max_jump": box.reset_jump_max_rad,
             "rms_slack": rms_slack if math.isfinite(rms_slack) else None, "min_gain": min_gain,

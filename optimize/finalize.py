@@ -92,8 +92,9 @@ def main(argv: list[str] | None = None) -> int:
     for r in a.runs:
         parts.append(run_summary(r))
         total += tune_elapsed(r)
-    tool = ("optimize.cocontraction" if all(is_cocontraction_run(r) for r in a.runs) else "cpgwalk tune (CMA-ES)"
-            if not any(is_cocontraction_run(r) for r in a.runs) else "cpgwalk tune (CMA-ES) and optimize.cocontraction")
+    kinds = {is_cocontraction_run(r) for r in a.runs}
+    tool = " and ".join(name for co, name in ((False, "cpgwalk tune (CMA-ES)"), (True, "optimize.cocontraction"))
+                        if co in kinds)
     header = (f"Produced by {tool} from {start}, in these stages (README: tuning pipeline):\n"
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"

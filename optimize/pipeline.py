@@ -375,9 +375,7 @@ def main(argv: list[str] | None = None) -> int:
             if st["kind"] == "pipeline":  # the nested stages' own wall times (all sessions), for the header
                 nested = json.loads((a.out / st["name"] / "pipeline.json").read_text())
                 info["stages"], info["wall_s"] = nested["stages"], max(wall, nested["total_wall_s"])
-            elif st["kind"] == "tune":  # a resumed stage: its log counts the earlier sessions too
-                info["wall_s"] = max(wall, tune_elapsed(a.out / st["name"]))
-            elif st["kind"] == "cocontraction":  # the same for a resumed cocontraction run (its run.json)
+            elif st["kind"] in RUN_KINDS:  # a resumed run: its log.csv / run.json counts the earlier sessions too
                 info["wall_s"] = max(wall, tune_elapsed(a.out / st["name"]))
             atomic_write_text(done, json.dumps(info, indent=1))
         record["stages"].append({"name": st["name"], "kind": st["kind"], **info})

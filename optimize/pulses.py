@@ -42,10 +42,16 @@ def filtered_pulses(starts: np.ndarray, widths: np.ndarray, n_bins: int, rho: fl
     raw = np.zeros((len(starts), n_bins))
     for i, (s, w) in enumerate(zip(starts, widths, strict=True)):
         raw[i] = (np.mod(phi - s, TWO_PI) < w).reshape(n_bins, sub).mean(axis=1)
-    period = TWO_PI / omega
-    f = np.fft.rfftfreq(n_bins, d=period / n_bins)  # Hz
-    H = rho ** 2 / (rho + 1j * TWO_PI * f) ** 2  # eq. 2, critically damped second-order filter
-    return np.fft.irfft(np.fft.rfft(raw, axis=1) * H, n=n_bins, axis=1)
+    return activation_filter(raw, rho, omega)
+
+
+def activation_filter(x: np.ndarray, rho: float, omega: float) -> np.ndarray:
+    """``x`` (..., n_bins), periodic over one gait cycle of ``2 pi / omega`` s, through the activation filter of
+    eq. 2 (``rho^2 / (s + rho)^2``, critically damped second order; ``rho`` [rad/s]), along its last axis."""
+    n_bins = x.shape[-1]
+    f = np.fft.rfftfreq(n_bins, d=(TWO_PI / omega) / n_bins)  # Hz
+    H = rho ** 2 / (rho + 1j * TWO_PI * f) ** 2
+    return np.fft.irfft(np.fft.rfft(x, axis=-1) * H, n=n_bins, axis=-1)
 
 
 def nnls_weights(A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, float]:

@@ -130,9 +130,7 @@ def test_sigterm_stops_a_tuning_run_and_its_workers(tmp_path):
     import time
 
     run = tmp_path / "run"
-    p = _start_tune(run, [sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "paper.yaml"),
-                          "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
-                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"])
+    p = _start_tune(run, [sys.executable, "-m", "cpgwalk.cli", *_long_tune_args(run)])
     workers = _children(p.pid)
     assert workers, "the run should have a worker pool"
     p.send_signal(signal.SIGTERM)
@@ -186,6 +184,13 @@ def _running(pids: set[int]) -> set[int]:
             and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]}
 
 
+def _long_tune_args(run: Path) -> list[str]:
+    """``cpgwalk`` arguments of a tuning run into ``run`` that lasts long enough to be interrupted (200
+    generations, 2 pool workers)."""
+    return ["tune", str(ROOT / "configs" / "paper.yaml"), "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"),
+            "--out", str(run), "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"]
+
+
 def _start_tune(run: Path, prefix: list[str], **kw) -> subprocess.Popen:
     """Start a tuning run (``prefix``: its command) and return once one generation is logged: both pool
     workers started and computed, none is still spawning."""
@@ -207,9 +212,7 @@ def test_pool_workers_exit_when_their_parent_is_killed(tmp_path):
     import time
 
     run = tmp_path / "run"
-    p = _start_tune(run, [sys.executable, "-m", "cpgwalk.cli", "tune", str(ROOT / "configs" / "paper.yaml"),
-                          "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
-                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"])
+    p = _start_tune(run, [sys.executable, "-m", "cpgwalk.cli", *_long_tune_args(run)])
     workers = _children(p.pid)
     assert workers, "the run should have a worker pool"
     p.send_signal(signal.SIGKILL)
@@ -259,9 +262,7 @@ def test_ctrl_c_on_the_process_group_prints_one_line_and_no_worker_traceback(tmp
     run = tmp_path / "run"
     code = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "  # as a terminal does
             "from cpgwalk.cli import main; sys.exit(main(sys.argv[1:]))")
-    p = _start_tune(run, [sys.executable, "-c", code, "tune", str(ROOT / "configs" / "paper.yaml"),
-                          "--tune-config", str(ROOT / "configs" / "tune_smoke.yaml"), "--out", str(run),
-                          "--generations", "200", "--popsize", "4", "--workers", "2", "--quiet"],
+    p = _start_tune(run, [sys.executable, "-c", code, *_long_tune_args(run)],
                     start_new_session=True)
     assert _children(p.pid), "the run should have a worker pool"
     os.killpg(p.pid, signal.SIGINT)
