@@ -4,7 +4,7 @@
 #   python -m optimize.pipeline configs/pipeline_paper.yaml --out runs/pipeline_paper --workers 2
 # Resumable: the same command again skips finished stages (at any depth) and resumes an interrupted tune stage.
 # Wall times of the links when each was run alone on this 2-core machine: 26.4 + 21.8 + 21.3 + 38.9 + 11.5 + 18.2
-# + 3.5 = about 142 min, against the issue's 60 min budget. Two links set a few weights by hand at their start
+# + 3.5 + 28.9 = about 171 min, against the issue's 60 min budget. Two links set a few weights by hand at their start
 # (configs/pipeline_human.yaml: RF's late-swing pulses cut; configs/pipeline_ankle.yaml: SO's and GC's pulse 5
 # cut, TA's swing pulse lowered): those values were read off the gaits the links first ran on, so on a chain
 # that has drifted from them they are the same numbers, not the same edit. The final finalize stage writes the
@@ -34,9 +34,12 @@ stages:
   - name: heel                  # -> tuned_heel (heel strike, speed 1.3-1.5 m/s; the default of sessions 9-10)
     kind: pipeline
     stages: configs/pipeline_heel.yaml
-  - name: cocontraction         # -> tuned (co-contraction lowered, no CMA-ES; session 11)
+  - name: cocontraction         # -> tuned_cocontraction (co-contraction lowered, no CMA-ES; the default of session 11)
     kind: pipeline
     stages: configs/pipeline_cocontraction.yaml
+  - name: vmax                  # -> tuned (SO's and GC's v_max raised to 20 l_opt/s, then re-tuned for Winter's
+    kind: pipeline              #  kinematics; session 12)
+    stages: configs/pipeline_vmax.yaml
   - name: finalize
     kind: finalize
     out: runs/pipeline_paper/tuned.yaml

@@ -703,6 +703,64 @@ def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None)
     return data
 
 
+DERIVED_BODY_KEYS = ("preset", "base", "source", "set")
+
+
+def read_body_preset(path: str | os.PathLike, _seen: tuple[Path, ...] = ()) -> dict:
+    """The mapping of a body preset file, a derived preset resolved.
+
+    A derived preset names another preset and changes a few of its values, so that a changed substitute is
+    stated once, with its reason, and everything else stays the other preset's::
+
+        preset: winter_h0918_vmax20
+        base: winter_h0918.yaml          # relative to this file, else a shipped preset
+        source: "..."                    # replaces the base's top-level source
+        set:                             # dotted keys inside the body, checked against the schema
+          muscles.SO.v_max_lopt_per_s: 20.0
+
+    Raises
+    ------
+    ConfigError
+        Naming the file and the key: unknown keys, a missing base, a cycle of bases, an unknown ``set`` key.
+    """
+    from . import shipped
+
+    path = Path(path)
+    data = read_yaml(path)
+    if "base" not in data:
+        return data
+    extra = [k for k in data if k not in DERIVED_BODY_KEYS]
+    if extra:
+        raise ConfigError(f"{path}: a derived body preset (with 'base') holds only {', '.join(DERIVED_BODY_KEYS)}; "
+                          f"found {', '.join(map(str, extra))}")
+    for key in ("preset", "source", "base"):
+        if not isinstance(data.get(key), str) or not data[key].strip():
+            raise ConfigError(f"{path}: key {key}: expected a non-empty string, got {data.get(key)!r}")
+    sets = data.get("set")
+    if not isinstance(sets, dict) or not sets:
+        raise ConfigError(f"{path}: key set: expected a mapping of dotted body keys to values, got {sets!r}")
+    bpath = Path(data["base"]) if Path(data["base"]).is_absolute() else path.parent / data["base"]
+    if not bpath.is_file():
+        hit = shipped.find(data["base"])
+        if hit is None:
+            raise ConfigError(shipped.not_found_message(data["base"], "body preset", f"base of {path}",
+                                                        prefix="body/"))
+        bpath = hit
+    me = path.resolve()
+    if bpath.resolve() in (*_seen, me):
+        raise ConfigError(f"{path}: key base: {data['base']!r} leads back to {path} (a cycle of bases)")
+    wrap = {"body": read_body_preset(bpath, (*_seen, me))}
+    wrap["body"]["preset"], wrap["body"]["source"] = data["preset"], data["source"]
+    for key, value in sets.items():
+        if str(key).split(".")[0] in ("preset", "source"):
+            raise ConfigError(f"{path}: set: {key}: give preset and source as top-level keys")
+        try:
+            _set_dotted(wrap, f"body.{key}", value)
+        except ConfigError as exc:
+            raise ConfigError(f"{path}: set: {exc}") from exc
+    return wrap["body"]
+
+
 def _inline_body(data: dict, base: Path, src: str) -> None:
     """Replace a ``body:`` preset path in ``data`` by the preset's mapping (relative to ``base``, else shipped)."""
     from . import shipped
@@ -717,7 +775,7 @@ def _inline_body(data: dict, base: Path, src: str) -> None:
                 raise ConfigError(shipped.not_found_message(body, "body preset", f"in {src}; not at {bpath}",
                                                             prefix="body/"))
             bpath = hit
-        data["body"] = read_yaml(bpath)
+        data["body"] = read_body_preset(bpath)
 
 
 def config_from_dict(data: dict) -> Config:
@@ -777,7 +835,7 @@ def shipped_body_reference(cfg: Config) -> str | None:
     if hit is None:
         return None
     try:
-        same = build_dataclass(Body, read_yaml(hit), "body") == cfg.body
+        same = build_dataclass(Body, read_body_preset(hit), "body") == cfg.body
     except ConfigError:
         return None
     return ref if same else None

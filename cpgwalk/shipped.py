@@ -215,7 +215,7 @@ def kind(file: str | os.PathLike) -> str:
     keys = set(data) if isinstance(data, dict) else set()
     if "nervous" in keys:
         return "model"
-    if keys & {"segments", "muscles"}:
+    if keys & {"segments", "muscles"} or {"base", "set"} <= keys:  # a preset, or a derived one
         return "body"
     if keys & {"space", "objective", "cma", "run"}:
         return "tune"

@@ -15,7 +15,7 @@ import pytest
 import yaml
 
 from cpgwalk import ConfigError, Simulator, load_config
-from cpgwalk.config import MUSCLES, config_from_dict, dump_config, read_yaml, resolve_dict, to_dict
+from cpgwalk.config import MUSCLES, config_from_dict, dump_config, read_body_preset, read_yaml, resolve_dict, to_dict
 from cpgwalk.core import layout as L
 from cpgwalk.params import build_params, total_mass
 
@@ -109,13 +109,14 @@ def test_body_presets_load_when_referenced_and_keep_the_paper_joint_and_contact_
     data = read_yaml(PAPER)
     data["body"] = f"body/{body.name}"
     cfg = load_config(data, base_dir=CONFIGS)
-    raw = read_yaml(body)
+    raw = read_body_preset(body)  # a derived preset (``base:``) resolved
     assert cfg.body.preset == raw["preset"] == body.stem
     assert cfg.body.segments.hat.mass_kg == raw["segments"]["hat"]["mass_kg"]
     assert cfg.body.muscles.GC.f_max_N == raw["muscles"]["GC"]["f_max_N"]
     # total mass by hand: Winter and gait2d 50.85 + 2 (7.5 + 3.4875 + 1.0875) = 75.0 kg,
     # Song & Geyer 53.5 + 2 (8.5 + 3.5 + 1.25) = 80.0 kg
-    assert total_mass(cfg) == pytest.approx({"winter_h0918": 75.0, "gait2d": 75.0, "song_geyer": 80.0}[body.stem])
+    assert total_mass(cfg) == pytest.approx({"winter_h0918": 75.0, "winter_h0918_vmax20": 75.0,
+                                             "gait2d": 75.0, "song_geyer": 80.0}[body.stem])
     # Sect. 2.1 / 2.2 values, identical in every preset
     j = cfg.body.joints
     assert (j.viscosity_Nms_per_rad.hip, j.viscosity_Nms_per_rad.knee, j.viscosity_Nms_per_rad.ankle) == \
@@ -315,3 +316,61 @@ def test_overrides_do_not_modify_the_source_mapping():
     cfg = load_config(data, {"nervous.K_phi": 2.0})
     assert cfg.nervous.K_phi == 2.0
     assert data == snapshot
+
+
+# ------------------------------------------------------------------ derived body presets (``base:`` + ``set:``)
+def _derived(tmp_path: Path, text: str) -> Path:
+    (tmp_path / "body").mkdir(exist_ok=True)
+    p = tmp_path / "body" / "mine.yaml"
+    p.write_text(text)
+    return p
+
+
+def test_the_shipped_derived_preset_is_its_base_but_for_the_two_values_it_sets():
+    base = to_dict(load_config(PAPER).body)
+    fast = to_dict(load_config(PAPER, {"body": str(CONFIGS / "body" / "winter_h0918_vmax20.yaml")}).body)
+    changed = {(g, m, k) for g in ("muscles",) for m in MUSCLES for k in base[g][m] if base[g][m][k] != fast[g][m][k]}
+    assert changed == {("muscles", "SO", "v_max_lopt_per_s"), ("muscles", "GC", "v_max_lopt_per_s")}
+    assert (fast["muscles"]["SO"]["v_max_lopt_per_s"], base["muscles"]["SO"]["v_max_lopt_per_s"]) == (20.0, 10.0)
+    # everything else is the base's; only the labels say what changed
+    for d in (base, fast):
+        d["muscles"]["SO"].pop("v_max_lopt_per_s"), d["muscles"]["GC"].pop("v_max_lopt_per_s")
+        d.pop("preset"), d.pop("source"), d["muscles"].pop("source")
+    assert fast == base
+    assert "20 l_opt/s" in load_config(PAPER, {"body": "body/winter_h0918_vmax20"}).body.muscles.source
+
+
+def test_a_derived_preset_chains_and_names_its_file_on_every_error(tmp_path):
+    base = CONFIGS / "body" / "winter_h0918.yaml"
+    head = f"preset: mine\nsource: test\nbase: {base}\n"
+    p = _derived(tmp_path, head + "set: {muscles.TA.f_max_N: 1.0}\n")
+    assert read_body_preset(p)["muscles"]["TA"]["f_max_N"] == 1.0
+    # a derived preset on a derived preset: both sets apply, the later wins
+    q = tmp_path / "body" / "two.yaml"
+    q.write_text("preset: two\nsource: t2\nbase: mine.yaml\nset: {muscles.TA.f_max_N: 2.0, gravity_m_s2: 9.0}\n")
+    two = read_body_preset(q)
+    assert (two["muscles"]["TA"]["f_max_N"], two["gravity_m_s2"], two["preset"]) == (2.0, 9.0, "two")
+    for text, words in (
+            (head + "set: {muscles.XX.f_max_N: 1.0}\n", ("mine.yaml", "XX")),
+            (head + "set: {}\n", ("mine.yaml", "set")),
+            (head + "set: {source: x}\n", ("mine.yaml", "top-level")),
+            (head + "set: {muscles.TA.f_max_N: 1.0}\nsegments: {}\n", ("mine.yaml", "segments")),
+            ("preset: mine\nsource: test\nbase: nobody.yaml\nset: {gravity_m_s2: 9.0}\n", ("nobody.yaml", "mine.yaml")),
+            ("preset: mine\nsource: test\nbase: mine.yaml\nset: {gravity_m_s2: 9.0}\n", ("cycle", "mine.yaml")),
+            ("preset: mine\nbase: x.yaml\nset: {gravity_m_s2: 9.0}\n", ("mine.yaml", "source"))):
+        p = _derived(tmp_path, text)
+        with pytest.raises(ConfigError) as e:
+            load_config(PAPER, {"body": str(p)})
+        msg = str(e.value)
+        assert "\n" not in msg and all(w in msg for w in words), (text, msg)
+    # a wrong value type is caught by the strict schema, as in any preset
+    p = _derived(tmp_path, head + "set: {muscles.TA.f_max_N: lots}\n")
+    with pytest.raises(ConfigError, match="f_max_N"):
+        load_config(PAPER, {"body": str(p)})
+
+
+def test_a_config_on_the_derived_preset_dumps_a_reference_to_it(tmp_path):
+    cfg = load_config(PAPER, {"body": "body/winter_h0918_vmax20"})
+    dump_config(cfg, tmp_path / "c.yaml", reference_body=True)
+    assert "body: body/winter_h0918_vmax20.yaml" in (tmp_path / "c.yaml").read_text()
+    assert load_config(tmp_path / "c.yaml") == cfg

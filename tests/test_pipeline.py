@@ -400,13 +400,13 @@ def test_chain_options_are_checked_in_one_line(tmp_path):
 def test_shipped_chain_from_paper_threads_every_link(tmp_path):
     """configs/pipeline_paper.yaml (dry run): each link starts from the config the link before hands on, each
     link's finalize writes into the chain's folder (not into configs/), and the last finalize lists the tune
-    tune stages of all links and the cocontraction stage of the last."""
+    tune stages of all links and the cocontraction stages of the last two."""
     out = tmp_path / "p"
     r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(ROOT / "configs" / "pipeline_paper.yaml"),
                         "--out", str(out), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     lines = [ln for ln in r.stdout.splitlines() if not ln.startswith("pipeline finished")]
-    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction"]
+    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction", "vmax"]
     heads = [ln for ln in lines if ln.split()[2] == "optimize.pipeline"]
     assert [h.split("--out ")[1].split()[0] for h in heads] == [str(out / k) for k in links]
     bases = [h.split("--base ")[1].split()[0] for h in heads]
@@ -416,15 +416,17 @@ def test_shipped_chain_from_paper_threads_every_link(tmp_path):
         tool = "optimize.cocontraction" if k == "cocontraction" else "tune"
         assert f"{tool} {base} " in first, first
     finals = [ln for ln in lines if "optimize.finalize" in ln]
-    assert len(finals) == 8
+    assert len(finals) == 9
     written = [ln.split("optimize.finalize ")[1].split(" --out ")[1].split()[0] for ln in finals]
-    assert written[:7] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
-    assert written[7] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
+    assert written[:8] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
+    assert written[8] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
     n_tune = sum(1 for ln in lines if "cpgwalk.cli tune " in ln)
     last = finals[-1].split("optimize.finalize ")[1].split(" --out")[0].split()
-    assert len(last) == n_tune + 1 == 27 and last[0] == str(out / "nonneutral" / "walk")
-    assert last[-2:] == [str(out / "heel" / "speed"), str(out / "cocontraction" / "lower")]
-    assert f"--config {out / 'cocontraction.yaml'}" in finals[-1]
+    assert len(last) == n_tune + 2 == 36 and last[0] == str(out / "nonneutral" / "walk")
+    assert last[-10:] == [str(out / "cocontraction" / "lower")] + [
+        str(out / "vmax" / s) for s in ("vmax12", "vmax14", "vmax16", "vmax18", "vmax20", "settle", "kinematics",
+                                         "ankle", "lower")]
+    assert f"--config {out / 'vmax.yaml'}" in finals[-1]
     # the chain's stage_set reaches the linked file: the stiff link's verify takes the chain's speed box
     stiff_verify = next(ln for ln in lines if "optimize.verify" in ln and f"{out / 'stiff' / 'neutral'}" in ln)
     assert "--speed 1.0 1.6" in stiff_verify, stiff_verify

@@ -18,17 +18,18 @@ REPO = Path(__file__).resolve().parents[1]
 
 def test_shipped_model_configs_reference_their_body_preset():
     """A shipped model config names its body preset instead of inlining a copy that could fork from it."""
-    for name in ("tuned", "tuned_heel", "tuned_stiff", "tuned_nonneutral", "tuned_knee", "tuned_ankle", "tuned_resets",
-                 "paper"):
+    for name in ("tuned", "tuned_cocontraction", "tuned_heel", "tuned_stiff", "tuned_nonneutral", "tuned_knee",
+                 "tuned_ankle", "tuned_resets", "paper"):
         raw = yaml.safe_load((REPO / "configs" / f"{name}.yaml").read_text())
-        assert raw["body"] == "body/winter_h0918.yaml", name
+        want = "body/winter_h0918_vmax20.yaml" if name == "tuned" else "body/winter_h0918.yaml"  # a derived preset
+        assert raw["body"] == want, name
         assert shipped_body_reference(load_config(name)) == raw["body"]
 
 
 def test_dump_with_a_body_reference_loads_to_the_same_config(tmp_path):
     cfg = load_config("tuned")
     dump_config(cfg, tmp_path / "a.yaml", "x", reference_body=True)
-    assert yaml.safe_load((tmp_path / "a.yaml").read_text())["body"] == "body/winter_h0918.yaml"
+    assert yaml.safe_load((tmp_path / "a.yaml").read_text())["body"] == "body/winter_h0918_vmax20.yaml"
     back = load_config(tmp_path / "a.yaml")  # found among the shipped presets (not next to the file)
     assert to_dict(back) == to_dict(cfg)
     assert hashlib.sha256(build_params(back).tobytes()).digest() == hashlib.sha256(build_params(cfg).tobytes()).digest()

@@ -132,8 +132,9 @@ def test_evaluate_bad_input_is_one_line_exit_2(tmp_path, args, msg):
 
 
 # --------------------------------------------------------------------------------- learning
+# pinned to a gait (the default of session 11) so that what is tested is the training, not the default's return
 TINY_TASK = """\
-env_kwargs: {action_mode: residual, reset_noise_scale: 0.0, reward_weights: {action: 2.0}}
+env_kwargs: {config: tuned_cocontraction, action_mode: residual, reset_noise_scale: 0.0, reward_weights: {action: 2.0}}
 episode_seconds: 1.0
 push: {force_N: [0.0, 0.0], start_s: [0.5, 0.5], duration_s: [0.1, 0.1]}
 curriculum: {start_level: 1.0, ramp_fraction: 0.0}

@@ -164,6 +164,10 @@ def test_winter_push_off_is_beyond_this_body(paper):
         "paper", {f"body.muscles.{m}.v_max_lopt_per_s": 20.0 for m in MUSCLES})).P)
     assert np.abs(fast["residual"]).max() < 1e-3  # with v_max doubled the push-off is within reach
     assert 0.0 < r["effort"] < 2.0
+    # the shipped derived preset doubles SO's and GC's alone: that is enough (its header's reason)
+    pf = winter_effort_floor(Simulator(load_config(
+        "paper", {"body": "body/winter_h0918_vmax20"})).P)
+    assert np.abs(pf["residual"]).max() < 1e-3 and pf["effort"] < r["effort"]
 
 
 def test_the_docs_script_runs_and_names_the_push_off(capsys):
@@ -174,7 +178,36 @@ def test_the_docs_script_runs_and_names_the_push_off(capsys):
     spec = importlib.util.spec_from_file_location("effort_floor", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    assert mod.main(["tuned", "--seconds", "2.5"]) == 0
+    assert mod.main(["tuned_cocontraction", "--seconds", "2.5"]) == 0  # a gait on the v_max 10 body
     out = capsys.readouterr().out
     assert "as configured                 appendixA" in out and "48-58 %" in out
     assert mod.main(["no_such_config"]) == 2
+
+
+def _docs_module(name: str):
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "docs" / "gait" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_the_pulse_fit_script_recovers_a_pattern_made_of_its_own_pulses():
+    """docs/gait/pulse_fit_winter.py: a profile built from the pulses (eq. 5-6 after eq. 2) with known weights is
+    fitted exactly at its own shift (r2 = 1) and not at another."""
+    from optimize.pulses import filtered_pulses
+
+    mod = _docs_module("pulse_fit_winter")
+    cfg = load_config("tuned")
+    pu, rho, om = cfg.nervous.pulses, cfg.body.muscles.rho_rad_s, cfg.nervous.omega_rad_s
+    s, w = np.asarray(pu.start_rad), np.asarray(pu.width_rad)
+    W = np.random.default_rng(0).uniform(0.0, 1.0, (9, 5))
+    d = 2 * np.pi * 10 / mod.N_SHIFTS  # a shift on the script's grid
+    A = W @ filtered_pulses(np.mod(s - d, 2 * np.pi), w, 100, rho, om)
+    assert mod.shifted_r2(A, s, w, rho, om, d) == pytest.approx(1.0, abs=1e-9)
+    assert mod.shifted_r2(A, s, w, rho, om, d + np.pi) < 0.99
+    r2, shift = mod.best_shift(A, s, w, rho, om)
+    assert r2 == pytest.approx(1.0, abs=1e-9) and shift == pytest.approx(d)

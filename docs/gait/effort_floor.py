@@ -41,8 +41,8 @@ def _substitute_variants(cfg) -> list[tuple[str, dict]]:
 
     return [
         ("as configured", {}),
-        ("v_max x 1.5 (15 l_opt/s)", each("v_max_lopt_per_s", lambda m: 1.5 * m.v_max_lopt_per_s)),
-        ("v_max x 2 (20 l_opt/s)", each("v_max_lopt_per_s", lambda m: 2.0 * m.v_max_lopt_per_s)),
+        ("v_max x 1.5 (all muscles)", each("v_max_lopt_per_s", lambda m: 1.5 * m.v_max_lopt_per_s)),
+        ("v_max x 2 (all muscles)", each("v_max_lopt_per_s", lambda m: 2.0 * m.v_max_lopt_per_s)),
         ("c_PD = 0 (no muscle damping)", each("c_pd_Ns_per_m", lambda m: 0.0)),
         ("F_max x 1.5", each("f_max_N", lambda m: 1.5 * m.f_max_N)),
         ("length model mtu", {"body.muscles.length_model": "mtu"}),
@@ -97,7 +97,7 @@ def main(argv: list[str]) -> int:
             r = base if (not over and source == "appendixA") else winter_effort_floor(Pv, source=source)
             short, where = _shortfall(r)
             print(f"   {label:30s}{source:12s}{r['effort']:14.2f}{short:22.1f} N m  {where}")
-            if source == "appendixA" and label in ("as configured", "v_max x 2 (20 l_opt/s)"):
+            if source == "appendixA" and label in ("as configured", "v_max x 2 (all muscles)"):
                 curves.append((label, strongest_plantarflexion(Pv, r)))
     need = base["moments"][:, 2] - base["joint_torque"][:, 2]
     i = int(np.argmax(np.abs(base["residual"][:, 2])))
@@ -150,7 +150,8 @@ def main(argv: list[str]) -> int:
         ax2.bar(x, [np.mean(f["a"][:, m] ** 2) for m in range(9)], w, label="least for the same moments",
                 color="tab:green")
         ax2.bar(x + w, [np.mean(base["a"][:, m] ** 2) for m in range(9)], w,
-                label="least for Winter's gait (push-off short)", color="tab:orange")
+                label="least for Winter's gait" + (" (push-off short)" if _shortfall(base)[0] > 0.5 else ""),
+                color="tab:orange")
         ax2.set_xticks(x, MUSCLES)
         ax2.set(ylabel="mean a^2 (right leg)", title="Effort per muscle: the gait against its floor")
         ax2.legend(fontsize=7)
