@@ -4,8 +4,9 @@
 # for Winter's kinematics. Run by
 #   python -m optimize.pipeline configs/pipeline_vmax.yaml --out runs/pipeline_vmax --workers 2
 # then cp runs/pipeline_vmax/tuned.yaml configs/tuned.yaml.
-# 1. vmax12 ... vmax20: the default falls within a few seconds when SO's and GC's v_max is doubled at once (0 of 960
-#    CMA-ES candidates walked, docs/tuning/cocontraction_probes), so v_max rises in five steps of 2 l_opt/s, each a
+# 1. vmax12 ... vmax20: the start falls after 3.5 s when SO's and GC's v_max is doubled at once (cpgwalk simulate
+#    tuned_cocontraction --set body=body/winter_h0918_vmax20.yaml; with all nine muscles doubled, 0 of 960 CMA-ES
+#    candidates walked, docs/tuning/cocontraction_probes), so v_max rises in five steps of 2 l_opt/s, each a
 #    short CMA-ES re-tune (8 generations) from the step before with the heel pipeline's `speed` stage settings; the
 #    last step loads the preset itself (the same numbers as the two keys, and its labels).
 # 2. settle: 30 more generations at v_max 20.

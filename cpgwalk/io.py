@@ -23,7 +23,8 @@ import tempfile
 from pathlib import Path
 from typing import Any, BinaryIO, Iterator
 
-__all__ = ["atomic_file", "atomic_path", "atomic_write_bytes", "atomic_write_text", "json_safe", "write_json"]
+__all__ = ["atomic_file", "atomic_path", "atomic_write_bytes", "atomic_write_text", "deferred_interrupts", "json_safe",
+           "write_json"]
 
 
 def _umask() -> int:
@@ -69,6 +70,30 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """Write ``text`` (UTF-8) to ``path`` atomically."""
     atomic_write_bytes(path, text.encode())
+
+
+@contextlib.contextmanager
+def deferred_interrupts() -> Iterator[None]:
+    """Hold Ctrl-C and ``kill PID`` (SIGINT, SIGTERM) while the block runs, then raise ``KeyboardInterrupt`` after
+    it if one came: a checkpoint is pickled and written whole, never stopped half-way (pycma's ``pickle_dumps``
+    turns an interrupt inside ``pickle.dumps`` into an ``AttributeError``). Outside the main thread, where
+    signal handlers cannot be set, the block runs as it is."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    held = (signal.SIGINT, signal.SIGTERM)
+    before = {s: signal.signal(s, lambda signum, _frame: caught.append(signum)) for s in held}
+    try:
+        yield
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)
+    if caught:
+        raise KeyboardInterrupt
 
 
 def json_safe(obj: Any) -> Any:

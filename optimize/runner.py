@@ -30,7 +30,7 @@ from typing import Any, Callable
 import numpy as np
 
 from cpgwalk.config import Config, ConfigError, dump_config, load_config, read_yaml, to_dict
-from cpgwalk.io import atomic_write_text
+from cpgwalk.io import atomic_write_text, deferred_interrupts
 from cpgwalk.shipped import resolve as resolve_path  # a file, else a shipped config name
 
 from .executors import EvalPool, Outcome
@@ -161,8 +161,9 @@ class Tuner:
                 "stop": ""}
 
     def _save(self, st: dict) -> None:
-        self.folder.save_checkpoint({**st, "es": st["es"].pickle_dumps(), "config_hash": self.meta["config_hash"],
-                                     "tune_hash": self.meta["tune_hash"]})
+        with deferred_interrupts():  # an interrupt waits until the checkpoint is whole
+            self.folder.save_checkpoint({**st, "es": st["es"].pickle_dumps(), "config_hash": self.meta["config_hash"],
+                                         "tune_hash": self.meta["tune_hash"]})
 
     def _load(self) -> dict:
         return read_checkpoint(self.folder, self.meta)

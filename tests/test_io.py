@@ -59,3 +59,33 @@ def test_no_other_atomic_writer():
         if re.search(r"os\.replace\(|os\.rename\(|mkstemp\(", f.read_text()):  # appends may fsync
             hits.append(rel)
     assert hits == []
+
+
+def test_deferred_interrupts_hold_a_signal_until_the_block_is_done():
+    """A SIGTERM (raised as KeyboardInterrupt by the CLI's handler) or SIGINT inside the block does not stop it; it
+    comes out as KeyboardInterrupt right after, and the handlers are back as they were."""
+    import signal
+
+    from cpgwalk.io import deferred_interrupts
+
+    def _raise(*_):
+        raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGTERM, _raise)
+    try:
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            done = []
+            with pytest.raises(KeyboardInterrupt):
+                with deferred_interrupts():
+                    os.kill(os.getpid(), sig)
+                    done.append("the rest of the block ran")
+            assert done == ["the rest of the block ran"]
+        assert signal.getsignal(signal.SIGTERM) is _raise
+        with deferred_interrupts():  # no signal: nothing raised
+            pass
+        with pytest.raises(KeyboardInterrupt):  # outside the block the handler acts at once again
+            os.kill(os.getpid(), signal.SIGTERM)
+            for _ in range(1000):
+                pass
+    finally:
+        signal.signal(signal.SIGTERM, old)
