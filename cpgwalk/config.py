@@ -723,8 +723,6 @@ def read_body_preset(path: str | os.PathLike, _seen: tuple[Path, ...] = ()) -> d
     ConfigError
         Naming the file and the key: unknown keys, a missing base, a cycle of bases, an unknown ``set`` key.
     """
-    from . import shipped
-
     path = Path(path)
     data = read_yaml(path)
     if "base" not in data:
@@ -739,13 +737,7 @@ def read_body_preset(path: str | os.PathLike, _seen: tuple[Path, ...] = ()) -> d
     sets = data.get("set")
     if not isinstance(sets, dict) or not sets:
         raise ConfigError(f"{path}: key set: expected a mapping of dotted body keys to values, got {sets!r}")
-    bpath = Path(data["base"]) if Path(data["base"]).is_absolute() else path.parent / data["base"]
-    if not bpath.is_file():
-        hit = shipped.find(data["base"])
-        if hit is None:
-            raise ConfigError(shipped.not_found_message(data["base"], "body preset", f"base of {path}",
-                                                        prefix="body/"))
-        bpath = hit
+    bpath = _body_preset_path(data["base"], path.parent, f"base of {path}")
     me = path.resolve()
     if bpath.resolve() in (*_seen, me):
         raise ConfigError(f"{path}: key base: {data['base']!r} leads back to {path} (a cycle of bases)")
@@ -761,21 +753,26 @@ def read_body_preset(path: str | os.PathLike, _seen: tuple[Path, ...] = ()) -> d
     return wrap["body"]
 
 
-def _inline_body(data: dict, base: Path, src: str) -> None:
-    """Replace a ``body:`` preset path in ``data`` by the preset's mapping (relative to ``base``, else shipped)."""
+def _body_preset_path(name: str, base: Path, context: str) -> Path:
+    """The body preset file ``name`` names: relative to ``base`` (the including file's folder) first, then a shipped
+    preset name (``body/winter_h0918``); else one line naming ``context``."""
     from . import shipped
 
+    bpath = (base / name) if not Path(name).is_absolute() else Path(name)
+    if bpath.is_file():
+        return bpath
+    hit = shipped.find(name)
+    if hit is None:
+        raise ConfigError(shipped.not_found_message(name, "body preset", f"{context}; not at {bpath}",
+                                                    prefix="body/"))
+    return hit
+
+
+def _inline_body(data: dict, base: Path, src: str) -> None:
+    """Replace a ``body:`` preset path in ``data`` by the preset's mapping (relative to ``base``, else shipped)."""
     body = data.get("body")
     if isinstance(body, str):
-        # relative to the including file first, then a shipped preset name (``body/winter_h0918``)
-        bpath = (base / body) if not Path(body).is_absolute() else Path(body)
-        if not bpath.is_file():
-            hit = shipped.find(body)
-            if hit is None:
-                raise ConfigError(shipped.not_found_message(body, "body preset", f"in {src}; not at {bpath}",
-                                                            prefix="body/"))
-            bpath = hit
-        data["body"] = read_body_preset(bpath)
+        data["body"] = read_body_preset(_body_preset_path(body, base, f"in {src}"))
 
 
 def config_from_dict(data: dict) -> Config:

@@ -52,6 +52,7 @@ def best_shift(A: np.ndarray, starts: np.ndarray, widths: np.ndarray, rho: float
 
 def heel_contact_phase(cfg, seconds: float = 12.0, t_from: float = 2.0) -> float:
     """Circular mean of the right oscillator's phase at the right foot's heel contacts [rad]."""
+    from cpgwalk.experiments.neutral import circular_stats
     from cpgwalk.measures import steps
 
     traj = Simulator(cfg).rollout(seconds)
@@ -59,8 +60,7 @@ def heel_contact_phase(cfg, seconds: float = 12.0, t_from: float = 2.0) -> float
     hc = hc[hc >= t_from]
     if traj.status != "walking" or len(hc) < 2:
         raise ConfigError(f"the gait does not walk its {seconds:g} s ({traj.status} at {traj.end_time:.2f} s)")
-    ph = traj.phi[np.searchsorted(traj.t, hc), 0]
-    return float(np.mod(np.arctan2(np.sin(ph).mean(), np.cos(ph).mean()), TWO_PI))
+    return circular_stats(traj.phi[np.searchsorted(traj.t, hc), 0])[0]
 
 
 def main(argv: list[str]) -> int:
