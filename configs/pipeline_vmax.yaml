@@ -1,9 +1,9 @@
-# The default configs/tuned.yaml since session 12: tuned_cocontraction (the default of session 11, from
+# The default configs/tuned.yaml of session 12 (since session 13 configs/tuned_vmax.yaml): tuned_cocontraction (the default of session 11, from
 # configs/pipeline_cocontraction.yaml) on the body preset body/winter_h0918_vmax20.yaml (SO's and GC's
 # v_max 20 l_opt/s instead of 10, so that Winter's push-off is within reach; the preset's header says why), re-tuned
 # for Winter's kinematics. Run by
 #   python -m optimize.pipeline configs/pipeline_vmax.yaml --out runs/pipeline_vmax --workers 2
-# then cp runs/pipeline_vmax/tuned.yaml configs/tuned.yaml.
+# then cp runs/pipeline_vmax/tuned.yaml configs/tuned.yaml (as it was then; it is now tuned_vmax.yaml).
 # 1. vmax12 ... vmax20: the start falls after 3.5 s when SO's and GC's v_max is doubled at once (cpgwalk simulate
 #    tuned_cocontraction --set body=body/winter_h0918_vmax20.yaml; with all nine muscles doubled, 0 of 960 CMA-ES
 #    candidates walked, docs/tuning/cocontraction_probes), so v_max rises in five steps of 2 l_opt/s, each a

@@ -49,7 +49,7 @@ from cpgwalk.config import MUSCLES, Config, ConfigError, dump_config, load_confi
 from cpgwalk.io import atomic_write_text, json_safe
 
 from .pulses import activation_filter, filtered_pulses, nnls_weights, phase_profile
-from .records import config_hash
+from .records import config_hash, write_result
 from .verify import Box
 
 T_FROM = 2.0  # s, our choice: after the start transient
@@ -330,10 +330,7 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         note = (f"{a.config} with its co-contraction lowered ({best.name} of python -m optimize.cocontraction, "
                 f"{wall / 60:.1f} min)")
-        dump_config(best_cfg, a.out / "best.yaml", note, reference_body=True)  # as a tune run's (for finalize)
-        if a.write is not None:
-            dump_config(best_cfg, a.write, note, reference_body=True)
-            print(f"wrote {a.write} ({best.name})")
+        write_result(a.out, a.write, best_cfg, note, best.name)
     except (ConfigError, OSError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

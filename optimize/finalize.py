@@ -21,16 +21,23 @@ from pathlib import Path
 
 from cpgwalk.config import dump_config, load_config
 
+TOOLS = {"tune": "cpgwalk tune (CMA-ES)", "cocontraction": "optimize.cocontraction", "fit": "optimize.fit"}
+"""The run kinds a finalize stage lists, and the tools that make them."""
 
-def is_cocontraction_run(run: Path) -> bool:
-    """Is ``run`` the folder of an ``optimize.cocontraction`` run (not of a ``cpgwalk tune`` run)?"""
-    return (run / "state.json").is_file() and not (run / "log.csv").exists()
+
+def run_kind(run: Path) -> str:
+    """The tool of a run folder: ``"tune"`` (``cpgwalk tune``, its ``log.csv``), ``"fit"`` (``optimize.fit``,
+    its ``iterations.jsonl``) or ``"cocontraction"`` (``optimize.cocontraction``, its ``steps.jsonl``)."""
+    if (run / "log.csv").exists() or not (run / "state.json").is_file():
+        return "tune"
+    return "fit" if (run / "iterations.jsonl").exists() else "cocontraction"
 
 
 def tune_elapsed(run: Path) -> float:
     """The tuning wall time of a run folder over all its sessions [s]: the last ``elapsed_s`` of its
-    ``log.csv`` (0 before the first generation); for a cocontraction run, ``wall_s`` of its ``run.json``."""
-    if is_cocontraction_run(run):
+    ``log.csv`` (0 before the first generation); for a cocontraction or fit run, ``wall_s`` of its
+    ``run.json``."""
+    if run_kind(run) != "tune":
         p = run / "run.json"
         return float(json.loads(p.read_text())["wall_s"]) if p.exists() else 0.0
     with open(run / "log.csv", newline="") as fh:
@@ -40,9 +47,12 @@ def tune_elapsed(run: Path) -> float:
 
 def run_summary(run: Path) -> str:
     meta = json.loads((run / "run.json").read_text())
-    if is_cocontraction_run(run):
+    if run_kind(run) == "cocontraction":
         return (f"{run}: co-contraction homotopy, {meta['kept_steps']} kept steps, {meta['wall_s']:.0f} s wall, "
                 f"shipped step {meta['passed']}\n  command: {meta['command']}")
+    if run_kind(run) == "fit":
+        return (f"{run}: Levenberg-Marquardt fit to Winter's cycle, {meta['accepted']} accepted iterations, "
+                f"{meta['wall_s']:.0f} s wall, shipped {meta['passed']}\n  command: {meta['command']}")
     rows = list(csv.DictReader(open(run / "log.csv")))
     last = rows[-1] if rows else {}
     cmds = [" ".join(s.get("command", [])) for s in meta.get("sessions", [])]
@@ -61,7 +71,7 @@ def _start_config(run: Path) -> str:
 
     try:
         meta = json.loads((run / "run.json").read_text())
-        p = Path(meta["config"] if is_cocontraction_run(run) else meta["config_path"])
+        p = Path(meta["config_path"] if run_kind(run) == "tune" else meta["config"])
     except (OSError, ValueError, KeyError):
         return "an unrecorded config"
     try:
@@ -92,9 +102,8 @@ def main(argv: list[str] | None = None) -> int:
     for r in a.runs:
         parts.append(run_summary(r))
         total += tune_elapsed(r)
-    kinds = {is_cocontraction_run(r) for r in a.runs}
-    tool = " and ".join(name for co, name in ((False, "cpgwalk tune (CMA-ES)"), (True, "optimize.cocontraction"))
-                        if co in kinds)
+    kinds = {run_kind(r) for r in a.runs}
+    tool = " and ".join(name for kind, name in TOOLS.items() if kind in kinds)
     header = (f"Produced by {tool} from {start}, in these stages (README: tuning pipeline):\n"
               + "\n".join(parts)
               + f"\ntotal tuning wall time: {total:.0f} s ({total / 60:.1f} min) on this 2-core machine"

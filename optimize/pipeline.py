@@ -22,6 +22,8 @@ finalize     ``python -m optimize.finalize RUN... --out FILE --config PREVIOUS``
 cocontraction ``python -m optimize.cocontraction BASE --out DIR/NAME --write DIR/NAME.yaml [options]``: the
              gait's co-contraction lowered muscle by muscle while it keeps walking (:mod:`optimize.cocontraction`);
              hands on ``DIR/NAME.yaml``; its folder counts as a run for the final finalize stage
+fit          ``python -m optimize.fit BASE --out DIR/NAME --write DIR/NAME.yaml [options]``: the gait's steady
+             cycle fitted to Winter's by Levenberg-Marquardt steps (:mod:`optimize.fit`); as cocontraction
 pipeline     ``python -m optimize.pipeline STAGES --out DIR/NAME --base BASE --final DIR/NAME.yaml``: another
              stage file run as one stage, its first stage started from BASE instead of its own ``base`` and its
              finalize stage writing ``DIR/NAME.yaml`` instead of its own ``out``; hands on ``DIR/NAME.yaml``.
@@ -51,14 +53,20 @@ from cpgwalk.io import atomic_write_text
 
 from .finalize import tune_elapsed
 
-KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "verify", "finalize", "pipeline")
-STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "pipeline")  # the kinds that start from a config
+KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "verify", "finalize", "pipeline")
+STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "pipeline")  # the kinds that start from a config
 COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt", "speed", "pitch", "max_jump",
                          "rms_slack", "final_seconds", "final_dt", "final_modes")
+FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle",
+               "w_effort", "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
+               "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions", "final_seconds",
+               "final_dt", "final_modes")
+LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "desaturate": {"name", "kind", "base"},
         "cocontraction": {"name", "kind", "base", *COCONTRACTION_OPTIONS},
+        "fit": {"name", "kind", "base", *FIT_OPTIONS},
         "verify": {"name", "kind", "top", "seconds", "modes", "calibrate", "dt", "unassisted", "speed",
                    "pitch", "resets_on", "first"},
         "finalize": {"name", "kind", "out", "set", "note"},
@@ -103,15 +111,20 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
         if unknown:
             raise ConfigError(f"{where}: unknown key(s) {', '.join(unknown)}; valid keys for {st['kind']} are "
                               f"{', '.join(sorted(KEYS[st['kind']]))}")
-        if st["kind"] == "cocontraction":
-            for key in sorted(set(st) & set(COCONTRACTION_OPTIONS)):
-                v, lists = st[key], key in ("steps", "modes", "speed", "final_modes")
-                ok = (isinstance(v, list) and v and all(isinstance(x, (str if "modes" in key else (int, float)))
-                                                         for x in v)) if lists else (
-                    isinstance(v, (int, float)) and not isinstance(v, bool))
+        if st["kind"] in ("cocontraction", "fit"):
+            for key in sorted(set(st) & set(COCONTRACTION_OPTIONS + FIT_OPTIONS)):
+                v, lists = st[key], key in LIST_OPTIONS
+                if key == "tune_config":
+                    ok = isinstance(v, str) and Path(v).is_file()
+                elif lists:
+                    ok = isinstance(v, list) and v and all(isinstance(x, (str if "modes" in key else (int, float)))
+                                                           for x in v)
+                else:
+                    ok = isinstance(v, (int, float)) and not isinstance(v, bool)
                 if not ok:
-                    raise ConfigError(f"{where}.{key} = {v!r}: expected "
-                                      + ("a non-empty list" if lists else "a number"))
+                    raise ConfigError(f"{where}.{key} = {v!r}: expected " + (
+                        "the path of a tuning config" if key == "tune_config" else
+                        "a non-empty list" if lists else "a number"))
         name = st.get("name")
         if not isinstance(name, str) or not name or "/" in name or name in names:
             raise ConfigError(f"{where}.name = {name!r}: expected a unique name without '/'")
@@ -122,7 +135,7 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
             raise ConfigError(f"{where}: a verify stage needs a tune stage before it (in this file or in a "
                               f"pipeline stage before it)")
         if st["kind"] == "finalize" and not tune_run_dirs(stages[:i], Path("."), RUN_KINDS):
-            raise ConfigError(f"{where}: a finalize stage needs a tune or cocontraction stage before it (in this "
+            raise ConfigError(f"{where}: a finalize stage needs a tune, cocontraction or fit stage before it (in this "
                               f"file or in a pipeline stage before it)")
         if st["kind"] == "pipeline":
             sub = st.get("stages")
@@ -150,7 +163,7 @@ def tune_run_dirs(stages: list[dict], out: Path, kinds: tuple[str, ...] = ("tune
     return runs
 
 
-RUN_KINDS = ("tune", "cocontraction")
+RUN_KINDS = ("tune", "cocontraction", "fit")
 """Stage kinds whose folders the finalize stage lists (their commands and wall times go into the header)."""
 
 
@@ -199,10 +212,10 @@ def stage_command(st: dict, out: Path, previous: Path | None, tune_runs: list[Pa
     if kind == "desaturate":
         dest = out / f"{name}.yaml"
         return py + ["optimize.desaturate", base, "--out", str(dest)], dest
-    if kind == "cocontraction":
+    if kind in ("cocontraction", "fit"):
         dest = out / f"{name}.yaml"
-        cmd = py + ["optimize.cocontraction", base, "--out", str(out / name), "--write", str(dest)] + wk
-        for key in COCONTRACTION_OPTIONS:
+        cmd = py + [f"optimize.{kind}", base, "--out", str(out / name), "--write", str(dest)] + wk
+        for key in COCONTRACTION_OPTIONS if kind == "cocontraction" else FIT_OPTIONS:
             if key in st:
                 v = st[key]
                 cmd += [f"--{key.replace('_', '-')}", *(map(str, v) if isinstance(v, list) else [str(v)])]
@@ -342,7 +355,7 @@ def main(argv: list[str] | None = None) -> int:
             cmd += ["--note", f"pipeline: {how}; "
                               f"{sum(r['wall_s'] for r in record['stages']) / 60:.1f} min before this stage"]
         done = a.out / f"{st['name']}.done.json"
-        if st["kind"] in ("tune", "cocontraction", "pipeline"):
+        if st["kind"] in ("tune", "cocontraction", "fit", "pipeline"):
             tune_runs += tune_run_dirs([st], a.out)
             runs += tune_run_dirs([st], a.out, RUN_KINDS)
         if done.exists():

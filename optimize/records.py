@@ -49,6 +49,20 @@ def _short(v: Any) -> str:
     return r if len(r) <= 60 else r[:57] + "..."
 
 
+def write_result(out: Path, write: Path | None, cfg: Config, note: str, label: str) -> None:
+    """A tool run's result (``optimize.cocontraction``, ``optimize.fit``): ``out/best.yaml`` (as a tune run's, for
+    finalize) and, if given, ``write``, both with the body as a preset reference and ``note`` as the header."""
+    dump_config(cfg, out / "best.yaml", note, reference_body=True)
+    if write is not None:
+        dump_config(cfg, write, note, reference_body=True)
+        print(f"wrote {write} ({label})")
+
+
+def tuned_name(name: str) -> str:
+    """The ``name`` of a tuning run's best.yaml: ``<base>_tuned``, once (a chain of runs does not pile suffixes)."""
+    return name if name.endswith("_tuned") else f"{name}_tuned"
+
+
 def config_hash(cfg: Config) -> str:
     """SHA-256 of the resolved config (every value, body inline; comments and key order do not matter)."""
     from cpgwalk.experiments.cache import without_fast_step  # integrator.fast_dt_s changes no evaluation

@@ -35,7 +35,7 @@ from cpgwalk.shipped import resolve as resolve_path  # a file, else a shipped co
 
 from .executors import EvalPool, Outcome
 from .objective import MEASURE_NAMES, TERM_NAMES, EvalJob, check_objective, evaluate, penalty_result
-from .records import RunFolder, config_diff, config_hash, git_revision
+from .records import RunFolder, config_diff, config_hash, git_revision, tuned_name
 from .settings import (
     DEFAULT_TUNE_CONFIG,
     TuneSettings,
@@ -296,7 +296,7 @@ class Tuner:
         b = st["best"]
         if b is None:
             return
-        cfg = dataclasses.replace(self.space.decode(np.array(b["u"])), name=f"{self.base.name}_tuned")
+        cfg = dataclasses.replace(self.space.decode(np.array(b["u"])), name=tuned_name(self.base.name))
         terms = ", ".join(f"{k} {v:.4g}" for k, v in b["terms"].items())
         header = "\n".join([
             f"cpgwalk tune: best parameters of run {self.folder.path}",

@@ -63,9 +63,10 @@ class Box:
 
 def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
     """Calibrate ``cfg``'s reset phases on its reset-free walk of ``seconds`` (App. A.2), then walk ``seconds``
-    in ``mode`` with them: ``{"summary": ..., "config": calibrated config}`` (summary gains ``reset_jump_rad``,
-    the mean |phase jump| after the 3 s transient, or after ``resets_on_s`` if later, and for a walk that did not
-    fall ``rms_hip_rad``, ``rms_knee_rad``, ``rms_ankle_rad`` against Winter App. A).
+    in ``mode`` with them: ``{"summary": ..., "config": calibrated config, "free": the reset-free walk's
+    summary}`` (summary gains ``reset_jump_rad``, the mean |phase jump| after the 3 s transient, or after
+    ``resets_on_s`` if later, and for a walk that did not fall ``rms_hip_rad``, ``rms_knee_rad``,
+    ``rms_ankle_rad`` against Winter App. A).
 
     ``args`` is ``(cfg, mode, seconds, transient_s, resets_on_s)``; with ``resets_on_s`` > 0 the walk in ``mode``
     switches its resets on only at that time (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`)."""
@@ -79,7 +80,7 @@ def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
         cal = calibration_from(free, cfg, transient_s=transient)
     except ConfigError as exc:
         return {"summary": {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0,
-                            "error": str(exc)}, "config": cfg}
+                            "error": str(exc)}, "config": cfg, "free": summarize(free, transient_s=transient)}
     cc = calibrated_config(cfg, cal, mode)
     traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
     s = summarize(traj, transient_s=transient)
@@ -89,7 +90,7 @@ def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
         s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
     j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
     s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
-    return {"summary": s, "config": cc}
+    return {"summary": s, "config": cc, "free": s if mode == "none" else summarize(free, transient_s=transient)}
 
 
 def candidates(run: Path, top: int, walking_only: bool = True,
@@ -206,7 +207,9 @@ def confirm_fast(tuner, pool, eval_fn, top: int = 8) -> dict:
         ref_cfg = replace(cfg, **{"integrator.dt_s": REFERENCE_DT_S})
         import dataclasses
 
-        ref_cfg = dataclasses.replace(ref_cfg, name=f"{tuner.base.name}_tuned")
+        from .records import tuned_name
+
+        ref_cfg = dataclasses.replace(ref_cfg, name=tuned_name(tuner.base.name))
         dump_config(ref_cfg, folder.best_yaml, header="\n".join([
             f"cpgwalk tune --fast: best parameters of run {folder.path}, confirmed at the reference step",
             f"command: {' '.join(tuner.request.command) or '(python API)'}",

@@ -466,6 +466,21 @@ def test_library_run_with_budget_reports_pending(tmp_path, stand_in):
     assert sum(r["outcome"] == "" for r in rows) == res["stats"]["pending"]
 
 
+def test_a_single_experiment_writes_the_report_of_all_the_folder_holds(tmp_path, stand_in):
+    """``--experiment grid`` alone writes report.md; a later ``posture`` run in the same folder keeps the grid."""
+    s = Settings(grid=SMALL_GRID, modes=["both"], window_s=2.0, early_s=0.3, warmup_s=0.5, leg="left",
+                 require_steady=False, overrides=STAND_IN, max_cells=3, figures=False, quiet=True, seeds=1,
+                 widen="off", reset_phases="config")
+    res = run_experiments([PAPER], "grid", tmp_path, s)
+    text = (tmp_path / "report.md").read_text()
+    assert res["report"] == str(tmp_path / "report.md")
+    assert "## 2  Tolerance of perturbing forces" in text and "Not run (`--experiment grid`)" not in text
+    assert "Not run (`--experiment posture`)" in text
+    run_experiments([PAPER], "posture", tmp_path, s)
+    text2 = (tmp_path / "report.md").read_text()
+    assert "Not run (`--experiment grid`)" not in text2 and "Not run (`--experiment posture`)" not in text2
+
+
 def test_experiment_code_does_not_import_gymnasium_cma_or_sb3(import_probe):
     """The experiments run with gymnasium, cma, sb3 and torch unimportable, and load none of them."""
     heavy = ("gymnasium", "cma", "stable_baselines3", "torch")

@@ -26,7 +26,10 @@ def _write(tmp_path: Path, stages: list) -> Path:
 @pytest.mark.parametrize("stages, msg", [
     ([], "non-empty list"),
     ([{"name": "a", "kind": "bake"}],
-     r"kind = 'bake': allowed values are tune, calibrate, desaturate, cocontraction, verify, finalize, pipeline"),
+     r"kind = 'bake': allowed values are tune, calibrate, desaturate, cocontraction, fit, verify, finalize, pipeline"),
+    ([{"name": "a", "kind": "fit", "base": "x.yaml", "joints": 2}], r"joints = 2: expected a non-empty list"),
+    ([{"name": "a", "kind": "fit", "base": "x.yaml", "tune_config": "no/such.yaml"}],
+     "tune_config = 'no/such.yaml': expected the path of a tuning config"),
     ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),
     ([{"name": "a", "kind": "tune", "tune_config": "t"}], "first stage needs a config file"),
     ([{"name": "a/b", "kind": "finalize", "out": "x"}], "unique name"),
@@ -390,43 +393,58 @@ def test_chain_options_are_checked_in_one_line(tmp_path):
     for args, msg in (([str(sub), "--base", str(tmp_path / "missing.yaml")], "--base " + str(tmp_path / "missing.yaml")
                        + ": no such file"),
                       ([str(finalize_only), "--base", str(sub)],
-                       "a finalize stage needs a tune or cocontraction stage before it")):
+                       "a finalize stage needs a tune, cocontraction or fit stage before it")):
         r = subprocess.run([sys.executable, "-m", "optimize.pipeline", *args, "--out", str(tmp_path / "p")],
                            capture_output=True, text=True, cwd=ROOT)
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
         assert not (tmp_path / "p").exists()
 
 
+def test_a_fit_stage_runs_optimize_fit_and_counts_as_a_run(tmp_path):
+    stages = _write(tmp_path, [
+        {"name": "lm", "kind": "fit", "base": "configs/tuned.yaml", "iterations": 3, "joints": [1, 2, 2],
+         "fractions": [1, 0.5], "resets_on": 8},
+        {"name": "fin", "kind": "finalize", "out": str(tmp_path / "out.yaml")}])
+    r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(stages), "--out", str(tmp_path / "p"),
+                        "--dry-run", "--workers", "2"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    first, fin = r.stdout.splitlines()[:2]
+    assert (f"-m optimize.fit configs/tuned.yaml --out {tmp_path / 'p' / 'lm'} --write {tmp_path / 'p' / 'lm.yaml'}"
+            " --workers 2 --iterations 3 --resets-on 8 --joints 1 2 2 --fractions 1 0.5") in first, first
+    assert f"optimize.finalize {tmp_path / 'p' / 'lm'} --out" in fin and f"--config {tmp_path / 'p' / 'lm.yaml'}" in fin
+
+
 def test_shipped_chain_from_paper_threads_every_link(tmp_path):
     """configs/pipeline_paper.yaml (dry run): each link starts from the config the link before hands on, each
     link's finalize writes into the chain's folder (not into configs/), and the last finalize lists the tune
-    tune stages of all links and the cocontraction stages of the last two."""
+    tune stages of all links, the cocontraction stages of the cocontraction and vmax links and the fit stages of
+    the last."""
     out = tmp_path / "p"
     r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(ROOT / "configs" / "pipeline_paper.yaml"),
                         "--out", str(out), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     lines = [ln for ln in r.stdout.splitlines() if not ln.startswith("pipeline finished")]
-    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction", "vmax"]
+    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction", "vmax", "fit"]
     heads = [ln for ln in lines if ln.split()[2] == "optimize.pipeline"]
     assert [h.split("--out ")[1].split()[0] for h in heads] == [str(out / k) for k in links]
     bases = [h.split("--base ")[1].split()[0] for h in heads]
     assert bases == ["configs/paper.yaml"] + [str(out / f"{k}.yaml") for k in links[:-1]]
     for k, base in zip(links, bases, strict=True):  # the link's first command starts from that base
         first = lines[lines.index(next(h for h in heads if f"--out {out / k} " in h)) + 1]
-        tool = "optimize.cocontraction" if k == "cocontraction" else "tune"
+        tool = {"cocontraction": "optimize.cocontraction", "fit": "optimize.fit"}.get(k, "tune")
         assert f"{tool} {base} " in first, first
     finals = [ln for ln in lines if "optimize.finalize" in ln]
-    assert len(finals) == 9
+    assert len(finals) == 10
     written = [ln.split("optimize.finalize ")[1].split(" --out ")[1].split()[0] for ln in finals]
-    assert written[:8] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
-    assert written[8] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
+    assert written[:9] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
+    assert written[9] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
     n_tune = sum(1 for ln in lines if "cpgwalk.cli tune " in ln)
     last = finals[-1].split("optimize.finalize ")[1].split(" --out")[0].split()
-    assert len(last) == n_tune + 2 == 36 and last[0] == str(out / "nonneutral" / "walk")
-    assert last[-10:] == [str(out / "cocontraction" / "lower")] + [
+    assert len(last) == n_tune + 3 == 38 and last[0] == str(out / "nonneutral" / "walk")
+    assert last[-12:] == [str(out / "cocontraction" / "lower")] + [
         str(out / "vmax" / s) for s in ("vmax12", "vmax14", "vmax16", "vmax18", "vmax20", "settle", "kinematics",
-                                         "ankle", "lower")]
-    assert f"--config {out / 'vmax.yaml'}" in finals[-1]
+                                         "ankle", "lower")] + [str(out / "fit" / s) for s in ("fit1", "start1")]
+    assert f"--config {out / 'fit.yaml'}" in finals[-1]
     # the chain's stage_set reaches the linked file: the stiff link's verify takes the chain's speed box
     stiff_verify = next(ln for ln in lines if "optimize.verify" in ln and f"{out / 'stiff' / 'neutral'}" in ln)
     assert "--speed 1.0 1.6" in stiff_verify, stiff_verify

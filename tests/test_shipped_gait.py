@@ -1,12 +1,17 @@
 """The shipped gaits (configs/tuned.yaml, configs/tuned_stiff.yaml, configs/tuned_knee.yaml, ...) at the reference
 step of 0.1 ms, 60 s from the shipped initial state.
 
-The default configs/tuned.yaml (configs/pipeline_vmax.yaml, from tuned_cocontraction, session 12; on the body preset
+The default configs/tuned.yaml (configs/pipeline_fit.yaml, from tuned_vmax, session 13; on the body preset
 body/winter_h0918_vmax20.yaml) walks 60 s in every mode with neutral resets from t = 0 within the bounds of
-``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5 m/s), with its knee and ankle closer to Winter, its swing
-knee more flexed and its heel lower in mid-stance than tuned_cocontraction's, its hip no more than 0.04 rad further
-from Winter and its effort no more than 0.15 higher; what this file expects of the default is in the ``DEFAULT_*``
+``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5 m/s), with its knee at least 0.03 rad closer to Winter and
+its swing knee at least 0.1 rad more flexed than tuned_vmax's, its hip no more than 0.015 and its ankle no more
+than 0.02 rad further from Winter, at no more effort; what this file expects of the default is in the ``DEFAULT_*``
 block below, the one place to re-pin when it changes.
+
+configs/tuned_vmax.yaml (configs/pipeline_vmax.yaml, from tuned_cocontraction; the default of session 12) walks 60 s
+in every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with its knee and ankle closer to Winter, its swing
+knee more flexed and its heel lower in mid-stance than tuned_cocontraction's, its hip no more than 0.04 rad further
+from Winter and its effort no more than 0.15 higher.
 
 configs/tuned_cocontraction.yaml (configs/pipeline_cocontraction.yaml, from tuned_heel; the default of session 11)
 walks 60 s in every mode with neutral resets from t = 0 at 1.3-1.6 m/s, at least 0.5 less effort (sum of a^2) than
@@ -55,11 +60,12 @@ DEFAULT = CONFIGS / "tuned.yaml"
 DEFAULT_WALK = (1.3, 0.2, 100)  # its 60 s walks: lowest speed [m/s] (issue 14's bound), largest |trunk pitch| [rad],
 #                                 fewest cycles
 DEFAULT_BODY = "winter_h0918_vmax20"  # its body preset
-DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2 (its speed, 1.39 m/s, passes)"
+DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1 (speed 1.32-1.35 m/s passes)"
 """The strict-xfail reason of its issue-14 bounds; None once it meets them."""
 # ----
 
-COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11, the start of the default's pipeline
+VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12, the start of the default's pipeline
+COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11
 HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10
 STIFF = CONFIGS / "tuned_stiff.yaml"  # the default up to session 8
 KNEE = CONFIGS / "tuned_knee.yaml"
@@ -94,7 +100,8 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS) for mode in MODES]
+    jobs = [(path, mode) for path in (DEFAULT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS)
+            for mode in MODES]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
@@ -109,7 +116,7 @@ def knee_summaries(walks) -> dict:
     return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
-@pytest.mark.parametrize("path", [DEFAULT, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [DEFAULT, VMAX, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
 def test_the_shipped_config_is_the_reference_step_and_flat_ground(path):
     cfg = load_config(path)
     assert cfg.integrator.dt_s == 1e-4 and cfg.integrator.method == "rk4"
@@ -141,7 +148,8 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
-NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, COCONTRACTION: (1.3, 0.3, 100), HEEL: (1.3, 0.3, 100), KNEE: (1.0, 0.2, 100),
+NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, VMAX: (1.3, 0.2, 100), COCONTRACTION: (1.3, 0.3, 100), HEEL: (1.3, 0.3, 100),
+                 KNEE: (1.0, 0.2, 100),
                  ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
 
 
@@ -215,14 +223,14 @@ def test_the_cocontraction_gait_lowers_the_effort_of_the_heel_gait_at_its_kinema
         _assert_closer_to_winter(new, stiff)
 
 
-def test_the_default_is_closer_to_winter_at_the_knee_and_ankle_than_the_cocontraction_gait(walks):
-    """Why configs/pipeline_vmax.yaml's gait became the default (session 12), against tuned_cocontraction in every
+def test_the_vmax_gait_is_closer_to_winter_at_the_knee_and_ankle_than_the_cocontraction_gait(walks):
+    """Why configs/pipeline_vmax.yaml's gait became the default of session 12, against tuned_cocontraction in every
     mode (README: RMS knee 0.30 against 0.34, ankle 0.19 against 0.27 rad; swing knee peak 0.79 against 0.60 rad;
     heel 40 against 60 mm in mid-stance), and what it gave up (hip 0.20 against 0.17 rad; effort 4.17 against
     4.10). Its body is the preset with the faster plantarflexors."""
-    assert load_config(DEFAULT).body.preset == DEFAULT_BODY
+    assert load_config(VMAX).body.preset == "winter_h0918_vmax20"
     for mode in MODES:
-        new, old = walks[(DEFAULT, mode)], walks[(COCONTRACTION, mode)]
+        new, old = walks[(VMAX, mode)], walks[(COCONTRACTION, mode)]
         assert new["rms"]["knee"] < old["rms"]["knee"] - 0.025
         assert new["rms"]["ankle"] < old["rms"]["ankle"] - 0.05
         assert new["swing_knee_peak_rad"] < old["swing_knee_peak_rad"] - 0.1  # flexion is negative
@@ -231,10 +239,25 @@ def test_the_default_is_closer_to_winter_at_the_knee_and_ankle_than_the_cocontra
         assert new["mean_activation_sq"] <= old["mean_activation_sq"] + 0.15
 
 
+def test_the_default_flexes_its_knee_closer_to_winter_than_the_vmax_gait(walks):
+    """Why configs/pipeline_fit.yaml's gait became the default (session 13), against tuned_vmax in every mode (README:
+    knee RMS 0.26 against 0.30 rad, swing knee peak 0.96 against 0.79 rad), and what it gave up (hip 0.20-0.21
+    against 0.20 rad, ankle 0.20 against 0.19 rad). Its body is the preset with the faster plantarflexors."""
+    assert load_config(DEFAULT).body.preset == DEFAULT_BODY
+    for mode in MODES:
+        new, old = walks[(DEFAULT, mode)], walks[(VMAX, mode)]
+        assert new["rms"]["knee"] < old["rms"]["knee"] - 0.03
+        assert new["swing_knee_peak_rad"] < old["swing_knee_peak_rad"] - 0.1  # flexion is negative
+        assert new["rms"]["hip"] <= old["rms"]["hip"] + 0.015
+        assert new["rms"]["ankle"] <= old["rms"]["ankle"] + 0.02
+        assert new["mean_activation_sq"] <= old["mean_activation_sq"]
+
+
 @pytest.mark.parametrize("path, mode", [
     pytest.param(path, mode, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [],
                  id=f"{path.stem}-{mode}")
     for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
+                         (VMAX, "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2"),
                          (COCONTRACTION, "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1"),
                          (HEEL, "issue 14 open: RMS hip 0.18, knee 0.33, ankle 0.26 rad, effort 5.0"),
                          (STIFF, "issue 14 open: the default up to session 8 is stiff-kneed (README, status)"),

@@ -252,6 +252,14 @@ def test_run_folder_contents(serial_run, paper, tiny_tune):
     np.testing.assert_allclose(space.values(cfg), [float(row[n]) for n in space.names], rtol=1e-12)
     assert "command:" in f.best_yaml.read_text().splitlines()[1]
     assert cfg.integrator.dt_s == DT and load_config(f.config).integrator.dt_s == DT
+    assert cfg.name == f"{load_config(f.config).name}_tuned"
+
+
+def test_a_chained_run_keeps_one_tuned_suffix():
+    from optimize.records import tuned_name
+
+    assert tuned_name("paper") == "paper_tuned"
+    assert tuned_name(tuned_name("paper")) == "paper_tuned"
 
 
 def test_resume_after_kill_reproduces_the_uninterrupted_run(tmp_path, tiny_tune):

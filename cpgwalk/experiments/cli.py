@@ -22,7 +22,8 @@ issue 15, ``docs/robustness/``)::
     cpgwalk robustness configs/tuned_stiff.yaml --experiment all --out docs/robustness --workers 2
 
 NAME is one of posture (Fig. 6), grid (Fig. 7), recovery (Fig. 8), kphi (Fig. 9), thresholds (mass and slope,
-Figs. 10-12), report (rebuild ``DIR/report.md`` from what is there) or all (everything, then the report).
+Figs. 10-12), report (rebuild ``DIR/report.md`` from what is there) or all (everything). Every run rewrites
+``DIR/report.md`` from all the experiments ``DIR`` holds, so ``grid`` then ``thresholds`` give one report of both.
 Re-running the same command reuses every finished cell in ``DIR/cells.jsonl``; ``--max-cells N`` stops after N
 new cells (run again to continue). Exit codes: 0 done, 1 done but cells are still pending (budget), 2 bad
 usage (nothing written).
@@ -197,6 +198,10 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         from .confirm import record
 
         record(args.out, fast_info(load_config(args.configs[0], overrides), False), None)
+        if res.get("report"):  # again, now that run.json holds the integration step
+            from .report import build_report
+
+            res["report"] = str(build_report(args.out))
     st = res.get("stats") or {}
     if not args.quiet:
         print(f"robustness {name}: {st.get('computed', 0)} cells computed, {st.get('cached', 0)} reused, "

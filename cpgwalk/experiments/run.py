@@ -282,12 +282,10 @@ def run_experiments(configs: Sequence[str | os.PathLike], experiment: str, out: 
                     wall_s=time.perf_counter() - t0,
                     stats={"total": st.total, "cached": st.cached, "computed": st.computed, "pending": st.pending})
     _merge_run_json(out, run_info, name)
-    report = None
-    if name == "all":
-        from .report import build_report
+    from .report import build_report  # every run rebuilds the report from all that ``out`` holds
 
-        report = str(build_report(out))
-        log(f"report: {report}")
+    report = str(build_report(out))
+    log(f"report: {report}")
     return {"experiments": results, "stats": run_info["stats"], "report": report, "wall_s": run_info["wall_s"]}
 
 

@@ -1,0 +1,195 @@
+"""The Levenberg-Marquardt fit to Winter's cycle (:mod:`optimize.fit`): residuals, Jacobian, step, runs.
+
+What is checked against an independent reference:
+
+* the residual vector's joint part squares to the mean over both legs of the RMS errors that
+  :func:`cpgwalk.plots.rms_vs_winter` gives for the same walk's mean cycles, and its last four entries are the
+  speed, cycle, effort and pitch measured by hand from the trajectory;
+* the forward-difference Jacobian of an affine residual is its matrix;
+* the step solves the damped normal equations when no bound is active (linear algebra), and keeps to the trust
+  radius and to [0, 1] when they are;
+* a small run (8 s walks at 0.5 ms): its cost never rises, every accepted gait passes its check again, an
+  interrupted and resumed run writes the same files, and bad options get one clear line and write nothing.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from cpgwalk.config import ConfigError, load_config, replace
+from optimize import fit
+
+SMALL = fit.FitSettings(seconds=8.0, transient=3.0, dt=5e-4, check_seconds=12.0, resets_on=5.0, iterations=2,
+                        speed=(1.2, 1.6))
+
+
+@pytest.fixture(scope="module")
+def tuned():  # the start of the default's pipeline (configs/pipeline_fit.yaml)
+    return load_config("tuned_vmax")
+
+
+def test_residuals_square_to_the_rms_of_both_legs(tuned):
+    from cpgwalk.measures import exact_mean
+    from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
+    from cpgwalk.sim.simulator import Simulator
+
+    s = fit.FitSettings(seconds=8.0, transient=3.0, dt=5e-4, joints={"hip": 1.0, "knee": 2.0, "ankle": 0.5})
+    r, info = fit.residuals(tuned, s)
+    assert r is not None and info["status"] == "walking"
+    tr = Simulator(replace(tuned, **{"nervous.phase_reset.mode": "none", "integrator.dt_s": 5e-4})).rollout(8.0)
+    want = 0.0
+    for leg in (0, 1):
+        rms = rms_vs_winter(mean_joint_cycle(tr, leg=leg, cycles=leg_cycles(tr, 3.0, leg, fallback=False)))
+        want += sum((s.joints[j] * rms[j]) ** 2 for j in fit.JOINTS) / 2
+    assert float(np.sum(r[:-4] ** 2)) == pytest.approx(want, rel=1e-9)
+    late = tr.t >= 3.0
+    v = (tr.com[late, 0][-1] - tr.com[late, 0][0]) / (tr.t[late][-1] - tr.t[late][0])
+    effort = float(np.mean(np.sum(tr.act[late] ** 2, axis=1)))
+    assert r[-4] == pytest.approx(s.w_speed * (v - 1.4), rel=1e-9)
+    assert r[-2] == pytest.approx(s.w_effort * effort, rel=1e-9)
+    assert r[-1] == pytest.approx(s.w_pitch * exact_mean(tr.trunk_pitch[late]), rel=1e-9)
+    from cpgwalk.measures import steps
+
+    cycles = np.concatenate([np.diff(c)[c[:-1] >= 3.0] for c in (steps(tr, 0)[0], steps(tr, 1)[0])])
+    assert 0.9 < cycles.mean() < 1.1 and r[-3] == pytest.approx(s.w_cycle * (cycles.mean() - 1.0), rel=1e-9)
+
+
+def test_the_jacobian_of_an_affine_residual_is_its_matrix(tuned, monkeypatch):
+    space = fit._space(tuned, "configs/tune_ankle.yaml")
+    rng = np.random.default_rng(3)
+    M = rng.standard_normal((7, space.n))
+    c = rng.standard_normal(7)
+
+    def affine(cfg, s):
+        return M @ space.encode(cfg) + c, {"status": "walking"}
+
+    monkeypatch.setattr(fit, "residuals", affine)
+    u = np.clip(space.x0, 0.0, 1.0)
+    u[0] = 1.0  # at the upper bound: a backward difference
+    J, zero = fit.jacobian(space, u, M @ u + c, SMALL, workers=1)
+    assert zero == 0
+    np.testing.assert_allclose(J, M, rtol=1e-6, atol=1e-6)
+
+
+def test_the_step_solves_the_damped_normal_equations():
+    rng = np.random.default_rng(0)
+    J, r = rng.standard_normal((30, 5)), rng.standard_normal(30)
+    u = np.full(5, 0.5)
+    mu = 0.1
+    d = fit.lm_step(J, r, u, radius=10.0, damping=mu)
+    want = np.linalg.solve(J.T @ J + mu * np.eye(5), -J.T @ r)
+    if np.all(np.abs(want) < 0.5):  # no bound active: the unconstrained solution
+        np.testing.assert_allclose(d, want, atol=1e-9)
+    small = fit.lm_step(J, r, u, radius=0.01, damping=mu)
+    assert np.all(np.abs(small) <= 0.01 + 1e-12)
+    edge = fit.lm_step(J, r, np.array([0.0, 1.0, 0.5, 0.5, 0.5]), radius=0.3, damping=mu)
+    assert edge[0] >= 0.0 and edge[1] <= 0.0
+
+
+@pytest.fixture(scope="module")
+def straight(tmp_path_factory, tuned):
+    out = tmp_path_factory.mktemp("fit") / "straight"
+    files = fit.run(tuned, out, SMALL, workers=1)
+    return out, files
+
+
+def test_a_small_run_lowers_the_cost_and_its_gaits_pass_their_check(straight):
+    out, files = straight
+    rows = [json.loads(line) for line in (out / "iterations.jsonl").read_text().splitlines()]
+    assert [r["iteration"] for r in rows] == list(range(len(rows)))
+    costs = [r["cost"] for r in rows]
+    assert all(b <= a for a, b in zip(costs[:-1], costs[1:], strict=True)), costs
+    assert len(files) >= 2, "no iteration accepted (the small run should accept one)"
+    assert costs[-1] < costs[0]
+    for row in rows[1:]:
+        if row["accepted"]:
+            assert row["cost"] < row["cost_before"]
+            assert any(c["passed"] and c["cost"] == row["cost"] for c in row["candidates"])
+    last = fit._candidate_job((load_config(files[-1]), SMALL))
+    assert last["passed"], last["fails"]
+    assert float(np.sum(np.asarray(last["r"]) ** 2)) == pytest.approx(costs[-1], rel=1e-12)
+
+
+def test_an_interrupted_and_resumed_run_writes_the_same_files(straight, tmp_path, monkeypatch, tuned):
+    out0, files0 = straight
+    out = tmp_path / "resumed"
+    real = fit.atomic_write_text
+    calls = {"n": 0}
+
+    def dying(path, text):
+        if path.name == "state.json" and '"iteration": 1,' in text and calls["n"] == 0:
+            calls["n"] += 1
+            raise KeyboardInterrupt  # iteration 1's files exist; state.json still says iteration 0
+        return real(path, text)
+
+    monkeypatch.setattr(fit, "atomic_write_text", dying)
+    with pytest.raises(KeyboardInterrupt):
+        fit.run(tuned, out, SMALL, workers=1)
+    monkeypatch.setattr(fit, "atomic_write_text", real)
+    with open(out / "iterations.jsonl", "a") as fh:
+        fh.write('{"iteration": 2, "cos')  # and a line torn by the kill
+    files = fit.run(tuned, out, SMALL, workers=1)
+    assert [f.name for f in files] == [f.name for f in files0]
+    for a, b in zip(files, files0, strict=True):
+        assert a.read_text() == b.read_text()
+    strip = [{k: v for k, v in json.loads(x).items() if k != "wall_s"}
+             for x in (out / "iterations.jsonl").read_text().splitlines()]
+    want = [{k: v for k, v in json.loads(x).items() if k != "wall_s"}
+            for x in (out0 / "iterations.jsonl").read_text().splitlines()]
+    assert strip == want
+
+
+def test_a_resume_with_other_options_or_start_is_refused(straight, tmp_path):
+    out0, _ = straight
+    with pytest.raises(ConfigError, match="seconds = 8.0, now 9.0"):
+        fit.run(load_config("tuned_vmax"), out0, dataclasses.replace(SMALL, seconds=9.0), workers=1)
+    with pytest.raises(ConfigError, match="another start config"):
+        fit.run(load_config("tuned_heel"), out0, SMALL, workers=1)
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    (bad / "state.json").write_text("{not json")
+    with pytest.raises(ConfigError, match="not a fit state file"):
+        fit.run(load_config("tuned_vmax"), bad, SMALL, workers=1)
+
+
+@pytest.mark.parametrize("args, msg", [
+    (["--seconds", "-1"], "--seconds -1.0"),
+    (["--transient", "10"], "--transient 10.0"),
+    (["--radius", "0.5"], "--radius 0.5"),
+    (["--fractions", "0.5", "1"], "--fractions"),
+    (["--joints", "0", "0", "0"], "--joints"),
+    (["--resets-on", "40"], "--resets-on 40.0"),
+    (["--speed", "1.5", "1.3"], "--speed 1.5 1.3"),
+    (["--tune-config", "no/such.yaml"], "--tune-config no/such.yaml"),
+    (["--final-dt", "0.01"], "--final-dt 0.01"),
+])
+def test_bad_options_are_one_clear_line_and_write_nothing(tmp_path, capsys, args, msg):
+    out = tmp_path / "x"
+    assert fit.main(["tuned_vmax", "--out", str(out), *args]) == 2
+    err = capsys.readouterr().err
+    assert msg in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()
+
+
+def test_the_command_writes_its_gait_and_finalize_lists_the_run(tmp_path, capsys):
+    from optimize.finalize import main as finalize
+
+    out, gait, shipped = tmp_path / "run", tmp_path / "gait.yaml", tmp_path / "shipped.yaml"
+    small = ["--seconds", "8", "--transient", "3", "--dt", "5e-4", "--check-seconds", "12", "--resets-on", "5",
+             "--iterations", "1", "--speed", "1.2", "1.6", "--final-seconds", "8", "--final-dt", "5e-4",
+             "--final-modes", "none", "--workers", "1"]
+    assert fit.main(["tuned_vmax", "--out", str(out), "--write", str(gait), *small]) == 0
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["passed"] is not None and meta["final_check"][0]["passed"]
+    assert meta["wall_s"] > json.loads((out / "state.json").read_text())["wall_s"] > 0.0  # search, then final check
+    assert (out / "best.yaml").read_text() == gait.read_text()
+    assert finalize([str(out), "--out", str(shipped), "--config", str(gait)]) == 0
+    head = shipped.read_text().split("\nname:")[0]
+    assert "Produced by optimize.fit from tuned_vmax" in head
+    assert f"Levenberg-Marquardt fit to Winter's cycle, {meta['accepted']} accepted iterations" in head
+    assert math.isclose(load_config(shipped).integrator.dt_s, 1e-4)
