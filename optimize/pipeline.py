@@ -48,7 +48,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from cpgwalk.config import ConfigError, read_yaml
+from cpgwalk.config import RESET_MODES, ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
 from .finalize import tune_elapsed
@@ -125,6 +125,11 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     raise ConfigError(f"{where}.{key} = {v!r}: expected " + (
                         "the path of a tuning config" if key == "tune_config" else
                         "a non-empty list" if lists else "a number"))
+        for key in ("modes", "final_modes"):  # every stage kind's lists of reset modes
+            v = st.get(key)
+            if v is not None and not (isinstance(v, list) and v and all(m in RESET_MODES for m in v)):
+                raise ConfigError(f"{where}.{key} = {v!r}: expected a non-empty list of {', '.join(RESET_MODES)} "
+                                  f"(quote \"off\": YAML reads a bare off as false)")
         name = st.get("name")
         if not isinstance(name, str) or not name or "/" in name or name in names:
             raise ConfigError(f"{where}.name = {name!r}: expected a unique name without '/'")
