@@ -160,8 +160,8 @@ def mean_joint_cycle(traj: Trajectory, transient_s: float = 1.0, leg: int = 0,
     return out
 
 
-def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
-    """RMS error of each joint angle of a (mean) simulated gait cycle against Winter's cycle.
+def winter_difference(cycle: dict, source: str = "appendixA") -> dict[str, np.ndarray | None]:
+    """Each joint angle of a (mean) simulated gait cycle minus Winter's, on Winter's 1 % grid.
 
     Parameters
     ----------
@@ -174,15 +174,15 @@ def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
     Returns
     -------
     dict
-        ``{"hip": e, "knee": e, "ankle": e}``: sqrt(mean((sim - Winter)^2)) over the samples of Winter's 1 %
-        grid [rad]; NaN when the simulated curve is missing or all NaN.
+        ``{"hip": d, "knee": d, "ankle": d}``, each (101,) [rad] (NaN where the simulated curve is), or None for a
+        joint the cycle lacks.
     """
     ref = winter_cycle(source)
-    out = {}
+    out: dict[str, np.ndarray | None] = {}
     for j in JOINTS:
         y = cycle.get(j) if hasattr(cycle, "get") else None
         if y is None:
-            out[j] = math.nan
+            out[j] = None
             continue
         y = np.asarray(y, float)
         pct = np.asarray(cycle["pct"], float) if "pct" in cycle else np.linspace(0.0, 100.0, len(y))
@@ -190,8 +190,26 @@ def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
             raise ValueError(f"{j}: {y.shape[0]} samples but pct has {pct.shape[0]}")
         ysim = y if (len(pct) == len(ref["pct"]) and np.allclose(pct, ref["pct"])) \
             else np.interp(ref["pct"], pct, y)
-        d = ysim - ref[j]
-        d = d[np.isfinite(d)]
+        out[j] = ysim - ref[j]
+    return out
+
+
+def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
+    """RMS error of each joint angle of a (mean) simulated gait cycle against Winter's cycle.
+
+    Parameters
+    ----------
+    cycle, source : as :func:`winter_difference`
+
+    Returns
+    -------
+    dict
+        ``{"hip": e, "knee": e, "ankle": e}``: sqrt(mean((sim - Winter)^2)) over the samples of Winter's 1 %
+        grid [rad]; NaN when the simulated curve is missing or all NaN.
+    """
+    out = {}
+    for j, d in winter_difference(cycle, source).items():
+        d = d[np.isfinite(d)] if d is not None else np.zeros(0)
         out[j] = float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
     return out
 

@@ -136,8 +136,7 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     """The residual vector of step 1 (``None`` when the walk falls or has under two cycles per leg) and
     ``{"status", "walked_s", "rms": {leg: {joint: rad}}, "speed_mps", "cycle_s", "effort", "pitch_rad"}``."""
     from cpgwalk.measures import exact_mean, gait_cycles
-    from cpgwalk.plots import leg_cycles, mean_joint_cycle
-    from cpgwalk.reference import winter_cycle
+    from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter, winter_difference
     from cpgwalk.sim.simulator import Simulator
 
     c = replace(cfg, **{"nervous.phase_reset.mode": "none", "integrator.dt_s": s.dt})
@@ -145,7 +144,6 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     info: dict = {"status": tr.status, "walked_s": float(tr.end_time - tr.start_time)}
     if tr.status != "walking":
         return None, info
-    ref = winter_cycle("appendixA")
     parts, rms = [], {}
     for leg, side in ((0, "right"), (1, "left")):
         cyc = leg_cycles(tr, s.transient, leg, fallback=False)
@@ -153,9 +151,9 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
             info["status"] = f"{cyc.n} cycle(s) of the {side} leg after {s.transient:g} s"
             return None, info
         mc = mean_joint_cycle(tr, leg=leg, cycles=cyc)
-        d = {j: np.interp(ref["pct"], mc["pct"], mc[j]) - ref[j] for j in JOINTS}
-        rms[side] = {j: float(np.sqrt(np.mean(d[j] ** 2))) for j in JOINTS}
-        parts += [s.joints.get(j, 0.0) * d[j] / math.sqrt(2 * len(ref["pct"])) for j in JOINTS]
+        d = winter_difference(mc)
+        rms[side] = rms_vs_winter(mc)
+        parts += [s.joints.get(j, 0.0) * d[j] / math.sqrt(2 * len(d[j])) for j in JOINTS]
     late = tr.t >= tr.start_time + s.transient
     t, x = tr.t[late], tr.com[late, 0]
     speed = float((x[-1] - x[0]) / (t[-1] - t[0]))
@@ -203,7 +201,7 @@ def jacobian(space, u: np.ndarray, r0: np.ndarray, s: FitSettings, workers: int 
     from cpgwalk.sim.batch import map_jobs
 
     steps = np.where(u + s.h <= 1.0, s.h, -s.h)
-    us = [u + steps[i] * np.eye(space.n)[i] for i in range(space.n)]
+    us = [u + steps[i] * (np.arange(space.n) == i) for i in range(space.n)]
     res = map_jobs(_residual_job, [(space.decode(x), s) for x in us], workers=workers)
     J = np.zeros((len(r0), space.n))
     bad = 0

@@ -116,9 +116,10 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                 v, lists = st[key], key in LIST_OPTIONS
                 if key == "tune_config":
                     ok = isinstance(v, str) and Path(v).is_file()
+                elif key in ("modes", "final_modes"):
+                    continue  # checked for every stage kind below
                 elif lists:
-                    ok = isinstance(v, list) and v and all(isinstance(x, (str if "modes" in key else (int, float)))
-                                                           for x in v)
+                    ok = isinstance(v, list) and v and all(isinstance(x, (int, float)) for x in v)
                 else:
                     ok = isinstance(v, (int, float)) and not isinstance(v, bool)
                 if not ok:
