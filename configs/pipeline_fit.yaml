@@ -1,7 +1,8 @@
 # Session 13: the default's steady cycle fitted to Winter's (optimize.fit, Levenberg-Marquardt), alternating with
 # a short CMA-ES stage that makes the fitted gait walk from the initial state again. Run by
 #   python -m optimize.pipeline configs/pipeline_fit.yaml --out runs/pipeline_fit --workers 2
-# then cp runs/pipeline_fit/tuned.yaml configs/tuned.yaml. It is the ninth link of configs/pipeline_paper.yaml.
+# then cp runs/pipeline_fit/tuned.yaml configs/tuned.yaml (session 13; now configs/tuned_fit.yaml). It is the ninth
+# link of configs/pipeline_paper.yaml.
 # 1. fit1: optimize.fit from tuned_vmax (the session-12 default); every step is checked 30 s without resets and
 #    30 s in mode both with the resets switched on at 8 s (its steady reset loop; from the initial state almost
 #    every step falls, README "The fit to Winter's cycle"); 8 candidate steps per iteration; the last accepted

@@ -1,10 +1,10 @@
 # The shipped default configs/tuned.yaml from the paper's App. A values (configs/paper.yaml) in one command
-# (issue 14, item 4): the nine stage files that made it, chained (stage kind `pipeline`: each starts from the
+# (issue 14, item 4): the ten stage files that made it, chained (stage kind `pipeline`: each starts from the
 # config the one before hands on, and its finalize stage writes into this pipeline's folder). Run by
 #   python -m optimize.pipeline configs/pipeline_paper.yaml --out runs/pipeline_paper --workers 2
 # Resumable: the same command again skips finished stages (at any depth) and resumes an interrupted tune stage.
 # Wall times of the links when each was run alone on this 2-core machine: 26.4 + 21.8 + 21.3 + 38.9 + 11.5 + 18.2
-# + 3.5 + 28.9 + 7.0 = about 178 min, against the issue's 60 min budget (and on today's code the chain stops at
+# + 3.5 + 28.9 + 7.0 + 14.0 = about 192 min, against the issue's 60 min budget (and on today's code the chain stops at
 # the ankle link, README: tuning pipeline, step 10). Two links set a few weights by hand at their start
 # (configs/pipeline_human.yaml: RF's late-swing pulses cut; configs/pipeline_ankle.yaml: SO's and GC's pulse 5
 # cut, TA's swing pulse lowered): those values were read off the gaits the links first ran on, so on a chain
@@ -41,9 +41,12 @@ stages:
   - name: vmax                  # -> tuned_vmax (SO's and GC's v_max raised to 20 l_opt/s, then re-tuned for
     kind: pipeline              #  Winter's kinematics; the default of session 12)
     stages: configs/pipeline_vmax.yaml
-  - name: fit                   # -> tuned (the cycle fitted to Winter's by optimize.fit, alternating with short
+  - name: fit                   # -> tuned_fit (the cycle fitted to Winter's by optimize.fit, alternating with short
     kind: pipeline              #  CMA-ES stages that keep it walking from the initial state; session 13)
     stages: configs/pipeline_fit.yaml
+  - name: window                # -> tuned (the resetting gait moved away from the edge of its reset-phase window by
+    kind: pipeline              #  CMA-ES stages that also walk it with shifted reset phases; session 14)
+    stages: configs/pipeline_window.yaml
   - name: finalize
     kind: finalize
     out: runs/pipeline_paper/tuned.yaml

@@ -1,107 +1,108 @@
-# Produced by cpgwalk tune (CMA-ES) and optimize.fit from configs/tuned_vmax.yaml, in these stages (README: tuning pipeline):
-# runs/pipeline_fit/fit1: Levenberg-Marquardt fit to Winter's cycle, 7 accepted iterations, 263 s wall, shipped iter_007.yaml
-#   command: python -m optimize.fit configs/tuned_vmax.yaml --out runs/pipeline_fit/fit1 --write runs/pipeline_fit/fit1.yaml --workers 2 --min-radius 0.0001 --iterations 25 --resets-on 8 --fractions 1 0.75 0.5 0.35 0.25 0.18 0.125 0.06 --final-seconds 30 --final-modes none
-# runs/pipeline_fit/start1: 64 parameters, popsize 24, seed 91, dt 0.00025 s; 30 generations, 720 evaluations, 131 s wall, best cost 621.5
-#   command: cpgwalk tune runs/pipeline_fit/fit1.yaml --tune-config configs/tune_ankle.yaml --out runs/pipeline_fit/start1 --tune-set objective.resets_on_s=0.0 --tune-set cma.sigma0=0.01 --tune-set objective.terms.heel.weight=20.0 --tune-set objective.terms.heel.tol=0.02 --tune-set objective.terms.speed.weight=60.0 --tune-set objective.terms.effort.weight=20.0 --tune-set objective.terms.kinematics.weight=100.0 --tune-set objective.kinematics_joints={"hip": 1.0, "knee": 2.0, "ankle": 3.0} --workers 2 --generations 30 --popsize 24 --seed 91
-# total tuning wall time: 395 s (6.6 min) on this 2-core machine
-# then: python -m optimize.finalize runs/pipeline_fit/fit1 runs/pipeline_fit/start1 --out runs/pipeline_fit/tuned.yaml --config runs/pipeline_fit/verify1.yaml --set nervous.phase_reset.mode=both --note 'pipeline stage fit1 (fit): 265 s wall' --note 'pipeline stage start1 (tune): 136 s wall' --note 'pipeline stage verify1 (verify): 16 s wall' --note 'pipeline: python -m optimize.pipeline configs/pipeline_fit.yaml --out runs/pipeline_fit; 7.0 min before this stage'
-# pipeline stage fit1 (fit): 265 s wall
-# pipeline stage start1 (tune): 136 s wall
-# pipeline stage verify1 (verify): 16 s wall
-# pipeline: python -m optimize.pipeline configs/pipeline_fit.yaml --out runs/pipeline_fit; 7.0 min before this stage
-# then copied to configs/tuned.yaml, and integrator.fast_dt_s set to 0.25 ms, the choice of its own fidelity study
-# (python bench/fidelity.py --json docs/fidelity/fidelity_tuned.json --config configs/tuned.yaml --workers 2 --work
-# runs/fidelity_tuned_s13; 0.1 ms before): at 0.25 ms its gait measures are within 0.69 % of 0.1 ms and 98.0 % of
-# the Fig. 7 cells agree; at 0.5 ms, 2.43 % and 95.0 %
+# Produced by cpgwalk tune (CMA-ES) from configs/tuned_fit.yaml, in these stages (README: tuning pipeline):
+# runs/pipeline_window/win1: 64 parameters, popsize 24, seed 91, dt 0.00025 s; 40 generations, 960 evaluations, 330 s wall, best cost 643.9
+#   command: cpgwalk tune configs/tuned_fit.yaml --tune-config configs/tune_ankle.yaml --out runs/pipeline_window/win1 --tune-set objective.resets_on_s=0.0 --tune-set cma.sigma0=0.01 --tune-set objective.terms.heel.weight=20.0 --tune-set objective.terms.heel.tol=0.02 --tune-set objective.terms.speed.weight=60.0 --tune-set objective.terms.effort.weight=20.0 --tune-set objective.terms.kinematics.weight=100.0 --tune-set objective.kinematics_joints={"hip": 1.0, "knee": 2.0, "ankle": 3.0} --tune-set objective.phase_offsets=[0.004] --workers 2 --generations 40 --popsize 24 --seed 91
+# runs/pipeline_window/win2: 64 parameters, popsize 24, seed 92, dt 0.00025 s; 40 generations, 960 evaluations, 430 s wall, best cost 684.1
+#   command: cpgwalk tune runs/pipeline_window/verify1.yaml --tune-config configs/tune_ankle.yaml --out runs/pipeline_window/win2 --tune-set objective.resets_on_s=0.0 --tune-set cma.sigma0=0.01 --tune-set objective.terms.heel.weight=20.0 --tune-set objective.terms.heel.tol=0.02 --tune-set objective.terms.speed.weight=60.0 --tune-set objective.terms.effort.weight=20.0 --tune-set objective.terms.kinematics.weight=100.0 --tune-set objective.kinematics_joints={"hip": 1.0, "knee": 2.0, "ankle": 3.0} --tune-set objective.phase_offsets=[-0.02, 0.02] --workers 2 --generations 40 --popsize 24 --seed 92
+# total tuning wall time: 760 s (12.7 min) on this 2-core machine
+# then: python -m optimize.finalize runs/pipeline_window/win1 runs/pipeline_window/win2 --out runs/pipeline_window/tuned.yaml --config runs/pipeline_window/verify2.yaml --set nervous.phase_reset.mode=both --note 'pipeline stage win1 (tune): 336 s wall' --note 'pipeline stage verify1 (verify): 33 s wall' --note 'pipeline stage win2 (tune): 437 s wall' --note 'pipeline stage verify2 (verify): 35 s wall' --note 'pipeline: python -m optimize.pipeline configs/pipeline_window.yaml --out runs/pipeline_window; 14.0 min before this stage'
+# pipeline stage win1 (tune): 336 s wall
+# pipeline stage verify1 (verify): 33 s wall
+# pipeline stage win2 (tune): 437 s wall
+# pipeline stage verify2 (verify): 35 s wall
+# pipeline: python -m optimize.pipeline configs/pipeline_window.yaml --out runs/pipeline_window; 14.0 min before this stage
+# then copied to configs/tuned.yaml; integrator.fast_dt_s stays 0.25 ms (inherited from tuned_fit), the choice of
+# its own fidelity study (python bench/fidelity.py --json docs/fidelity/fidelity_tuned.json --config
+# configs/tuned.yaml --workers 2 --work runs/fidelity_tuned_s14, 203 s): at 0.25 ms its gait measures are within
+# 0.33 % of 0.1 ms and 100 % of the Fig. 7 cells agree; at 0.5 ms, 1.44 % (over the 1 % gate) and 99.5 %
 name: tuned
 body: body/winter_h0918_vmax20.yaml
 nervous:
   omega_rad_s: 6.283185307179586
-  K_phi: 3.511457139262083
+  K_phi: 3.8829826408973336
   pulses:
     start_rad:
-    - 6.114887828242903
-    - 2.2263971710975006
-    - 1.8562007989445075
-    - 3.2185551103718337
-    - 5.152071770567913
+    - 6.0376652844546115
+    - 2.226567055735842
+    - 1.7675369083589212
+    - 3.1728700724221723
+    - 5.120718651884088
     width_rad:
-    - 1.048238180326379
-    - 0.2909699466789175
-    - 1.1006626962567752
-    - 1.5953506203624792
-    - 2.3754803232890853
+    - 1.0444427336994222
+    - 0.20525980170093966
+    - 1.2473066387501919
+    - 1.5070412444594135
+    - 2.441285450018853
   weights:
     IL:
-    - 0.030268099249237755
-    - 0.5067026255632077
-    - 0.7124518809647709
-    - 1.1837548697252516
-    - 0.13353691424432748
+    - 0.015328503430779522
+    - 0.5116967198689285
+    - 0.6527743875307876
+    - 1.1979326307397407
+    - 0.23569547184488562
     GM:
-    - 0.8325576571087668
-    - 0.4347884970450415
-    - 0.7639369844112397
-    - 0.002631391462608073
-    - 1.1290000283677015
+    - 0.8710785624778832
+    - 0.42799521416097985
+    - 0.7560511945750348
+    - 0.009711327586883752
+    - 1.1528450056294353
     VA:
-    - 0.8305274664034864
-    - 0.40439894159195655
-    - 0.3362245964140987
-    - 0.0020313952253749146
-    - 0.2352347060433742
+    - 0.8286652228857646
+    - 0.41526113118105235
+    - 0.29199970702396993
+    - 0.003551663951421624
+    - 0.2968973374787475
     BFS:
-    - 0.12099197988099498
-    - 0.1784664502024811
-    - 0.5167239208021228
-    - 0.5014913752344721
-    - 0.1676285995072184
+    - 0.058628491742662735
+    - 0.18531162243062183
+    - 0.5232824823092919
+    - 0.5311630253252254
+    - 0.12098291900900479
     TA:
-    - 0.29848641721138713
-    - 0.3895718149614303
-    - 0.35690358555038165
-    - 1.0180559503317828
-    - 0.0045778232253905855
+    - 0.34694806899174424
+    - 0.4534562252320384
+    - 0.36355975780615835
+    - 0.9590546203148161
+    - 0.00046798801398573593
     SO:
-    - 0.33232758285920794
-    - 1.2167687796558628
-    - 0.6583463721109019
-    - 0.13023757351368992
-    - 0.10699287840677216
+    - 0.31794324895129267
+    - 1.1988444611927818
+    - 0.5971221216316155
+    - 0.15822111812442455
+    - 0.1502208987815178
     RF:
-    - 0.2032075891441994
-    - 0.6990913958208348
-    - 0.9892510674812743
-    - 0.21388797686551758
-    - 0.7245839534084029
+    - 0.34946762687971455
+    - 0.7615282541313118
+    - 0.9646922264856636
+    - 0.22337711931347065
+    - 0.7737074295763482
     BFL:
-    - 0.14658314582094753
-    - 2.266621124857883e-05
-    - 0.009890308058075928
-    - 0.06791668288434694
-    - 0.6192432980556536
+    - 0.2218763432599786
+    - 0.004017193558041236
+    - 0.00036765313039877464
+    - 0.058674627600164155
+    - 0.6294065875793097
     GC:
-    - 0.7622427898359139
-    - 0.4677233449342674
-    - 0.798222176893858
-    - 0.0746883025299636
-    - 0.006526971246576139
+    - 0.8111973540515643
+    - 0.48260142836835573
+    - 0.7217531793622745
+    - 0.0009560978718520714
+    - 0.0007855860853927768
   phase_reset:
     mode: both
-    phi_off_rad: 3.9156535318060275
-    phi_contact_rad: 0.5808145245140716
+    phi_off_rad: 3.9108584556727854
+    phi_contact_rad: 0.4860296433842869
     tau_tactile_s: 0.05
     min_swing_s: 0.1
     min_stance_s: 0.1
   posture:
-    theta_trunk_ref_rad: -0.19572371500115157
-    v_com_ref_m_s: 1.822916656011646
-    K_trunk_IL: -4.040255548535471
-    K_trunk_GM: 2.324435338066517
-    D_trunk_IL: -0.6801572820318635
-    D_trunk_GM: 0.5231394565634776
-    K_com_TA: -0.7486314294823206
-    K_com_SO: 0.049506253955341514
+    theta_trunk_ref_rad: -0.19982833277726716
+    v_com_ref_m_s: 1.9685331336519103
+    K_trunk_IL: -4.008687521772767
+    K_trunk_GM: 2.2362041451901895
+    D_trunk_IL: -0.7356107351721118
+    D_trunk_GM: 0.5527365285830106
+    K_com_TA: -0.6225666242614214
+    K_com_SO: 0.008471320906708171
     delay_s: 0.08
     trunk_enabled: true
     com_enabled: true

@@ -14,7 +14,10 @@ in place of the paper's trial and error (Sect. 2.4), like the tuner; nothing in 
    ``sum_j w_j^2 RMS_j^2``. Both legs count, so an asymmetric gait costs more (App. A.2's one phi_off and one
    phi_contact cannot be neutral for two legs that differ). Then four more:
    ``w_speed (v - v*)``, ``w_cycle (T - T*)``, ``w_effort sum_m a_m^2`` and ``w_pitch mean(theta_trunk)``, all
-   over the same window. Their default weights are our choices.
+   over the same window. Their default weights are our choices. With ``--residual-mode both`` the residual walk
+   has phase resetting (mode both, the shipped mode) at the current iterate's calibrated phases, from the initial
+   state, so the fit sees the gait that is shipped and judged; the current cost is then re-measured after each
+   accepted step, whose phases the check recalibrated.
 2. **Jacobian.** Forward differences of step ``--h`` (0.004) in the tuner's normalised space (the ``space`` of
    ``--tune-config``, :class:`optimize.space.ParamSpace`: the same parameters and bounds as ``cpgwalk tune``).
    A column whose walk falls is left 0: that parameter does not move in this iteration.
@@ -89,6 +92,7 @@ class FitSettings:
     pitch: float = 0.3
     max_jump: float = 0.05
     fractions: tuple = (1.0, 0.5, 0.25, 0.125)  # of the radius, one candidate step each
+    residual_mode: str = "none"  # reset mode of the residual walk: none, or both (the shipped mode)
 
     def check(self) -> None:
         """Raise ``ConfigError`` naming the first bad option."""
@@ -124,6 +128,8 @@ class FitSettings:
         if not fr or not all(0.0 < f <= 1.0 for f in fr) or list(fr) != sorted(fr, reverse=True) or fr[0] != 1.0:
             raise ConfigError(f"--fractions {list(fr)}: give fractions of the radius in (0, 1], largest first, "
                               f"the first 1")
+        if self.residual_mode not in ("none", "both"):
+            raise ConfigError(f"--residual-mode {self.residual_mode!r}: expected none or both")
         if not 0.0 < self.speed[0] < self.speed[1]:
             raise ConfigError(f"--speed {self.speed[0]} {self.speed[1]}: expected 0 < LO < HI [m/s]")
 
@@ -139,7 +145,7 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter, winter_difference
     from cpgwalk.sim.simulator import Simulator
 
-    c = replace(cfg, **{"nervous.phase_reset.mode": "none", "integrator.dt_s": s.dt})
+    c = replace(cfg, **{"nervous.phase_reset.mode": s.residual_mode, "integrator.dt_s": s.dt})
     tr = Simulator(c).rollout(s.seconds)
     info: dict = {"status": tr.status, "walked_s": float(tr.end_time - tr.start_time)}
     if tr.status != "walking":
@@ -302,6 +308,7 @@ def run(cfg: Config, out: Path, s: FitSettings, tune_config: str = "configs/tune
             if r0 is None:
                 raise ConfigError(f"fit: {out / st['current']} no longer walks its residual walk ({info0['status']})")
             J, bad = jacobian(space, u, r0, s, workers)
+            st["cost"] = float(r0 @ r0)  # the current file's own cost (in mode both its phases were recalibrated)
         else:
             bad = None  # the Jacobian of the iteration before (no step passed there)
         steps = [lm_step(J, r0, u, st["radius"] * f, s.damping) for f in s.fractions]
@@ -367,6 +374,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--final-dt", type=float, default=1.0e-4)
     ap.add_argument("--final-modes", nargs="+", default=["both", "none", "off", "contact"],
                     choices=("none", "off", "contact", "both"))
+    ap.add_argument("--residual-mode", default=d.residual_mode, choices=("none", "both"),
+                    help="reset mode of the residual walk (both: the current iterate's calibrated phases, from t = 0)")
     ap.add_argument("--workers", type=int, default=None)
     a = ap.parse_args(argv)
     try:
@@ -374,7 +383,7 @@ def main(argv: list[str] | None = None) -> int:
             "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle", "w_effort",
             "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations", "check_seconds",
             "resets_on", "pitch", "max_jump")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
-            speed=tuple(a.speed), fractions=tuple(a.fractions))
+            speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode)
         s.check()
         if not a.final_seconds > 3.0:
             raise ConfigError(f"--final-seconds {a.final_seconds}: must be above 3 s")

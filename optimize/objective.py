@@ -48,7 +48,10 @@ them on (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`).
 
 With ``objective.calibrate_resets`` (and ``also_mode: none``) each candidate is first walked without resets,
 its reset phases are calibrated from that walk (App. A.2, :func:`optimize.calibrate.calibration_from`), and the
-run with resets uses them: the candidate is judged with neutral resets.
+run with resets uses them: the candidate is judged with neutral resets. With ``objective.phase_offsets`` each
+calibrated mode is walked again with both reset phases shifted by each offset
+(:func:`cpgwalk.experiments.window.shifted`), and those runs' term values are averaged in: a candidate whose
+resetting gait exists only in a narrow window of reset phases (``cpgwalk reset-window``) costs more.
 
 A run that fell gets ``survive + fall`` (weighted) and, with ``fallen_terms: cap``, every gait term at its
 cap (and ``robustness`` 1 if it is used): any fallen run costs more than any run that walked the whole
@@ -307,7 +310,9 @@ def _evaluate_calibrated(job: EvalJob) -> dict:
         cal = calibration_from(holder["traj"], job.config, transient_s=obj.transient_s)
     except ConfigError:
         pass
-    runs = []
+    from cpgwalk.experiments.window import shifted
+
+    runs, shifted_runs = [], []
     for mode in (obj.calibrated_modes or (nv.phase_reset.mode,)):
         cfg = calibrated_config(job.config, cal, mode) if cal else dataclasses.replace(
             job.config, nervous=dataclasses.replace(nv, phase_reset=dataclasses.replace(nv.phase_reset, mode=mode)))
@@ -315,7 +320,12 @@ def _evaluate_calibrated(job: EvalJob) -> dict:
         if r["status"] == "error":
             return r
         runs.append(r)
-    out = _combine_runs(job, [*runs, free])
+        for d in obj.phase_offsets:  # the same mode with both reset phases shifted (cpgwalk.experiments.window)
+            r = _evaluate_one(EvalJob(shifted(cfg, "pattern", d), obj, job.tag))
+            if r["status"] == "error":
+                return r
+            shifted_runs.append(r)
+    out = _combine_runs(job, [*runs, free, *shifted_runs])
     out["measures"]["reset_jump_rad"] = max(r["measures"]["reset_jump_rad"] for r in runs)
     out["measures"]["phi_off_rad"] = cal.phi_off_rad if cal else math.nan
     out["measures"]["phi_contact_rad"] = cal.phi_contact_rad if cal else math.nan

@@ -60,7 +60,7 @@ COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt"
 FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle",
                "w_effort", "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
                "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions", "final_seconds",
-               "final_dt", "final_modes")
+               "final_dt", "final_modes", "residual_mode")
 LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
@@ -118,6 +118,8 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     ok = isinstance(v, str) and Path(v).is_file()
                 elif key in ("modes", "final_modes"):
                     continue  # checked for every stage kind below
+                elif key == "residual_mode":
+                    ok = v in ("none", "both")
                 elif lists:
                     ok = isinstance(v, list) and v and all(isinstance(x, (int, float)) for x in v)
                 else:
@@ -125,6 +127,7 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                 if not ok:
                     raise ConfigError(f"{where}.{key} = {v!r}: expected " + (
                         "the path of a tuning config" if key == "tune_config" else
+                        "none or both" if key == "residual_mode" else
                         "a non-empty list" if lists else "a number"))
         for key in ("modes", "final_modes"):  # every stage kind's lists of reset modes
             v = st.get(key)

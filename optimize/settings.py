@@ -170,6 +170,12 @@ class ObjectiveSettings:
     calibrated_modes: tuple[str, ...] = field(default=(), metadata={"kind": "strlist", "doc": (
         "with calibrate_resets: the reset modes walked with the calibrated phases (default: the config's mode); "
         "the costs of the reset-free walk and of every listed mode are averaged")})
+    phase_offsets: tuple[float, ...] = field(default=(), metadata={"kind": "floatlist", "lo": -0.5, "hi": 0.5,
+                                                                   "unit": "rad", "doc": (
+        "with calibrate_resets: every calibrated reset mode is also walked with both reset phases shifted by each "
+        "of these offsets (cpgwalk.experiments.window, shift 'pattern'; our choice), and those runs' costs are "
+        "averaged in too, so that a candidate whose resetting gait exists only in a narrow window of reset phases "
+        "costs more; (): off")})
     unassisted_weight: float = _num("", 0.0, 1.0, default=0.0, doc=(
         "with the step-1 support on (nervous.tracking.support): also walk every candidate without it and "
         "weight that run's term values by this (the supported run's by 1 - this), so that the homotopy of "
@@ -231,6 +237,15 @@ def _special(kind: str, value: Any, path: str, meta: dict) -> Any:
         if not isinstance(value, (list, tuple)) or not all(isinstance(v, str) for v in value):
             raise ConfigError(f"{path} = {value!r}: expected a list of names")
         return tuple(value)
+    if kind == "floatlist":
+        if not isinstance(value, (list, tuple)) or not all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value):
+            raise ConfigError(f"{path} = {value!r}: expected a list of numbers")
+        lo, hi = meta.get("lo"), meta.get("hi")
+        bad = [v for v in value if (lo is not None and v < lo) or (hi is not None and v > hi)]
+        if bad:
+            raise ConfigError(f"{path} = {value!r}: {bad[0]!r} is outside the allowed range [{lo}, {hi}]")
+        return tuple(float(v) for v in value)
     if kind == "raw":
         if not isinstance(value, dict):
             raise ConfigError(f"{path} = {value!r}: expected a mapping")
@@ -292,6 +307,10 @@ def load_settings(source: str | Path | dict | None = None, overrides: dict[str, 
         _set_dotted(data, k, v)
     settings = build_settings(TuneSettings, data)
     check_cma_options(settings.cma.options)
+    o = settings.objective
+    if o.phase_offsets and not (o.calibrate_resets and o.also_mode == "none"):
+        raise ConfigError(f"objective.phase_offsets = {list(o.phase_offsets)!r}: needs objective.calibrate_resets "
+                          f"true and objective.also_mode none (the offsets shift the calibrated phases)")
     return settings
 
 

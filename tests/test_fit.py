@@ -33,15 +33,21 @@ def tuned():  # the start of the default's pipeline (configs/pipeline_fit.yaml)
     return load_config("tuned_vmax")
 
 
-def test_residuals_square_to_the_rms_of_both_legs(tuned):
+@pytest.mark.parametrize("mode", ["none", "both"])
+def test_residuals_square_to_the_rms_of_both_legs(tuned, mode):
+    """The residual walk in --residual-mode (none, or both at the config's phases) gives the RMS, speed,
+    cycle, effort and pitch computed here by hand from the same walk; the two modes' walks differ."""
     from cpgwalk.measures import exact_mean
     from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
     from cpgwalk.sim.simulator import Simulator
 
-    s = fit.FitSettings(seconds=8.0, transient=3.0, dt=5e-4, joints={"hip": 1.0, "knee": 2.0, "ankle": 0.5})
+    s = fit.FitSettings(seconds=8.0, transient=3.0, dt=5e-4, joints={"hip": 1.0, "knee": 2.0, "ankle": 0.5},
+                        residual_mode=mode)
     r, info = fit.residuals(tuned, s)
     assert r is not None and info["status"] == "walking"
-    tr = Simulator(replace(tuned, **{"nervous.phase_reset.mode": "none", "integrator.dt_s": 5e-4})).rollout(8.0)
+    other, _ = fit.residuals(tuned, dataclasses.replace(s, residual_mode="both" if mode == "none" else "none"))
+    assert other is not None and not np.allclose(other, r)
+    tr = Simulator(replace(tuned, **{"nervous.phase_reset.mode": mode, "integrator.dt_s": 5e-4})).rollout(8.0)
     want = 0.0
     for leg in (0, 1):
         rms = rms_vs_winter(mean_joint_cycle(tr, leg=leg, cycles=leg_cycles(tr, 3.0, leg, fallback=False)))

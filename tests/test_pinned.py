@@ -29,17 +29,19 @@ FIELDS = ("t", "q", "qd", "phi", "act", "force", "mov", "pos", "grf", "com", "tr
 # The pins of the shipped default configs/tuned.yaml: the two values below depend on its parameters and are the only
 # ones in this file that do (every other pin names its config, ``tuned_stiff`` being the default up to session 8).
 # After a new default is swapped in, re-record them with ``python3 tests/test_pinned.py`` (its first two lines).
-DEFAULT_PARAM_HASH = "16b8cb9ed9c41245"  # param_hash("tuned")
-DEFAULT_ROLLOUT_HASH = "bac32183aa780038"  # rollout_hash("tuned"): 2 s at 0.1 ms from the shipped initial state
+DEFAULT_PARAM_HASH = "89f674f51a5b8550"  # param_hash("tuned")
+DEFAULT_ROLLOUT_HASH = "e7c780bce68530b9"  # rollout_hash("tuned"): 2 s at 0.1 ms from the shipped initial state
 
 # re-recorded after the body-weight-support scaffold of issue 14 added 7 kernel parameters (P_SUP_*, gains 0 in
 # every shipped config: the rollout hashes below did not change); tuned_knee, tuned_ankle and tuned_resets added when
 # they shipped; tuned_stiff is the default configs/tuned.yaml up to session 8, renamed (same parameter vector and
 # rollouts as the "tuned" pins it had then); tuned_heel is the default of sessions 9-10, renamed in session 11 (its
 # pins are the "tuned" pins it had then); tuned_cocontraction is the default of session 11, renamed in session 12,
-# and tuned_vmax the default of session 12, renamed in session 13 (likewise)
+# tuned_vmax the default of session 12, renamed in session 13, and tuned_fit the default of session 13, renamed in
+# session 14 (likewise)
 PARAM_HASHES = {"paper": "5eea7f348c9442b6", "tuned": DEFAULT_PARAM_HASH, "tuned_heel": "ea89e7db78646819",
                 "tuned_cocontraction": "e7d5637ab8704535", "tuned_vmax": "a7ccb509e9e261ef",
+                "tuned_fit": "16b8cb9ed9c41245",
                 "tuned_stiff": "fd9a4971cfc0e580",
                 "tuned_nonneutral": "3644c0874794e04e", "tuned_knee": "7df21992e4b21530",
                 "tuned_ankle": "bbb7b0c89cfe3ef9", "tuned_resets": "e31b32241330ff73"}
@@ -49,6 +51,7 @@ ROLLOUTS: dict[str, tuple[str, dict]] = {
     "tuned_heel": ("tuned_heel", {}),
     "tuned_cocontraction": ("tuned_cocontraction", {}),
     "tuned_vmax": ("tuned_vmax", {}),
+    "tuned_fit": ("tuned_fit", {}),
     "tuned_stiff": ("tuned_stiff", {}),
     "tuned_nonneutral": ("tuned_nonneutral", {}),
     "paper": ("paper", {}),
@@ -63,7 +66,7 @@ ROLLOUT_S = 2.0
 
 ROLLOUT_HASHES: dict[str, str] = {
     "tuned": DEFAULT_ROLLOUT_HASH, "tuned_heel": "ff3f3955eea26f10", "tuned_cocontraction": "edc09f3f6a47aa72",
-    "tuned_vmax": "790829d6ee9862b3",
+    "tuned_vmax": "790829d6ee9862b3", "tuned_fit": "bac32183aa780038",
     "tuned_stiff": "14881f29497c7f1d", "tuned_nonneutral": "29d8222afb6f7b4f", "paper": "4ff99e19841bf49e",
     "tuned_stiff_none": "6207ff9c8183d044", "tuned_stiff_off": "babdec4ec7c4289e",
     "tuned_stiff_contact": "7aad15ec4ff7198d", "tuned_stiff_push": "603c244c816e4664",

@@ -32,6 +32,8 @@ def _write(tmp_path: Path, stages: list) -> Path:
       {"name": "v", "kind": "verify", "modes": ["both", False]}],
      r"stages\[1\].modes = \['both', False\]: expected a non-empty list of none, off, contact, both \(quote"),
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "final_modes": ["fast"]}], r"final_modes = \['fast'\]"),
+    ([{"name": "a", "kind": "fit", "base": "x.yaml", "residual_mode": "off"}],
+     r"residual_mode = 'off': expected none or both"),
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "tune_config": "no/such.yaml"}],
      "tune_config = 'no/such.yaml': expected the path of a tuning config"),
     ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),
@@ -421,14 +423,14 @@ def test_a_fit_stage_runs_optimize_fit_and_counts_as_a_run(tmp_path):
 def test_shipped_chain_from_paper_threads_every_link(tmp_path):
     """configs/pipeline_paper.yaml (dry run): each link starts from the config the link before hands on, each
     link's finalize writes into the chain's folder (not into configs/), and the last finalize lists the tune
-    tune stages of all links, the cocontraction stages of the cocontraction and vmax links and the fit stages of
-    the last."""
+    tune stages of all links, the cocontraction stages of the cocontraction and vmax links, the fit link's stages
+    and the window link's."""
     out = tmp_path / "p"
     r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(ROOT / "configs" / "pipeline_paper.yaml"),
                         "--out", str(out), "--dry-run"], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
     lines = [ln for ln in r.stdout.splitlines() if not ln.startswith("pipeline finished")]
-    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction", "vmax", "fit"]
+    links = ["nonneutral", "stiff", "knee", "ankle", "resets", "heel", "cocontraction", "vmax", "fit", "window"]
     heads = [ln for ln in lines if ln.split()[2] == "optimize.pipeline"]
     assert [h.split("--out ")[1].split()[0] for h in heads] == [str(out / k) for k in links]
     bases = [h.split("--base ")[1].split()[0] for h in heads]
@@ -438,17 +440,18 @@ def test_shipped_chain_from_paper_threads_every_link(tmp_path):
         tool = {"cocontraction": "optimize.cocontraction", "fit": "optimize.fit"}.get(k, "tune")
         assert f"{tool} {base} " in first, first
     finals = [ln for ln in lines if "optimize.finalize" in ln]
-    assert len(finals) == 10
+    assert len(finals) == 11
     written = [ln.split("optimize.finalize ")[1].split(" --out ")[1].split()[0] for ln in finals]
-    assert written[:9] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
-    assert written[9] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
+    assert written[:10] == [str(out / f"{k}.yaml") for k in links]  # --final: nothing is written to configs/
+    assert written[10] == "runs/pipeline_paper/tuned.yaml"  # the chain's own finalize keeps its 'out'
     n_tune = sum(1 for ln in lines if "cpgwalk.cli tune " in ln)
     last = finals[-1].split("optimize.finalize ")[1].split(" --out")[0].split()
-    assert len(last) == n_tune + 3 == 38 and last[0] == str(out / "nonneutral" / "walk")
-    assert last[-12:] == [str(out / "cocontraction" / "lower")] + [
+    assert len(last) == n_tune + 3 == 40 and last[0] == str(out / "nonneutral" / "walk")
+    assert last[-14:] == [str(out / "cocontraction" / "lower")] + [
         str(out / "vmax" / s) for s in ("vmax12", "vmax14", "vmax16", "vmax18", "vmax20", "settle", "kinematics",
-                                         "ankle", "lower")] + [str(out / "fit" / s) for s in ("fit1", "start1")]
-    assert f"--config {out / 'fit.yaml'}" in finals[-1]
+                                         "ankle", "lower")] + [str(out / "fit" / s) for s in ("fit1", "start1")] + [
+        str(out / "window" / s) for s in ("win1", "win2")]
+    assert f"--config {out / 'window.yaml'}" in finals[-1]
     # the chain's stage_set reaches the linked file: the stiff link's verify takes the chain's speed box
     stiff_verify = next(ln for ln in lines if "optimize.verify" in ln and f"{out / 'stiff' / 'neutral'}" in ln)
     assert "--speed 1.0 1.6" in stiff_verify, stiff_verify

@@ -1,12 +1,18 @@
 """The shipped gaits (configs/tuned.yaml, configs/tuned_stiff.yaml, configs/tuned_knee.yaml, ...) at the reference
 step of 0.1 ms, 60 s from the shipped initial state.
 
-The default configs/tuned.yaml (configs/pipeline_fit.yaml, from tuned_vmax, session 13; on the body preset
+The default configs/tuned.yaml (configs/pipeline_window.yaml, from tuned_fit, session 14; on the body preset
 body/winter_h0918_vmax20.yaml) walks 60 s in every mode with neutral resets from t = 0 within the bounds of
-``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5 m/s), with its knee at least 0.03 rad closer to Winter and
-its swing knee at least 0.1 rad more flexed than tuned_vmax's, its hip no more than 0.015 and its ankle no more
-than 0.02 rad further from Winter, at no more effort; what this file expects of the default is in the ``DEFAULT_*``
-block below, the one place to re-pin when it changes.
+``DEFAULT_WALK`` (its speed is inside issue 14's 1.3-1.5 m/s), and it still walks 60 s in mode both with its two
+reset phases shifted by -0.02 and +0.02 rad, where tuned_fit falls at +0.002 rad (the reset-phase window,
+cpgwalk.experiments.window); its hip is closer to Winter than tuned_fit's, and what it gave up is bounded in
+``test_the_default_walks_in_a_wider_reset_phase_window_than_the_fit_gait``; what this file expects of the default
+is in the ``DEFAULT_*`` block below, the one place to re-pin when it changes.
+
+configs/tuned_fit.yaml (configs/pipeline_fit.yaml, from tuned_vmax; the default of session 13) walks 60 s in every
+mode with neutral resets from t = 0 at 1.3-1.6 m/s, with its knee at least 0.03 rad closer to Winter and its swing
+knee at least 0.1 rad more flexed than tuned_vmax's, its hip no more than 0.015 and its ankle no more than 0.02 rad
+further from Winter, at no more effort.
 
 configs/tuned_vmax.yaml (configs/pipeline_vmax.yaml, from tuned_cocontraction; the default of session 12) walks 60 s
 in every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with its knee and ankle closer to Winter, its swing
@@ -57,14 +63,17 @@ CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 
 # ---- the shipped default configs/tuned.yaml: everything this file expects of it (re-pin here when it changes)
 DEFAULT = CONFIGS / "tuned.yaml"
-DEFAULT_WALK = (1.3, 0.2, 100)  # its 60 s walks: lowest speed [m/s] (issue 14's bound), largest |trunk pitch| [rad],
+DEFAULT_WALK = (1.3, 0.25, 100)  # its 60 s walks: lowest speed [m/s] (issue 14's bound), largest |trunk pitch| [rad],
 #                                 fewest cycles
 DEFAULT_BODY = "winter_h0918_vmax20"  # its body preset
-DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1 (speed 1.32-1.35 m/s passes)"
+DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.17, knee 0.27, ankle 0.20 rad, effort 4.3 (speed 1.31-1.32 m/s passes)"
 """The strict-xfail reason of its issue-14 bounds; None once it meets them."""
+DEFAULT_WINDOW = (-0.02, 0.02)  # offsets [rad] of both reset phases at which it still walks 60 s in mode both
+FIT_EDGE = 0.002  # the offset [rad] at which tuned_fit, the session-13 default, falls in mode both
 # ----
 
-VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12, the start of the default's pipeline
+FIT = CONFIGS / "tuned_fit.yaml"  # the default of session 13, the start of the default's pipeline
+VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12
 COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11
 HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10
 STIFF = CONFIGS / "tuned_stiff.yaml"  # the default up to session 8
@@ -79,12 +88,16 @@ def _walk(job: tuple[Path, str]) -> dict:
     import numpy as np
 
     from cpgwalk.experiments.neutral import reset_jumps, walk_with_resets_on
+    from cpgwalk.experiments.window import shifted
     from cpgwalk.measures import heel_midstance, summarize, swing_knee_peaks
     from cpgwalk.params import build_params
     from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
 
     path, mode = job
+    mode, _, offset = mode.partition("@")  # "both@0.02": both reset phases shifted by +0.02 rad
     cfg = load_config(path, {"nervous.phase_reset.mode": mode})
+    if offset:
+        cfg = shifted(cfg, "pattern", float(offset))
     resets_on = ANKLE_RESETS_ON_S if path == ANKLE else 0.0
     transient = 3.0 + resets_on  # the ankle gait is measured from 3 s after its resets came on
     traj = walk_with_resets_on(cfg, 60.0, resets_on)
@@ -100,8 +113,8 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS)
-            for mode in MODES]
+    jobs = [(path, mode) for path in (DEFAULT, FIT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS)
+            for mode in MODES] + [(DEFAULT, f"both@{d}") for d in DEFAULT_WINDOW] + [(FIT, f"both@{FIT_EDGE}")]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
@@ -116,7 +129,7 @@ def knee_summaries(walks) -> dict:
     return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
-@pytest.mark.parametrize("path", [DEFAULT, VMAX, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [DEFAULT, FIT, VMAX, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
 def test_the_shipped_config_is_the_reference_step_and_flat_ground(path):
     cfg = load_config(path)
     assert cfg.integrator.dt_s == 1e-4 and cfg.integrator.method == "rk4"
@@ -148,7 +161,8 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
-NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, VMAX: (1.3, 0.2, 100), COCONTRACTION: (1.3, 0.3, 100), HEEL: (1.3, 0.3, 100),
+NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100), COCONTRACTION: (1.3, 0.3, 100),
+                 HEEL: (1.3, 0.3, 100),
                  KNEE: (1.0, 0.2, 100),
                  ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
 
@@ -239,13 +253,14 @@ def test_the_vmax_gait_is_closer_to_winter_at_the_knee_and_ankle_than_the_cocont
         assert new["mean_activation_sq"] <= old["mean_activation_sq"] + 0.15
 
 
-def test_the_default_flexes_its_knee_closer_to_winter_than_the_vmax_gait(walks):
-    """Why configs/pipeline_fit.yaml's gait became the default (session 13), against tuned_vmax in every mode (README:
-    knee RMS 0.26 against 0.30 rad, swing knee peak 0.96 against 0.79 rad), and what it gave up (hip 0.20-0.21
-    against 0.20 rad, ankle 0.20 against 0.19 rad). Its body is the preset with the faster plantarflexors."""
-    assert load_config(DEFAULT).body.preset == DEFAULT_BODY
+def test_the_fit_gait_flexes_its_knee_closer_to_winter_than_the_vmax_gait(walks):
+    """Why configs/pipeline_fit.yaml's gait became the default of session 13, against tuned_vmax in every mode
+    (README: knee RMS 0.26 against 0.30 rad, swing knee peak 0.96 against 0.79 rad), and what it gave up (hip
+    0.20-0.21 against 0.20 rad, ankle 0.20 against 0.19 rad). Its body is the preset with the faster
+    plantarflexors."""
+    assert load_config(FIT).body.preset == "winter_h0918_vmax20"
     for mode in MODES:
-        new, old = walks[(DEFAULT, mode)], walks[(VMAX, mode)]
+        new, old = walks[(FIT, mode)], walks[(VMAX, mode)]
         assert new["rms"]["knee"] < old["rms"]["knee"] - 0.03
         assert new["swing_knee_peak_rad"] < old["swing_knee_peak_rad"] - 0.1  # flexion is negative
         assert new["rms"]["hip"] <= old["rms"]["hip"] + 0.015
@@ -253,10 +268,34 @@ def test_the_default_flexes_its_knee_closer_to_winter_than_the_vmax_gait(walks):
         assert new["mean_activation_sq"] <= old["mean_activation_sq"]
 
 
+def test_the_default_walks_in_a_wider_reset_phase_window_than_the_fit_gait(walks):
+    """Why configs/pipeline_window.yaml's gait became the default (session 14): with both reset phases shifted by
+    -0.02 and +0.02 rad it still walks 60 s in mode both (``DEFAULT_WINDOW``), where tuned_fit, the session-13
+    default, falls at +0.002 rad (``FIT_EDGE``; README: windows -0.037 .. +0.023 against -0.013 .. +0.0006 rad,
+    docs/gait/reset_window.txt); its hip is at least 0.02 rad closer to Winter (README: 0.17 against 0.20 rad). What
+    it gave up, bounded here in every mode (README: knee 0.27 against 0.26, swing knee peak 0.82 against 0.96 rad,
+    effort 4.28-4.30 against 4.13-4.14): knee RMS at most 0.03 rad and ankle at most 0.01 rad further from Winter,
+    the swing knee at most 0.2 rad less flexed, effort at most 0.2 higher."""
+    assert load_config(DEFAULT).body.preset == DEFAULT_BODY
+    for d in DEFAULT_WINDOW:
+        s = walks[(DEFAULT, f"both@{d}")]
+        assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0, abs=0.01), d
+    edge = walks[(FIT, f"both@{FIT_EDGE}")]
+    assert edge["status"] == "fell" and edge["time_walked_s"] < 30.0
+    for mode in MODES:
+        new, old = walks[(DEFAULT, mode)], walks[(FIT, mode)]
+        assert new["rms"]["hip"] < old["rms"]["hip"] - 0.02
+        assert new["rms"]["knee"] <= old["rms"]["knee"] + 0.03
+        assert new["rms"]["ankle"] <= old["rms"]["ankle"] + 0.01
+        assert new["swing_knee_peak_rad"] <= old["swing_knee_peak_rad"] + 0.2  # flexion is negative
+        assert new["mean_activation_sq"] <= old["mean_activation_sq"] + 0.2
+
+
 @pytest.mark.parametrize("path, mode", [
     pytest.param(path, mode, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [],
                  id=f"{path.stem}-{mode}")
     for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
+                         (FIT, "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1"),
                          (VMAX, "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2"),
                          (COCONTRACTION, "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1"),
                          (HEEL, "issue 14 open: RMS hip 0.18, knee 0.33, ankle 0.26 rad, effort 5.0"),

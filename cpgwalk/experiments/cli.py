@@ -32,6 +32,7 @@ usage (nothing written).
 from __future__ import annotations
 
 import argparse
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -131,6 +132,83 @@ def register(subparsers) -> None:
     p.add_argument("--no-figures", action="store_true", help="write the tables only")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=cmd_robustness)
+    _add_reset_window(subparsers)
+
+
+def _add_reset_window(subparsers) -> None:
+    from .window import SHIFTS, WindowSettings
+
+    d = WindowSettings()
+    p = subparsers.add_parser(
+        "reset-window", help="how far the reset phases can move before the resetting gait falls",
+        description="Shift phi_off / phi_contact (eq. 7) from the config's values and find the interval of offsets "
+                    "around 0 in which the gait still walks (cpgwalk.experiments.window). A narrow window means "
+                    "that the resetting gait sits near a bifurcation of its reset map.")
+    p.add_argument("config", metavar="CONFIG", help="config file or shipped name (reset phases as given: calibrate "
+                                                    "them first for App. A.2's neutral ones)")
+    p.add_argument("--mode", default=d.mode, choices=("off", "contact", "both"), help="reset mode (default both)")
+    p.add_argument("--shifts", default=",".join(SHIFTS), metavar="LIST",
+                   help="which phases an offset moves: pattern (both), contact, off (default: all three)")
+    p.add_argument("--seconds", type=float, default=d.seconds, metavar="S", help="walk per offset [s] (default 20)")
+    p.add_argument("--span", type=float, default=d.span, metavar="RAD", help="largest offset scanned (default 0.1)")
+    p.add_argument("--step", type=float, default=d.step, metavar="RAD", help="scan step (default 0.005)")
+    p.add_argument("--resolution", type=float, default=d.resolution, metavar="RAD",
+                   help="width the window's edges are bisected to (default 5e-4)")
+    p.add_argument("--dt", type=float, default=None, metavar="S", help="integration step (default: the config's)")
+    p.add_argument("--workers", type=int, default=None, metavar="N", help="worker processes (default: all cores)")
+    p.add_argument("--json", type=Path, default=None, metavar="FILE", help="write the windows and every walk here")
+    p.add_argument("--plot", type=Path, default=None, metavar="FILE",
+                   help="write a figure (PNG) of speed and time walked against the offset, first shift")
+    p.set_defaults(func=cmd_reset_window)
+
+
+def cmd_reset_window(args: argparse.Namespace) -> int:
+    """Handler of ``cpgwalk reset-window`` (returns the exit code)."""
+    import json
+    from dataclasses import asdict
+
+    from ..config import ConfigError, load_config
+    from ..io import atomic_write_text, json_safe
+    from .window import SHIFTS, WindowSettings, reset_window
+
+    def error(msg: str) -> int:
+        print(f"cpgwalk reset-window: error: {msg}", file=sys.stderr)
+        return EXIT_USAGE
+
+    try:
+        s = WindowSettings(mode=args.mode, seconds=args.seconds, span=args.span, step=args.step,
+                           resolution=args.resolution, dt=args.dt)
+        s.check()
+        shifts = [x.strip() for x in args.shifts.split(",") if x.strip()]
+        bad = [x for x in shifts if x not in SHIFTS]
+        if bad or not shifts:
+            raise ConfigError(f"--shifts {args.shifts!r}: expected a list of {', '.join(SHIFTS)}")
+        if args.workers is not None and args.workers < 1:
+            raise ConfigError(f"--workers {args.workers}: must be >= 1")
+        for flag, f in (("--json", args.json), ("--plot", args.plot)):
+            if f is not None and (f.is_dir() or not f.parent.is_dir()):
+                raise ConfigError(f"{flag} {f}: must be a file in an existing folder")
+        cfg = load_config(args.config)
+    except (ConfigError, OSError, ValueError) as exc:
+        return error(str(exc))
+    w = reset_window(cfg, s, shifts, args.workers, progress=lambda m: print(m, flush=True))
+    ms = w["cycle_ms_per_rad"]
+    for shift in shifts:
+        x = w[shift]
+        if math.isnan(x["lower_rad"]):
+            print(f"{shift}: the gait does not walk {s.seconds:g} s in mode {s.mode} at its own phases")
+            continue
+        edge = lambda v, o: (">= " if o else "") + f"{v:+.4f}"  # noqa: E731
+        print(f"{shift}: window {edge(x['lower_rad'], x['lower_open'])} .. {edge(x['upper_rad'], x['upper_open'])} "
+              f"rad, width {x['width_rad']:.4f} rad = {x['width_rad'] * ms:.2f} ms of the pattern")
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(json_safe({"config": str(args.config), "settings": asdict(s),
+                                                           "command": " ".join(args.argv), **w}), indent=1))
+    if args.plot is not None:
+        from .window import plot_windows
+
+        plot_windows({str(cfg.name): w}, args.plot, shifts[0], f"{cfg.name}: reset-phase window, mode {s.mode}")
+    return EXIT_OK
 
 
 def _error(msg: str) -> int:
