@@ -261,10 +261,11 @@ def run(cfg: Config, out: Path, s: FitSettings, tune_config: str = "configs/tune
     out.mkdir(parents=True, exist_ok=True)
     st = _load_state(out)
     if st is not None:
+        defaults = json_safe(asdict(FitSettings()))  # an option newer than the run's state file: its default
         for key, v in args.items():
-            if st["args"].get(key) != v:
+            if st["args"].get(key, defaults.get(key)) != v:
                 what = "another start config" if key == "start_config" else (
-                    f"{key} = {st['args'].get(key)!r}, now {v!r}")
+                    f"{key} = {st['args'].get(key, defaults.get(key))!r}, now {v!r}")
                 raise ConfigError(f"{out / 'state.json'}: this run was started with {what}; resume with the same "
                                   f"config and options or pick another --out")
     log_path = out / "iterations.jsonl"

@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import shutil
 
 import numpy as np
 import pytest
@@ -156,6 +157,16 @@ def test_a_resume_with_other_options_or_start_is_refused(straight, tmp_path):
         fit.run(load_config("tuned_vmax"), out0, dataclasses.replace(SMALL, seconds=9.0), workers=1)
     with pytest.raises(ConfigError, match="another start config"):
         fit.run(load_config("tuned_heel"), out0, SMALL, workers=1)
+    with pytest.raises(ConfigError, match="residual_mode = 'none', now 'both'"):
+        fit.run(load_config("tuned_vmax"), out0, dataclasses.replace(SMALL, residual_mode="both"), workers=1)
+    old = tmp_path / "old"  # a state file written before --residual-mode existed resumes with its default
+    shutil.copytree(out0, old)
+    st = json.loads((old / "state.json").read_text())
+    del st["args"]["residual_mode"]
+    (old / "state.json").write_text(json.dumps(st))
+    assert fit.run(load_config("tuned_vmax"), old, SMALL, workers=1) == [old / f for f in st["files"]]
+    with pytest.raises(ConfigError, match="residual_mode = 'none', now 'both'"):
+        fit.run(load_config("tuned_vmax"), old, dataclasses.replace(SMALL, residual_mode="both"), workers=1)
     bad = tmp_path / "bad"
     bad.mkdir()
     (bad / "state.json").write_text("{not json")

@@ -158,7 +158,7 @@ def _add_reset_window(subparsers) -> None:
     p.add_argument("--workers", type=int, default=None, metavar="N", help="worker processes (default: all cores)")
     p.add_argument("--json", type=Path, default=None, metavar="FILE", help="write the windows and every walk here")
     p.add_argument("--plot", type=Path, default=None, metavar="FILE",
-                   help="write a figure (PNG) of speed and time walked against the offset, first shift")
+                   help="write a figure (PNG): the window, every offset walked, the speed (first shift)")
     p.set_defaults(func=cmd_reset_window)
 
 
@@ -198,8 +198,9 @@ def cmd_reset_window(args: argparse.Namespace) -> int:
         if math.isnan(x["lower_rad"]):
             print(f"{shift}: the gait does not walk {s.seconds:g} s in mode {s.mode} at its own phases")
             continue
-        edge = lambda v, o: (">= " if o else "") + f"{v:+.4f}"  # noqa: E731
-        print(f"{shift}: window {edge(x['lower_rad'], x['lower_open'])} .. {edge(x['upper_rad'], x['upper_open'])} "
+        lo = ("<= " if x["lower_open"] else "") + f"{x['lower_rad']:+.4f}"  # an edge beyond the scan
+        hi = (">= " if x["upper_open"] else "") + f"{x['upper_rad']:+.4f}"
+        print(f"{shift}: window {lo} .. {hi} "
               f"rad, width {x['width_rad']:.4f} rad = {x['width_rad'] * ms:.2f} ms of the pattern")
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(json_safe({"config": str(args.config), "settings": asdict(s),
