@@ -128,6 +128,21 @@ def check_out_file(path: str | os.PathLike, flag: str) -> Path:
     return p
 
 
+def check_file_in_folder(path: str | os.PathLike, flag: str) -> Path:
+    """Check that ``path`` names a file in a folder that exists (stricter than :func:`check_out_file`: no folder
+    is created for it); nothing is written.
+
+    Raises
+    ------
+    InputError
+        ``path`` is a folder or its folder does not exist.
+    """
+    p = Path(path)
+    if p.is_dir() or not p.parent.is_dir():
+        raise InputError(f"{flag} {path}: must be a file in an existing folder")
+    return p
+
+
 def check_number(value: Any, flag: str, *, lo: float | None = None, lo_open: bool = False,
                  hi: float | None = None) -> float:
     """A finite number within ``[lo, hi]`` (``(lo, hi]`` with ``lo_open``), else :class:`InputError`."""

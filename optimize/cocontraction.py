@@ -47,6 +47,7 @@ import numpy as np
 
 from cpgwalk.config import MUSCLES, Config, ConfigError, dump_config, load_config, replace
 from cpgwalk.io import atomic_write_text, json_safe
+from cpgwalk.validate import check_file_in_folder
 
 from .pulses import activation_filter, filtered_pulses, nnls_weights, phase_profile
 from .records import config_hash, write_result
@@ -303,8 +304,8 @@ def main(argv: list[str] | None = None) -> int:
                 raise ConfigError(f"{flag} {v}: must lie in (0, 1e-3] s")
         if a.out.exists() and not a.out.is_dir():
             raise ConfigError(f"--out {a.out}: exists and is not a folder")
-        if a.write is not None and (a.write.is_dir() or not a.write.parent.is_dir()):
-            raise ConfigError(f"--write {a.write}: must be a file in an existing folder")
+        if a.write is not None:
+            check_file_in_folder(a.write, "--write")
         cfg = load_config(a.config)
         box = Box(speed_mps=tuple(a.speed), pitch_max_abs_rad=a.pitch, reset_jump_max_rad=a.max_jump)
         t0 = time.time()

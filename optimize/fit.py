@@ -58,6 +58,7 @@ import numpy as np
 
 from cpgwalk.config import Config, ConfigError, dump_config, load_config, replace
 from cpgwalk.io import atomic_write_text, json_safe
+from cpgwalk.validate import check_file_in_folder
 
 from .records import config_hash, write_result
 from .verify import Box
@@ -392,8 +393,8 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--final-dt {a.final_dt}: must lie in (0, 1e-3] s")
         if a.out.exists() and not a.out.is_dir():
             raise ConfigError(f"--out {a.out}: exists and is not a folder")
-        if a.write is not None and (a.write.is_dir() or not a.write.parent.is_dir()):
-            raise ConfigError(f"--write {a.write}: must be a file in an existing folder")
+        if a.write is not None:
+            check_file_in_folder(a.write, "--write")
         if not Path(a.tune_config).is_file():
             raise ConfigError(f"--tune-config {a.tune_config}: no such file")
         cfg = load_config(a.config)

@@ -169,6 +169,7 @@ def cmd_reset_window(args: argparse.Namespace) -> int:
 
     from ..config import ConfigError, load_config
     from ..io import atomic_write_text, json_safe
+    from ..validate import check_file_in_folder
     from .window import SHIFTS, WindowSettings, reset_window
 
     def error(msg: str) -> int:
@@ -186,8 +187,8 @@ def cmd_reset_window(args: argparse.Namespace) -> int:
         if args.workers is not None and args.workers < 1:
             raise ConfigError(f"--workers {args.workers}: must be >= 1")
         for flag, f in (("--json", args.json), ("--plot", args.plot)):
-            if f is not None and (f.is_dir() or not f.parent.is_dir()):
-                raise ConfigError(f"{flag} {f}: must be a file in an existing folder")
+            if f is not None:
+                check_file_in_folder(f, flag)
         cfg = load_config(args.config)
     except (ConfigError, OSError, ValueError) as exc:
         return error(str(exc))

@@ -126,15 +126,10 @@ def shifted(cfg: Config, shift: str, d: float) -> Config:
     return replace(cfg, **keys)
 
 
-def _walk_job(args: tuple[Config, float]) -> dict:
-    from ..measures import summarize
-    from ..sim.simulator import Simulator
-
-    cfg, seconds = args
-    tr = Simulator(cfg).rollout(seconds)
-    s = summarize(tr, transient_s=min(3.0, seconds / 2))
-    return {"walking": tr.status == "walking", "walked_s": float(tr.end_time - tr.start_time),
-            "speed_mps": s.get("mean_speed_mps")}
+def _walks(summaries: list[dict]) -> list[dict]:
+    """The part of each walk's :func:`cpgwalk.measures.summarize` the window keeps."""
+    return [{"walking": r["summary"]["status"] == "walking", "walked_s": r["summary"]["time_walked_s"],
+             "speed_mps": r["summary"].get("mean_speed_mps")} for r in summaries]
 
 
 def reset_window(cfg: Config, settings: WindowSettings, shifts: Sequence[str] = SHIFTS,
@@ -145,21 +140,24 @@ def reset_window(cfg: Config, settings: WindowSettings, shifts: Sequence[str] = 
     A.2's neutral ones). Returns ``{shift: contiguous_window(...) + {"walks": {offset: walk summary}}}`` and
     ``"cycle_ms_per_rad"``: 1000 / omega, to read an offset as a shift of the pattern in time.
     """
-    from ..sim.batch import map_jobs
+    from ..sim.batch import RolloutJob, map_jobs, run_job
 
     settings.check()
     sets = {"nervous.phase_reset.mode": settings.mode}
     if settings.dt is not None:
         sets["integrator.dt_s"] = settings.dt
     base = replace(cfg, **sets)
+    transient = min(3.0, settings.seconds / 2)  # of the speed measure [s]
     out: dict = {"cycle_ms_per_rad": 1000.0 / base.nervous.omega_rad_s}
     for shift in shifts:
         walks: dict[float, dict] = {}
 
         def evaluate(offsets: Sequence[float], shift=shift, walks=walks) -> list[bool]:
             todo = [d for d in offsets if d not in walks]
-            res = map_jobs(_walk_job, [(shifted(base, shift, d), settings.seconds) for d in todo], workers=workers,
-                           progress=progress is not None and len(todo) > 2, desc=f"reset window ({shift})")
+            jobs = [RolloutJob(shifted(base, shift, d), settings.seconds, extra={"transient_s": transient})
+                    for d in todo]
+            res = _walks(map_jobs(run_job, jobs, workers=workers, progress=progress is not None and len(todo) > 2,
+                                  desc=f"reset window ({shift})"))
             walks.update(zip(todo, res, strict=True))
             return [walks[d]["walking"] for d in offsets]
 
