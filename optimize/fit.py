@@ -25,8 +25,9 @@ in place of the paper's trial and error (Sect. 2.4), like the tuner; nothing in 
    ``u + d`` in [0, 1] (:func:`scipy.optimize.lsq_linear`, BVLS), for the trust radius times each of
    ``--fractions`` (1, 1/2, 1/4, 1/8).
 4. **Check.** A step counts only if its gait walks ``--check-seconds`` (30 s) without resets and, with its
-   reset phases calibrated on that walk (App. A.2, :func:`optimize.verify.calibrated_job`), in mode both with
-   the resets switched on at ``--resets-on`` (8 s; 0: from the initial state), both inside the box
+   reset phases calibrated on that walk (App. A.2, :func:`optimize.verify.calibrated_walks`), in each of
+   ``--check-modes`` (default both; ``off contact both`` walks every reset mode, as the final check does) with
+   the resets switched on at ``--resets-on`` (8 s; 0: from the initial state), all inside the box
    (``--speed``, cycle 0.9-1.1 s, ``--pitch``, the mean |phase jump| ``--max-jump``). The residual walk
    alone does not see a gait that falls after 20 s or whose reset map drifts.
 5. **Accept.** The lowest cost among the steps that pass, if it is lower than the current one. The radius then
@@ -94,6 +95,7 @@ class FitSettings:
     max_jump: float = 0.05
     fractions: tuple = (1.0, 0.5, 0.25, 0.125)  # of the radius, one candidate step each
     residual_mode: str = "none"  # reset mode of the residual walk: none, or both (the shipped mode)
+    check_modes: tuple = ("both",)  # reset modes step 4's check walks, besides none (calibrated phases)
 
     def check(self) -> None:
         """Raise ``ConfigError`` naming the first bad option."""
@@ -131,6 +133,10 @@ class FitSettings:
                               f"the first 1")
         if self.residual_mode not in ("none", "both"):
             raise ConfigError(f"--residual-mode {self.residual_mode!r}: expected none or both")
+        cm = self.check_modes
+        if not cm or not set(cm) <= {"off", "contact", "both"} or len(set(cm)) != len(cm):
+            raise ConfigError(f"--check-modes {' '.join(map(str, cm))}: give one or more of off, contact, both, "
+                              f"each once (the check always walks none)")
         if not 0.0 < self.speed[0] < self.speed[1]:
             raise ConfigError(f"--speed {self.speed[0]} {self.speed[1]}: expected 0 < LO < HI [m/s]")
 
@@ -181,7 +187,7 @@ def _residual_job(args: tuple[Config, FitSettings]) -> tuple[list | None, dict]:
 def _candidate_job(args: tuple[Config, FitSettings]) -> dict:
     """Residuals, then step 4's check: ``{"r", "info", "passed", "fails", "config" (phases calibrated),
     "check": {mode: measures}}``."""
-    from .verify import calibrated_job
+    from .verify import calibrated_walks
 
     cfg, s = args
     r, info = residuals(cfg, s)
@@ -190,14 +196,15 @@ def _candidate_job(args: tuple[Config, FitSettings]) -> dict:
     if r is None:
         out["fails"] = [f"residual walk: {info['status']}"]
         return out
-    res = calibrated_job((replace(cfg, **{"integrator.dt_s": s.dt}), "both", s.check_seconds, 3.0, s.resets_on))
+    res = calibrated_walks(replace(cfg, **{"integrator.dt_s": s.dt}), tuple(s.check_modes), s.check_seconds, 3.0,
+                           s.resets_on)
     box, fails = s.box, []
-    for mode, summ in (("none", res["free"]), ("both", res["summary"])):
+    for mode, summ in (("none", res["free"]), *res["summaries"].items()):
         f = box.failures(summ, s.check_seconds)
         fails += [f"{mode}: {x}" for x in f]
         out["check"][mode] = {"walked_s": summ["time_walked_s"], "speed_mps": summ["mean_speed_mps"],
                               "jump_rad": summ.get("reset_jump_rad")}
-    pr = res["config"].nervous.phase_reset
+    pr = res["configs"][s.check_modes[0]].nervous.phase_reset
     out.update(passed=not fails, fails=fails, config=replace(cfg, **{
         "nervous.phase_reset.phi_off_rad": pr.phi_off_rad, "nervous.phase_reset.phi_contact_rad": pr.phi_contact_rad}))
     return out
@@ -378,6 +385,8 @@ def main(argv: list[str] | None = None) -> int:
                     choices=("none", "off", "contact", "both"))
     ap.add_argument("--residual-mode", default=d.residual_mode, choices=("none", "both"),
                     help="reset mode of the residual walk (both: the current iterate's calibrated phases, from t = 0)")
+    ap.add_argument("--check-modes", nargs="+", default=list(d.check_modes),
+                    help="reset modes step 4's check walks besides none: off, contact, both (default both)")
     ap.add_argument("--workers", type=int, default=None)
     a = ap.parse_args(argv)
     try:
@@ -385,7 +394,8 @@ def main(argv: list[str] | None = None) -> int:
             "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle", "w_effort",
             "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations", "check_seconds",
             "resets_on", "pitch", "max_jump")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
-            speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode)
+            speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode,
+            check_modes=tuple(a.check_modes))
         s.check()
         if not a.final_seconds > 3.0:
             raise ConfigError(f"--final-seconds {a.final_seconds}: must be above 3 s")

@@ -60,8 +60,9 @@ COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt"
 FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle",
                "w_effort", "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
                "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions", "final_seconds",
-               "final_dt", "final_modes", "residual_mode")
-LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions")  # given as lists in a stage
+               "final_dt", "final_modes", "residual_mode", "check_modes")
+LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions",
+                "check_modes")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "desaturate": {"name", "kind", "base"},
@@ -118,6 +119,9 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     ok = isinstance(v, str) and Path(v).is_file()
                 elif key in ("modes", "final_modes"):
                     continue  # checked for every stage kind below
+                elif key == "check_modes":
+                    ok = (isinstance(v, list) and v and all(m in ("off", "contact", "both") for m in v)
+                          and len(set(v)) == len(v))
                 elif key == "residual_mode":
                     ok = v in ("none", "both")
                 elif lists:
@@ -128,6 +132,7 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     raise ConfigError(f"{where}.{key} = {v!r}: expected " + (
                         "the path of a tuning config" if key == "tune_config" else
                         "none or both" if key == "residual_mode" else
+                        "a list of off, contact, both, each once (quote \"off\")" if key == "check_modes" else
                         "a non-empty list" if lists else "a number"))
         for key in ("modes", "final_modes"):  # every stage kind's lists of reset modes
             v = st.get(key)

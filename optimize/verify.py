@@ -70,27 +70,45 @@ def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
 
     ``args`` is ``(cfg, mode, seconds, transient_s, resets_on_s)``; with ``resets_on_s`` > 0 the walk in ``mode``
     switches its resets on only at that time (:func:`cpgwalk.experiments.neutral.walk_with_resets_on`)."""
+    cfg, mode, seconds, transient, resets_on = args
+    res = calibrated_walks(cfg, (mode,), seconds, transient, resets_on)
+    return {"summary": res["summaries"][mode], "config": res["configs"][mode], "free": res["free"]}
+
+
+def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transient: float,
+                     resets_on: float) -> dict:
+    """:func:`calibrated_job` for several ``modes`` on one reset-free walk (it is walked once, the phases
+    calibrated on it once): ``{"free": summary, "summaries": {mode: summary}, "configs": {mode: config}}``.
+    Mode ``none``'s summary is the reset-free walk's (with its RMS); ``free`` is that walk's summary without
+    the RMS unless ``none`` is among ``modes``."""
     from cpgwalk.experiments.neutral import calibrated_config, calibration_from, reset_jumps, walk_with_resets_on
     from cpgwalk.measures import summarize
     from cpgwalk.sim.simulator import Simulator
 
-    cfg, mode, seconds, transient, resets_on = args
     free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"})).rollout(seconds)
     try:
         cal = calibration_from(free, cfg, transient_s=transient)
     except ConfigError as exc:
-        return {"summary": {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0,
-                            "error": str(exc)}, "config": cfg, "free": summarize(free, transient_s=transient)}
-    cc = calibrated_config(cfg, cal, mode)
-    traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
-    s = summarize(traj, transient_s=transient)
-    if traj.status == "walking":  # RMS of hip, knee, ankle against Winter App. A (the status table's measure)
-        from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+        bad = {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0, "error": str(exc)}
+        return {"summaries": dict.fromkeys(modes, bad), "configs": dict.fromkeys(modes, cfg),
+                "free": summarize(free, transient_s=transient)}
+    out: dict = {"summaries": {}, "configs": {}, "free": None}
+    for mode in modes:
+        cc = calibrated_config(cfg, cal, mode)
+        traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
+        s = summarize(traj, transient_s=transient)
+        if traj.status == "walking":  # RMS of hip, knee, ankle against Winter App. A (the status table's measure)
+            from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
 
-        s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
-    j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
-    s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
-    return {"summary": s, "config": cc, "free": s if mode == "none" else summarize(free, transient_s=transient)}
+            s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
+        j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
+        s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
+        out["summaries"][mode], out["configs"][mode] = s, cc
+        if mode == "none":
+            out["free"] = s
+    if out["free"] is None:
+        out["free"] = summarize(free, transient_s=transient)
+    return out
 
 
 def candidates(run: Path, top: int, walking_only: bool = True,

@@ -8,6 +8,8 @@ What is checked against an independent reference:
 * the forward-difference Jacobian of an affine residual is its matrix;
 * the step solves the damped normal equations when no bound is active (linear algebra), and keeps to the trust
   radius and to [0, 1] when they are;
+* the check of ``--check-modes`` walks each mode on one reset-free walk and gives what one calibrated walk per
+  mode gives, and one mode's fall fails the candidate;
 * a small run (8 s walks at 0.5 ms): its cost never rises, every accepted gait passes its check again, an
   interrupted and resumed run writes the same files, and bad options get one clear line and write nothing.
 """
@@ -98,6 +100,49 @@ def test_the_step_solves_the_damped_normal_equations():
     assert edge[0] >= 0.0 and edge[1] <= 0.0
 
 
+def test_calibrated_walks_equal_one_calibrated_job_per_mode(tuned):
+    """One reset-free walk for several modes gives, mode by mode, what separate calibrated_job calls give."""
+    from optimize.verify import calibrated_job, calibrated_walks
+
+    cfg = replace(tuned, **{"integrator.dt_s": 5e-4})
+    modes = ("contact", "none", "both")
+    res = calibrated_walks(cfg, modes, 8.0, 3.0, 5.0)
+    for mode in modes:
+        one = calibrated_job((cfg, mode, 8.0, 3.0, 5.0))
+        assert res["summaries"][mode] == one["summary"], mode
+        assert res["configs"][mode] == one["config"], mode
+    assert res["free"] == calibrated_job((cfg, "none", 8.0, 3.0, 5.0))["free"]
+    assert res["summaries"]["contact"]["reset_jump_rad"] > 0.0  # the resets ran
+
+
+def test_the_check_walks_every_check_mode_and_fails_on_any(tuned, monkeypatch):
+    """--check-modes off contact both: the check reports each mode (plus none) with the measures of that mode's
+    calibrated walk; a candidate that falls in one mode only (here contact, forced) does not pass."""
+    from optimize import verify
+
+    s = dataclasses.replace(SMALL, check_modes=("off", "contact", "both"))
+    out = fit._candidate_job((tuned, s))
+    assert set(out["check"]) == {"none", "off", "contact", "both"}
+    cfg = replace(tuned, **{"integrator.dt_s": s.dt})
+    for mode in ("off", "contact", "both"):
+        one = verify.calibrated_job((cfg, mode, s.check_seconds, 3.0, s.resets_on))["summary"]
+        assert out["check"][mode] == {"walked_s": one["time_walked_s"], "speed_mps": one["mean_speed_mps"],
+                                      "jump_rad": one["reset_jump_rad"]}
+    assert out["passed"], out["fails"]
+    real = verify.calibrated_walks
+
+    def contact_falls(*args):
+        res = real(*args)
+        if "contact" in res["summaries"]:
+            res["summaries"]["contact"] = {**res["summaries"]["contact"], "status": "fallen", "time_walked_s": 4.0}
+        return res
+
+    monkeypatch.setattr(verify, "calibrated_walks", contact_falls)
+    bad = fit._candidate_job((tuned, s))
+    assert not bad["passed"] and bad["fails"] == ["contact: fallen at 4.00 s"]
+    assert fit._candidate_job((tuned, SMALL))["passed"]  # the default check walks both only
+
+
 @pytest.fixture(scope="module")
 def straight(tmp_path_factory, tuned):
     out = tmp_path_factory.mktemp("fit") / "straight"
@@ -162,7 +207,7 @@ def test_a_resume_with_other_options_or_start_is_refused(straight, tmp_path):
     old = tmp_path / "old"  # a state file written before --residual-mode existed resumes with its default
     shutil.copytree(out0, old)
     st = json.loads((old / "state.json").read_text())
-    del st["args"]["residual_mode"]
+    del st["args"]["residual_mode"], st["args"]["check_modes"]
     (old / "state.json").write_text(json.dumps(st))
     assert fit.run(load_config("tuned_vmax"), old, SMALL, workers=1) == [old / f for f in st["files"]]
     with pytest.raises(ConfigError, match="residual_mode = 'none', now 'both'"):
@@ -184,6 +229,8 @@ def test_a_resume_with_other_options_or_start_is_refused(straight, tmp_path):
     (["--speed", "1.5", "1.3"], "--speed 1.5 1.3"),
     (["--tune-config", "no/such.yaml"], "--tune-config no/such.yaml"),
     (["--final-dt", "0.01"], "--final-dt 0.01"),
+    (["--check-modes", "none"], "--check-modes none: give one or more of off, contact, both"),
+    (["--check-modes", "both", "both"], "--check-modes both both"),
 ])
 def test_bad_options_are_one_clear_line_and_write_nothing(tmp_path, capsys, args, msg):
     out = tmp_path / "x"

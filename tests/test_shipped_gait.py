@@ -9,6 +9,10 @@ cpgwalk.experiments.window); its hip is closer to Winter than tuned_fit's, and w
 ``test_the_default_walks_in_a_wider_reset_phase_window_than_the_fit_gait``; what this file expects of the default
 is in the ``DEFAULT_*`` block below, the one place to re-pin when it changes.
 
+configs/tuned_effort.yaml (configs/pipeline_effort.yaml, from the default, session 15; not the default) walks 60 s in
+every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with at least ``EFFORT_GAIN`` less effort (sum of a^2)
+than the default and every joint within ``EFFORT_RMS_SLACK`` of the default's RMS against Winter.
+
 configs/tuned_fit.yaml (configs/pipeline_fit.yaml, from tuned_vmax; the default of session 13) walks 60 s in every
 mode with neutral resets from t = 0 at 1.3-1.6 m/s, with its knee at least 0.03 rad closer to Winter and its swing
 knee at least 0.1 rad more flexed than tuned_vmax's, its hip no more than 0.015 and its ankle no more than 0.02 rad
@@ -73,6 +77,11 @@ FIT_EDGE = 0.002  # the offset [rad] at which tuned_fit, the session-13 default,
 # ----
 
 FIT = CONFIGS / "tuned_fit.yaml"  # the default of session 13, the start of the default's pipeline
+EFFORT = CONFIGS / "tuned_effort.yaml"  # the default with its co-contraction lowered (session 15)
+EFFORT_GAIN = 0.4  # at least this much less sum of a^2 than the default, in every mode (README: 3.71-3.72 against
+#                    4.28-4.30)
+EFFORT_RMS_SLACK = 0.015  # [rad] each joint's RMS against Winter at most this far above the default's (the
+#                           homotopy allowed 0.01 in its 20 s checks at 0.25 ms)
 VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12
 COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11
 HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10
@@ -113,7 +122,7 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, FIT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS)
+    jobs = [(path, mode) for path in (DEFAULT, EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS)
             for mode in MODES] + [(DEFAULT, f"both@{d}") for d in DEFAULT_WINDOW] + [(FIT, f"both@{FIT_EDGE}")]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
@@ -129,7 +138,7 @@ def knee_summaries(walks) -> dict:
     return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
-@pytest.mark.parametrize("path", [DEFAULT, FIT, VMAX, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [DEFAULT, EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
 def test_the_shipped_config_is_the_reference_step_and_flat_ground(path):
     cfg = load_config(path)
     assert cfg.integrator.dt_s == 1e-4 and cfg.integrator.method == "rk4"
@@ -161,7 +170,8 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
-NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100), COCONTRACTION: (1.3, 0.3, 100),
+NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, EFFORT: (1.3, 0.25, 100), FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100),
+                 COCONTRACTION: (1.3, 0.3, 100),
                  HEEL: (1.3, 0.3, 100),
                  KNEE: (1.0, 0.2, 100),
                  ANKLE: (1.0, 0.3, 40), RESETS: (1.2, 0.3, 100)}
@@ -291,10 +301,24 @@ def test_the_default_walks_in_a_wider_reset_phase_window_than_the_fit_gait(walks
         assert new["mean_activation_sq"] <= old["mean_activation_sq"] + 0.2
 
 
+def test_the_effort_gait_lowers_the_effort_of_the_default_at_its_kinematics(walks):
+    """What configs/pipeline_effort.yaml's gait (session 15) does, in every mode: at least ``EFFORT_GAIN`` less sum
+    of a^2 than the default, every joint's RMS against Winter at most ``EFFORT_RMS_SLACK`` above the default's, and
+    the swing knee at most 0.1 rad less flexed (README: 0.78 against 0.82 rad)."""
+    assert load_config(EFFORT).body.preset == DEFAULT_BODY
+    for mode in MODES:
+        new, old = walks[(EFFORT, mode)], walks[(DEFAULT, mode)]
+        assert new["mean_activation_sq"] < old["mean_activation_sq"] - EFFORT_GAIN, mode
+        for joint in ("hip", "knee", "ankle"):
+            assert new["rms"][joint] <= old["rms"][joint] + EFFORT_RMS_SLACK, (mode, joint)
+        assert new["swing_knee_peak_rad"] <= old["swing_knee_peak_rad"] + 0.1, mode  # flexion is negative
+
+
 @pytest.mark.parametrize("path, mode", [
     pytest.param(path, mode, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [],
                  id=f"{path.stem}-{mode}")
     for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
+                         (EFFORT, "issue 14 open: RMS hip 0.15-0.16, knee 0.27-0.28, ankle 0.20-0.21 rad, effort 3.7"),
                          (FIT, "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1"),
                          (VMAX, "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2"),
                          (COCONTRACTION, "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1"),
