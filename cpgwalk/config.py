@@ -38,6 +38,8 @@ MUSCLES: tuple[str, ...] = ("IL", "GM", "VA", "BFS", "TA", "SO", "RF", "BFL", "G
 """Muscle order of one leg (paper Sect. 2.2)."""
 N_PULSES = 5
 RESET_MODES: tuple[str, ...] = ("none", "off", "contact", "both")
+RESETTING_MODES: tuple[str, ...] = RESET_MODES[1:]
+"""The phase-reset modes in which resets act (eq. 7): all but none."""
 
 
 class ConfigError(ValueError):

@@ -57,7 +57,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cpgwalk.config import Config, ConfigError, dump_config, load_config, replace
+from cpgwalk.config import RESETTING_MODES, Config, ConfigError, dump_config, load_config, replace
 from cpgwalk.io import atomic_write_text, json_safe
 from cpgwalk.validate import check_file_in_folder
 
@@ -65,6 +65,7 @@ from .records import config_hash, write_result
 from .verify import Box
 
 JOINTS = ("hip", "knee", "ankle")
+RESIDUAL_MODES = ("none", "both")  # reset modes of the residual walk (both: the shipped mode)
 GROW, SHRINK = 1.5, 4.0  # trust-radius factors after a full step / after no passing step (our choices)
 
 
@@ -131,18 +132,23 @@ class FitSettings:
         if not fr or not all(0.0 < f <= 1.0 for f in fr) or list(fr) != sorted(fr, reverse=True) or fr[0] != 1.0:
             raise ConfigError(f"--fractions {list(fr)}: give fractions of the radius in (0, 1], largest first, "
                               f"the first 1")
-        if self.residual_mode not in ("none", "both"):
-            raise ConfigError(f"--residual-mode {self.residual_mode!r}: expected none or both")
-        cm = self.check_modes
-        if not cm or not set(cm) <= {"off", "contact", "both"} or len(set(cm)) != len(cm):
-            raise ConfigError(f"--check-modes {' '.join(map(str, cm))}: give one or more of off, contact, both, "
-                              f"each once (the check always walks none)")
+        if self.residual_mode not in RESIDUAL_MODES:
+            raise ConfigError(f"--residual-mode {self.residual_mode!r}: expected {' or '.join(RESIDUAL_MODES)}")
+        if not valid_check_modes(self.check_modes):
+            raise ConfigError(f"--check-modes {' '.join(map(str, self.check_modes))}: give one or more of "
+                              f"{', '.join(RESETTING_MODES)}, each once (the check always walks none)")
         if not 0.0 < self.speed[0] < self.speed[1]:
             raise ConfigError(f"--speed {self.speed[0]} {self.speed[1]}: expected 0 < LO < HI [m/s]")
 
     @property
     def box(self) -> Box:
         return Box(speed_mps=tuple(self.speed), pitch_max_abs_rad=self.pitch, reset_jump_max_rad=self.max_jump)
+
+
+def valid_check_modes(modes) -> bool:
+    """Whether ``modes`` is a non-empty sequence of :data:`cpgwalk.config.RESETTING_MODES`, each once (the fit's
+    ``check_modes``; also the stage files' check)."""
+    return bool(modes) and all(m in RESETTING_MODES for m in modes) and len(set(modes)) == len(modes)
 
 
 def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
@@ -383,7 +389,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--final-dt", type=float, default=1.0e-4)
     ap.add_argument("--final-modes", nargs="+", default=["both", "none", "off", "contact"],
                     choices=("none", "off", "contact", "both"))
-    ap.add_argument("--residual-mode", default=d.residual_mode, choices=("none", "both"),
+    ap.add_argument("--residual-mode", default=d.residual_mode, choices=RESIDUAL_MODES,
                     help="reset mode of the residual walk (both: the current iterate's calibrated phases, from t = 0)")
     ap.add_argument("--check-modes", nargs="+", default=list(d.check_modes),
                     help="reset modes step 4's check walks besides none: off, contact, both (default both)")

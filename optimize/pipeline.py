@@ -48,10 +48,11 @@ import time
 from pathlib import Path
 from typing import Any
 
-from cpgwalk.config import RESET_MODES, ConfigError, read_yaml
+from cpgwalk.config import RESET_MODES, RESETTING_MODES, ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
 from .finalize import tune_elapsed
+from .fit import RESIDUAL_MODES, valid_check_modes
 
 KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "verify", "finalize", "pipeline")
 STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "pipeline")  # the kinds that start from a config
@@ -120,10 +121,9 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                 elif key in ("modes", "final_modes"):
                     continue  # checked for every stage kind below
                 elif key == "check_modes":
-                    ok = (isinstance(v, list) and v and all(m in ("off", "contact", "both") for m in v)
-                          and len(set(v)) == len(v))
+                    ok = isinstance(v, list) and valid_check_modes(v)
                 elif key == "residual_mode":
-                    ok = v in ("none", "both")
+                    ok = v in RESIDUAL_MODES
                 elif lists:
                     ok = isinstance(v, list) and v and all(isinstance(x, (int, float)) for x in v)
                 else:
@@ -131,8 +131,9 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                 if not ok:
                     raise ConfigError(f"{where}.{key} = {v!r}: expected " + (
                         "the path of a tuning config" if key == "tune_config" else
-                        "none or both" if key == "residual_mode" else
-                        "a list of off, contact, both, each once (quote \"off\")" if key == "check_modes" else
+                        " or ".join(RESIDUAL_MODES) if key == "residual_mode" else
+                        f"a list of {', '.join(RESETTING_MODES)}, each once (quote \"off\")" if key == "check_modes"
+                        else
                         "a non-empty list" if lists else "a number"))
         for key in ("modes", "final_modes"):  # every stage kind's lists of reset modes
             v = st.get(key)

@@ -90,9 +90,9 @@ def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transi
         cal = calibration_from(free, cfg, transient_s=transient)
     except ConfigError as exc:
         bad = {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0, "error": str(exc)}
-        return {"summaries": dict.fromkeys(modes, bad), "configs": dict.fromkeys(modes, cfg),
+        return {"summaries": {m: dict(bad) for m in modes}, "configs": dict.fromkeys(modes, cfg),
                 "free": summarize(free, transient_s=transient)}
-    out: dict = {"summaries": {}, "configs": {}, "free": None}
+    summaries, configs = {}, {}
     for mode in modes:
         cc = calibrated_config(cfg, cal, mode)
         traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
@@ -103,12 +103,9 @@ def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transi
             s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
         j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
         s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
-        out["summaries"][mode], out["configs"][mode] = s, cc
-        if mode == "none":
-            out["free"] = s
-    if out["free"] is None:
-        out["free"] = summarize(free, transient_s=transient)
-    return out
+        summaries[mode], configs[mode] = s, cc
+    return {"summaries": summaries, "configs": configs,
+            "free": summaries["none"] if "none" in summaries else summarize(free, transient_s=transient)}
 
 
 def candidates(run: Path, top: int, walking_only: bool = True,

@@ -136,6 +136,7 @@ def register(subparsers) -> None:
 
 
 def _add_reset_window(subparsers) -> None:
+    from ..config import RESETTING_MODES
     from .window import SHIFTS, WindowSettings
 
     d = WindowSettings()
@@ -146,7 +147,7 @@ def _add_reset_window(subparsers) -> None:
                     "that the resetting gait sits near a bifurcation of its reset map.")
     p.add_argument("config", metavar="CONFIG", help="config file or shipped name (reset phases as given: calibrate "
                                                     "them first for App. A.2's neutral ones)")
-    p.add_argument("--mode", default=d.mode, choices=("off", "contact", "both"), help="reset mode (default both)")
+    p.add_argument("--mode", default=d.mode, choices=RESETTING_MODES, help="reset mode (default both)")
     p.add_argument("--shifts", default=",".join(SHIFTS), metavar="LIST",
                    help="which phases an offset moves: pattern (both), contact, off (default: all three)")
     p.add_argument("--seconds", type=float, default=d.seconds, metavar="S", help="walk per offset [s] (default 20)")
@@ -170,7 +171,7 @@ def cmd_reset_window(args: argparse.Namespace) -> int:
     from ..config import ConfigError, load_config
     from ..io import atomic_write_text, json_safe
     from ..validate import check_file_in_folder
-    from .window import SHIFTS, WindowSettings, reset_window
+    from .window import SHIFTS, WindowSettings, edge_labels, reset_window
 
     def error(msg: str) -> int:
         print(f"cpgwalk reset-window: error: {msg}", file=sys.stderr)
@@ -199,8 +200,7 @@ def cmd_reset_window(args: argparse.Namespace) -> int:
         if math.isnan(x["lower_rad"]):
             print(f"{shift}: the gait does not walk {s.seconds:g} s in mode {s.mode} at its own phases")
             continue
-        lo = ("<= " if x["lower_open"] else "") + f"{x['lower_rad']:+.4f}"  # an edge beyond the scan
-        hi = (">= " if x["upper_open"] else "") + f"{x['upper_rad']:+.4f}"
+        lo, hi = edge_labels(x, gap=" ")
         print(f"{shift}: window {lo} .. {hi} "
               f"rad, width {x['width_rad']:.4f} rad = {x['width_rad'] * ms:.2f} ms of the pattern")
     if args.json is not None:

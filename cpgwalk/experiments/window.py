@@ -24,9 +24,10 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from ..config import Config, ConfigError, replace
+from ..config import RESETTING_MODES, Config, ConfigError, replace
 
-__all__ = ["SHIFTS", "WindowSettings", "contiguous_window", "plot_windows", "reset_window", "shifted"]
+__all__ = ["SHIFTS", "WindowSettings", "contiguous_window", "edge_labels", "plot_windows", "reset_window",
+           "shifted"]
 
 TWO_PI = 2.0 * math.pi
 SHIFTS = ("pattern", "contact", "off")
@@ -46,7 +47,7 @@ class WindowSettings:
 
     def check(self) -> None:
         """Raise ``ConfigError`` naming the first bad option."""
-        if self.mode not in ("off", "contact", "both"):
+        if self.mode not in RESETTING_MODES:
             raise ConfigError(f"--mode {self.mode!r}: expected off, contact or both (a mode with resets)")
         for name in ("seconds", "span", "step", "resolution"):
             v = getattr(self, name)
@@ -169,6 +170,13 @@ def reset_window(cfg: Config, settings: WindowSettings, shifts: Sequence[str] = 
                      f"({w['evaluations']} walks of {settings.seconds:g} s)")
     return out
 
+
+def edge_labels(window: dict, gap: str = "") -> tuple[str, str]:
+    """The lower and upper edge of one shift's window as text [rad], an edge beyond the scan marked ``<=`` /
+    ``>=`` (followed by ``gap``)."""
+    lo = ("<=" + gap if window["lower_open"] else "") + f"{window['lower_rad']:+.4f}"
+    hi = (">=" + gap if window["upper_open"] else "") + f"{window['upper_rad']:+.4f}"
+    return lo, hi
 
 
 def plot_windows(windows: dict[str, dict], path, shift: str = "pattern", title: str = ""):

@@ -18,7 +18,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 from cpgwalk.config import load_config
-from cpgwalk.experiments.window import SHIFTS, WindowSettings, plot_windows, reset_window
+from cpgwalk.experiments.window import SHIFTS, WindowSettings, edge_labels, plot_windows, reset_window
 from cpgwalk.io import atomic_write_text, json_safe
 
 
@@ -28,8 +28,7 @@ def table(res: dict) -> list[str]:
     for name, w in res.items():
         for shift in SHIFTS:
             x = w[shift]
-            lo = ("<=" if x["lower_open"] else "") + f"{x['lower_rad']:+.4f}"
-            hi = (">=" if x["upper_open"] else "") + f"{x['upper_rad']:+.4f}"
+            lo, hi = edge_labels(x)
             at0 = {float(d): r for d, r in x["walks"].items()}[0.0]
             v0 = at0["speed_mps"] if at0["walking"] else float("nan")
             lines.append(f"{name:20s} {shift:8s} {lo:>11s}  {hi:>11s}  {x['width_rad']:11.4f}  "
