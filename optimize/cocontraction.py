@@ -22,6 +22,10 @@ region around such a gait is narrow, README "Toward a human-like gait"), so this
    after a round with no kept step, after a round that lowered the effort by less than ``--min-gain`` (0.005),
    or after ``--rounds``. A step is also refused if a joint's RMS against Winter App. A rises more than
    ``--rms-slack`` (0.01 rad) above the start's, so that the effort is not bought with the kinematics.
+   With ``--phase-offsets`` (session 16; none by default) a step must also walk the whole ``--seconds`` in mode
+   ``both`` with both reset phases shifted by each offset from the calibrated ones
+   (:func:`cpgwalk.experiments.window.shifted`, shift ``pattern``), so that the resetting gait's reset-phase
+   window (``cpgwalk reset-window``) stays at least that wide while the co-contraction falls.
 4. **Final check.** The kept steps are checked again, the last first, for ``--final-seconds`` (60 s) at
    ``--final-dt`` (0.1 ms) in ``--final-modes`` (all four), each with its phases calibrated at that step; the
    first that passes is written to ``--write`` (a tuned gait's screen at 0.25 ms for 20 s does not see a reset
@@ -41,6 +45,7 @@ import json
 import math
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -95,11 +100,20 @@ def floor_target(cfg: Config, seconds: float = 12.0) -> tuple[np.ndarray, dict]:
                "r2": 1.0 - rss / tss if tss > 0 else math.nan, "status": traj.status}
 
 
+SHIFT_MODE = "both"
+"""The reset mode of the ``--phase-offsets`` walks (as ``cpgwalk reset-window``'s default)."""
+
+
 def check(cfg: Config, modes: list[str], seconds: float, dt: float, box: Box, workers: int | None,
-          rms_max: dict[str, float] | None = None) -> tuple[bool, Config, dict]:
+          rms_max: dict[str, float] | None = None,
+          phase_offsets: Sequence[float] = ()) -> tuple[bool, Config, dict]:
     """Does ``cfg`` pass ``box`` in every mode (calibrated phases, :func:`optimize.verify.calibrated_job`), with
     each joint's RMS against Winter App. A at most ``rms_max[joint]`` [rad] (no bound without it)?
-    Returns (passed, the config with the calibrated phases and ``cfg``'s own mode, ``{mode: measures}``)."""
+    With ``phase_offsets`` [rad] it must also walk ``seconds`` in mode both with both calibrated reset phases
+    shifted by each offset (walked only when everything else passed; no box on those walks: they test the
+    reset-phase window, not neutral resets).
+    Returns (passed, the config with the calibrated phases and ``cfg``'s own mode, ``{mode: measures}``, with
+    ``"shifted"``: ``{offset: {"walked_s", "speed_mps", "fails"}}`` when the offsets were walked)."""
     from cpgwalk.sim.batch import map_jobs
 
     from .verify import calibrated_job
@@ -124,7 +138,42 @@ def check(cfg: Config, modes: list[str], seconds: float, dt: float, box: Box, wo
     pr = (cal or cfg).nervous.phase_reset
     kept = replace(cfg, **{"nervous.phase_reset.phi_off_rad": pr.phi_off_rad,
                            "nervous.phase_reset.phi_contact_rad": pr.phi_contact_rad})
+    if ok and phase_offsets:
+        shifted_ok, out["shifted"] = shifted_walks(kept, seconds, dt, phase_offsets, workers)
+        ok = shifted_ok
     return ok, kept, out
+
+
+def shifted_walks(cfg: Config, seconds: float, dt: float, offsets: Sequence[float],
+                  workers: int | None) -> tuple[bool, dict]:
+    """Walk ``cfg`` (its reset phases calibrated) ``seconds`` at ``dt`` in mode both with both reset phases
+    shifted by each of ``offsets`` [rad]. Returns (all walked the whole time, ``{offset: {"walked_s",
+    "speed_mps", "fails"}}``)."""
+    from cpgwalk.experiments.window import shifted
+    from cpgwalk.sim.batch import RolloutJob, map_jobs, run_job
+
+    base = replace(cfg, **{"integrator.dt_s": dt, "nervous.phase_reset.mode": SHIFT_MODE})
+    jobs = [RolloutJob(shifted(base, "pattern", float(d)), seconds, extra={"transient_s": 3.0}) for d in offsets]
+    res, ok = {}, True
+    for d, r in zip(offsets, map_jobs(run_job, jobs, workers=workers), strict=True):
+        s = r["summary"]
+        walked = s["status"] == "walking" and s["time_walked_s"] >= seconds - 1e-9
+        fails = [] if walked else [f"phases {float(d):+g} rad: {s['status']} at {s['time_walked_s']:.2f} s"]
+        ok = ok and walked
+        res[f"{float(d):+g}"] = {"walked_s": s["time_walked_s"], "speed_mps": s.get("mean_speed_mps"), "fails": fails}
+    return ok, res
+
+
+def per_mode(meas: dict) -> dict:
+    """The reset modes' entries of a :func:`check` result (without its ``"shifted"`` walks)."""
+    return {m: v for m, v in meas.items() if m != "shifted"}
+
+
+def fail_text(meas: dict) -> str:
+    """Why a :func:`check` failed, one ``mode: reasons`` part per failing mode or shifted walk."""
+    parts = [f"{m}: {', '.join(v['fails'])}" for m, v in per_mode(meas).items() if v["fails"]]
+    parts += [f"{SHIFT_MODE}, {', '.join(v['fails'])}" for v in meas.get("shifted", {}).values() if v["fails"]]
+    return "; ".join(parts)
 
 
 def _load_state(out: Path) -> dict | None:
@@ -143,18 +192,21 @@ def _load_state(out: Path) -> dict | None:
 
 def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str], seconds: float, dt: float,
         box: Box, workers: int | None, rms_slack: float = math.inf, min_gain: float = 0.005,
-        profile_seconds: float = 12.0) -> tuple[list[Path], dict[str, float] | None]:
+        profile_seconds: float = 12.0,
+        phase_offsets: Sequence[float] = ()) -> tuple[list[Path], dict[str, float] | None]:
     """Steps 1-3 of the module docstring; returns the kept gaits' files in order (resumes from ``out``) and the
     RMS bounds the steps were held to.
 
     ``rms_slack`` [rad]: a step is kept only if each joint's RMS against Winter stays within the start's (its
     largest over ``modes``) plus this slack. ``min_gain``: the run stops when a round lowered the effort of the
-    profile walk by less than this."""
+    profile walk by less than this. ``phase_offsets`` [rad]: see :func:`check`."""
     args = {"start_config": config_hash(cfg), "steps": list(steps), "rounds": rounds, "modes": list(modes),
             "seconds": seconds, "dt": dt,
             "speed": list(box.speed_mps), "pitch": box.pitch_max_abs_rad, "max_jump": box.reset_jump_max_rad,
             "rms_slack": rms_slack if math.isfinite(rms_slack) else None, "min_gain": min_gain,
             "profile_seconds": profile_seconds}
+    if phase_offsets:  # only then: a state file from before the option resumes as it was
+        args["phase_offsets"] = [float(d) for d in phase_offsets]
     out.mkdir(parents=True, exist_ok=True)
     st = _load_state(out)
     args = json_safe(args)  # as state.json holds them (an infinite bound is null there)
@@ -166,11 +218,10 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
                 raise ConfigError(f"{out / 'state.json'}: this run was started with {what}; resume with the same "
                                   f"config and options or pick another --out")
     if st is None:
-        ok, start, meas = check(cfg, modes, seconds, dt, box, workers)
+        ok, start, meas = check(cfg, modes, seconds, dt, box, workers, phase_offsets=phase_offsets)
         if not ok:
-            raise ConfigError("cocontraction: the start does not pass the check itself: " + "; ".join(
-                f"{m}: {', '.join(v['fails'])}" for m, v in meas.items() if v["fails"]))
-        rms_max = {j: max(v["rms"][j] for v in meas.values()) + rms_slack for j in ("hip", "knee", "ankle")}
+            raise ConfigError("cocontraction: the start does not pass the check itself: " + fail_text(meas))
+        rms_max = {j: max(v["rms"][j] for v in per_mode(meas).values()) + rms_slack for j in ("hip", "knee", "ankle")}
         dump_config(start, out / "step_000.yaml", "cocontraction: the start, its reset phases calibrated")
         with open(out / "steps.jsonl", "w") as fh:
             fh.write(json.dumps(json_safe({"step": 0, "round": 0, "muscle": None, "lam": 0.0,
@@ -220,7 +271,7 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
         for lam in steps:
             W = W0.copy()
             W[m] = (1.0 - lam) * W0[m] + lam * W_star[m]
-            ok, kept, meas = check(with_weights(cur, W), modes, seconds, dt, box, workers, rms_max)
+            ok, kept, meas = check(with_weights(cur, W), modes, seconds, dt, box, workers, rms_max, phase_offsets)
             if ok:
                 st["steps"] += 1
                 name = f"step_{st['steps']:03d}.yaml"
@@ -232,13 +283,12 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
                                                    "check": meas})) + "\n")
                 st["current"] = name
                 st["kept_in_round"] = st.get("kept_in_round", 0) + 1
-                e = np.mean([v["effort"] for v in meas.values()])
+                e = np.mean([v["effort"] for v in per_mode(meas).values()])
                 print(f"  step {st['steps']}: {MUSCLES[m]} lam {lam:g}: effort {e:.2f}, speed "
-                      + " / ".join(f"{v['speed_mps']:.3f}" for v in meas.values()) + " m/s", flush=True)
+                      + " / ".join(f"{v['speed_mps']:.3f}" for v in per_mode(meas).values()) + " m/s", flush=True)
                 break
         else:
-            print(f"  {MUSCLES[m]}: no step kept (at lam {steps[-1]:g}: " + "; ".join(
-                f"{md}: {', '.join(v['fails'])}" for md, v in meas.items() if v["fails"]) + ")", flush=True)
+            print(f"  {MUSCLES[m]}: no step kept (at lam {steps[-1]:g}: " + fail_text(meas) + ")", flush=True)
         st["pos"] += 1
         atomic_write_text(out / "state.json", json.dumps(json_safe(st)))
     atomic_write_text(out / "state.json", json.dumps(json_safe(st)))
@@ -246,17 +296,15 @@ def run(cfg: Config, out: Path, steps: list[float], rounds: int, modes: list[str
 
 
 def final_check(files: list[Path], modes: list[str], seconds: float, dt: float, box: Box,
-                workers: int | None, rms_max: dict[str, float] | None = None
+                workers: int | None, rms_max: dict[str, float] | None = None, phase_offsets: Sequence[float] = ()
                 ) -> tuple[Path | None, Config | None, list[dict]]:
     """Step 4: the last kept gait first, the first that passes (and its calibrated config), and the table."""
     table = []
     for f in reversed(files):
         cfg = load_config(f)
-        ok, kept, meas = check(cfg, modes, seconds, dt, box, workers, rms_max)
+        ok, kept, meas = check(cfg, modes, seconds, dt, box, workers, rms_max, phase_offsets)
         table.append({"file": f.name, "passed": ok, "check": meas})
-        print(f"  {f.name}: " + ("passes" if ok else "; ".join(f"{m}: {', '.join(v['fails'])}"
-                                                               for m, v in meas.items() if v["fails"])),
-              flush=True)
+        print(f"  {f.name}: " + ("passes" if ok else fail_text(meas)), flush=True)
         if ok:
             return f, replace(kept, **{"integrator.dt_s": dt}), table
     return None, None, table
@@ -281,6 +329,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-jump", type=float, default=0.05, help="largest mean |phase jump| [rad]")
     ap.add_argument("--rms-slack", type=float, default=0.01,
                     help="largest rise of each joint's RMS against Winter over the start's [rad] (inf: none)")
+    ap.add_argument("--phase-offsets", type=float, nargs="+", default=[], metavar="RAD",
+                    help="each step (and the final check) must also walk --seconds in mode both with both reset "
+                         "phases shifted by each of these [rad] (default: none)")
     ap.add_argument("--final-seconds", type=float, default=60.0)
     ap.add_argument("--final-dt", type=float, default=1.0e-4)
     ap.add_argument("--final-modes", nargs="+", default=["both", "none", "off", "contact"],
@@ -314,12 +365,15 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError(f"--rms-slack {a.rms_slack}: must be >= 0 (inf for no bound)")
         if not a.min_gain >= 0.0:
             raise ConfigError(f"--min-gain {a.min_gain}: must be >= 0")
+        bad = [d for d in a.phase_offsets if not (math.isfinite(d) and d != 0.0 and abs(d) <= 0.5)]
+        if bad:
+            raise ConfigError(f"--phase-offsets {bad[0]}: each offset must be non-zero and within +-0.5 rad")
         files, rms_max = run(cfg, a.out, a.steps, a.rounds, a.modes, a.seconds, a.dt, box, a.workers, a.rms_slack,
-                             a.min_gain)
+                             a.min_gain, phase_offsets=a.phase_offsets)
         print(f"{len(files) - 1} kept steps; final check at {a.final_dt:g} s for {a.final_seconds:g} s", flush=True)
         fbox = Box(speed_mps=tuple(a.speed), pitch_max_abs_rad=a.pitch, reset_jump_max_rad=a.max_jump)
         best, best_cfg, table = final_check(files, a.final_modes, a.final_seconds, a.final_dt, fbox, a.workers,
-                                            rms_max)
+                                            rms_max, a.phase_offsets)
         wall = prev.get("wall_s", 0.0) + time.time() - t0
         atomic_write_text(a.out / "run.json", json.dumps(json_safe(
             {"command": " ".join(["python -m optimize.cocontraction", *map(str, argv if argv is not None

@@ -57,13 +57,13 @@ from .fit import RESIDUAL_MODES, valid_check_modes
 KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "verify", "finalize", "pipeline")
 STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "pipeline")  # the kinds that start from a config
 COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt", "speed", "pitch", "max_jump",
-                         "rms_slack", "final_seconds", "final_dt", "final_modes")
+                         "rms_slack", "final_seconds", "final_dt", "final_modes", "phase_offsets")
 FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle",
                "w_effort", "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
                "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions", "final_seconds",
                "final_dt", "final_modes", "residual_mode", "check_modes")
 LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions",
-                "check_modes")  # given as lists in a stage
+                "check_modes", "phase_offsets")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
         "calibrate": {"name", "kind", "base", "mode", "seconds", "dt"},
         "desaturate": {"name", "kind", "base"},

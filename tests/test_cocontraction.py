@@ -8,7 +8,10 @@ pipeline, configs/pipeline_cocontraction.yaml); what is checked:
 * every kept step moved exactly one muscle's weights the stated fraction of the way, and the kept gait passes the
   check it was kept on (re-run here);
 * a run interrupted after its first kept step and resumed gives the same files as one run straight through;
-* bad options and a mismatched resume give one clear line (exit code 2) and write nothing.
+* bad options and a mismatched resume give one clear line (exit code 2) and write nothing;
+* ``phase_offsets``: the check walks mode both with both calibrated reset phases shifted by hand, a shift that
+  makes the gait fall fails a check the gait passes without it, and a run started without offsets is not
+  resumed with them.
 """
 
 from __future__ import annotations
@@ -194,3 +197,46 @@ def test_the_command_writes_its_gait_and_finalize_lists_the_run(tmp_path, capsys
     capsys.readouterr()
     assert cc.main(["tuned_heel", "--out", str(out), *small[:-2], "--workers", "1", "--min-gain", "-1"]) == 2
     assert "--min-gain -1.0" in capsys.readouterr().err
+
+
+def test_phase_offsets_walk_the_shifted_phases_and_can_fail_the_check():
+    import math
+
+    from cpgwalk.config import replace
+    from cpgwalk.measures import summarize
+    from cpgwalk.sim.simulator import Simulator
+
+    cfg = load_config("tuned_heel")
+    args = (["both", "none"], SMALL["seconds"], SMALL["dt"], SMALL["box"], 1)
+    ok0, kept, meas0 = cc.check(cfg, *args)
+    assert ok0 and "shifted" not in meas0
+    ok, kept2, meas = cc.check(cfg, *args, phase_offsets=[0.02])
+    assert ok and kept2 == kept and meas["shifted"]["+0.02"]["fails"] == []
+    # the shifted walk is mode both with both calibrated phases moved by +0.02 rad, by hand
+    pr = kept.nervous.phase_reset
+    by_hand = replace(kept, **{"integrator.dt_s": SMALL["dt"], "nervous.phase_reset.mode": "both",
+                               "nervous.phase_reset.phi_off_rad": (pr.phi_off_rad + 0.02) % (2 * math.pi),
+                               "nervous.phase_reset.phi_contact_rad": (pr.phi_contact_rad + 0.02) % (2 * math.pi)})
+    traj = Simulator(by_hand).rollout(SMALL["seconds"])
+    assert traj.status == "walking" and meas["shifted"]["+0.02"]["walked_s"] == SMALL["seconds"]
+    assert meas["shifted"]["+0.02"]["speed_mps"] == summarize(traj, transient_s=3.0)["mean_speed_mps"]
+    assert meas["shifted"]["+0.02"]["speed_mps"] != meas0["both"]["speed_mps"]  # the shift moved the gait
+    # +0.3 rad (48 ms of the pattern) makes this gait fall: the check the gait passed now fails, and says why
+    ok, _, meas = cc.check(cfg, *args, phase_offsets=[0.02, 0.3])
+    assert not ok and meas["shifted"]["+0.02"]["fails"] == []
+    assert "phases +0.3 rad: fell at" in cc.fail_text(meas) and "none:" not in cc.fail_text(meas)
+    # a check that failed in a mode does not walk the offsets
+    ok, _, meas = cc.check(cfg, ["both"], SMALL["seconds"], SMALL["dt"], Box(speed_mps=(1.6, 2.0)), 1,
+                           phase_offsets=[0.02])
+    assert not ok and "shifted" not in meas
+
+
+def test_a_run_without_offsets_is_not_resumed_with_them(straight, tmp_path, capsys):
+    out0, _, _ = straight
+    assert "phase_offsets" not in json.loads((out0 / "state.json").read_text())["args"]
+    with pytest.raises(cc.ConfigError, match=r"phase_offsets = None, now \[0.02\]"):
+        cc.run(load_config("tuned_heel"), out0, **SMALL, phase_offsets=[0.02])
+    for bad in ("0", "0.8"):
+        assert cc.main(["tuned_heel", "--out", str(tmp_path / "x"), "--phase-offsets", "-0.02", bad]) == 2
+        assert f"--phase-offsets {float(bad)}: each offset must be non-zero" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()

@@ -30,6 +30,7 @@ def test_fast_step_is_the_studys_choice_and_checked():
     for name, study_file, key in (("tuned_resets", "fidelity_resets.json", "tuned_resets"),
                                   ("tuned", "fidelity_tuned.json", "tuned"),
                                   ("tuned_effort", "fidelity_effort.json", "tuned"),
+                                  ("tuned_window_effort", "fidelity_window_effort.json", "tuned_window_effort"),
                                   ("tuned_fit", "fidelity_fit.json", "tuned"),
                                   ("tuned_vmax", "fidelity_vmax.json", "tuned"),
                                   ("tuned_cocontraction", "fidelity_cocontraction.json", "tuned"),

@@ -38,10 +38,11 @@ DEFAULT_ROLLOUT_HASH = "e7c780bce68530b9"  # rollout_hash("tuned"): 2 s at 0.1 m
 # rollouts as the "tuned" pins it had then); tuned_heel is the default of sessions 9-10, renamed in session 11 (its
 # pins are the "tuned" pins it had then); tuned_cocontraction is the default of session 11, renamed in session 12,
 # tuned_vmax the default of session 12, renamed in session 13, and tuned_fit the default of session 13, renamed in
-# session 14 (likewise); tuned_effort added in session 15
+# session 14 (likewise); tuned_effort added in session 15, tuned_window_effort in session 16
 PARAM_HASHES = {"paper": "5eea7f348c9442b6", "tuned": DEFAULT_PARAM_HASH, "tuned_heel": "ea89e7db78646819",
                 "tuned_cocontraction": "e7d5637ab8704535", "tuned_vmax": "a7ccb509e9e261ef",
                 "tuned_fit": "16b8cb9ed9c41245", "tuned_effort": "5a7d4368e6e1391d",
+                "tuned_window_effort": "1fb8fa7944891fb2",
                 "tuned_stiff": "fd9a4971cfc0e580",
                 "tuned_nonneutral": "3644c0874794e04e", "tuned_knee": "7df21992e4b21530",
                 "tuned_ankle": "bbb7b0c89cfe3ef9", "tuned_resets": "e31b32241330ff73"}
@@ -53,6 +54,7 @@ ROLLOUTS: dict[str, tuple[str, dict]] = {
     "tuned_vmax": ("tuned_vmax", {}),
     "tuned_fit": ("tuned_fit", {}),
     "tuned_effort": ("tuned_effort", {}),
+    "tuned_window_effort": ("tuned_window_effort", {}),
     "tuned_stiff": ("tuned_stiff", {}),
     "tuned_nonneutral": ("tuned_nonneutral", {}),
     "paper": ("paper", {}),
@@ -68,6 +70,7 @@ ROLLOUT_S = 2.0
 ROLLOUT_HASHES: dict[str, str] = {
     "tuned": DEFAULT_ROLLOUT_HASH, "tuned_heel": "ff3f3955eea26f10", "tuned_cocontraction": "edc09f3f6a47aa72",
     "tuned_vmax": "790829d6ee9862b3", "tuned_fit": "bac32183aa780038", "tuned_effort": "d027c44b5691320c",
+    "tuned_window_effort": "1b9c5beee2573d43",
     "tuned_stiff": "14881f29497c7f1d", "tuned_nonneutral": "29d8222afb6f7b4f", "paper": "4ff99e19841bf49e",
     "tuned_stiff_none": "6207ff9c8183d044", "tuned_stiff_off": "babdec4ec7c4289e",
     "tuned_stiff_contact": "7aad15ec4ff7198d", "tuned_stiff_push": "603c244c816e4664",

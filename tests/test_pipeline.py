@@ -34,6 +34,8 @@ def _write(tmp_path: Path, stages: list) -> Path:
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "final_modes": ["fast"]}], r"final_modes = \['fast'\]"),
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "residual_mode": "off"}],
      r"residual_mode = 'off': expected none or both"),
+    ([{"name": "a", "kind": "cocontraction", "base": "x.yaml", "phase_offsets": 0.02}],
+     r"stages\[0\].phase_offsets = 0.02: expected a non-empty list"),
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "tune_config": "no/such.yaml"}],
      "tune_config = 'no/such.yaml': expected the path of a tuning config"),
     ([{"name": "a", "kind": "tune", "base": "x.yaml", "tune_config": "t", "popsiz": 3}], "unknown key.*popsiz"),

@@ -18,10 +18,11 @@ REPO = Path(__file__).resolve().parents[1]
 
 def test_shipped_model_configs_reference_their_body_preset():
     """A shipped model config names its body preset instead of inlining a copy that could fork from it."""
-    for name in ("tuned", "tuned_effort", "tuned_fit", "tuned_vmax", "tuned_cocontraction", "tuned_heel", "tuned_stiff",
-                 "tuned_nonneutral", "tuned_knee", "tuned_ankle", "tuned_resets", "paper"):
+    for name in ("tuned", "tuned_effort", "tuned_window_effort", "tuned_fit", "tuned_vmax", "tuned_cocontraction",
+                 "tuned_heel", "tuned_stiff", "tuned_nonneutral", "tuned_knee", "tuned_ankle", "tuned_resets", "paper"):
         raw = yaml.safe_load((REPO / "configs" / f"{name}.yaml").read_text())
-        derived = ("tuned", "tuned_effort", "tuned_fit", "tuned_vmax")  # on the faster-plantarflexor preset
+        derived = ("tuned", "tuned_effort", "tuned_window_effort", "tuned_fit",
+                   "tuned_vmax")  # on the faster-plantarflexor preset
         want = "body/winter_h0918_vmax20.yaml" if name in derived else "body/winter_h0918.yaml"
         assert raw["body"] == want, name
         assert shipped_body_reference(load_config(name)) == raw["body"]

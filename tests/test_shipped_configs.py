@@ -140,7 +140,8 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
     assert {n for n, k in kinds.items() if k == "model"} == {"paper", "tuned", "tuned_heel", "tuned_stiff",
                                                                      "tuned_nonneutral", "tuned_knee", "tuned_ankle",
                                                                      "tuned_resets", "tuned_cocontraction",
-                                                                     "tuned_vmax", "tuned_fit", "tuned_effort"}
+                                                                     "tuned_vmax", "tuned_fit", "tuned_effort",
+                                                                     "tuned_window_effort"}
     assert {"body/winter_h0918", "body/winter_h0918_vmax20"} <= {n for n, k in kinds.items() if k == "body"}
     assert {n for n, k in kinds.items() if k == "body"} == {n for n in shipped.names() if n.startswith("body/")}
     assert {n for n, k in kinds.items() if k == "tune"} == {n for n in shipped.names() if n.startswith("tune")
@@ -150,7 +151,7 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
                                                                    "pipeline_nonneutral", "pipeline_paper",
                                                                    "pipeline_cocontraction", "pipeline_vmax",
                                                                    "pipeline_fit", "pipeline_window",
-                                                                   "pipeline_effort"}
+                                                                   "pipeline_effort", "pipeline_window_effort"}
 
 
 def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, capsys):
@@ -159,7 +160,7 @@ def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, ca
         err = capsys.readouterr().err.strip()
         shipped_models = ("paper, tuned, tuned_ankle, tuned_cocontraction, tuned_effort, tuned_fit, tuned_heel, "
                           "tuned_knee, "
-                          "tuned_nonneutral, tuned_resets, tuned_stiff, tuned_vmax")
+                          "tuned_nonneutral, tuned_resets, tuned_stiff, tuned_vmax, tuned_window_effort")
         assert len(err.splitlines()) == 1 and what in err and shipped_models in err, err
         assert not (elsewhere / "run").exists()
 

@@ -13,6 +13,10 @@ configs/tuned_effort.yaml (configs/pipeline_effort.yaml, from the default, sessi
 every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with at least ``EFFORT_GAIN`` less effort (sum of a^2)
 than the default and every joint within ``EFFORT_RMS_SLACK`` of the default's RMS against Winter.
 
+configs/tuned_window_effort.yaml (configs/pipeline_window_effort.yaml, from the default, session 16; not the default)
+does the same with at least ``WINDOW_EFFORT_GAIN`` less effort, and walks 60 s in mode both with both reset phases
+shifted by each of ``WINDOW_EFFORT_OFFSETS``, where tuned_effort falls at the later one.
+
 configs/tuned_fit.yaml (configs/pipeline_fit.yaml, from tuned_vmax; the default of session 13) walks 60 s in every
 mode with neutral resets from t = 0 at 1.3-1.6 m/s, with its knee at least 0.03 rad closer to Winter and its swing
 knee at least 0.1 rad more flexed than tuned_vmax's, its hip no more than 0.015 and its ankle no more than 0.02 rad
@@ -82,6 +86,11 @@ EFFORT_GAIN = 0.4  # at least this much less sum of a^2 than the default, in eve
 #                    4.28-4.30)
 EFFORT_RMS_SLACK = 0.015  # [rad] each joint's RMS against Winter at most this far above the default's (the
 #                           homotopy allowed 0.01 in its 20 s checks at 0.25 ms)
+WINDOW_EFFORT = CONFIGS / "tuned_window_effort.yaml"  # the same homotopy with the reset-phase window kept (session 16)
+WINDOW_EFFORT_GAIN = 0.5  # at least this much less sum of a^2 than the default, in every mode (README: 3.63 against
+#                           4.28-4.30)
+WINDOW_EFFORT_OFFSETS = (-0.02, 0.015)  # its homotopy's --phase-offsets [rad]: it walks 60 s in mode both with both
+#                                         reset phases shifted by each, where tuned_effort falls at +0.015 rad
 VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12
 COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11
 HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10
@@ -122,8 +131,10 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE, ANKLE, RESETS)
-            for mode in MODES] + [(DEFAULT, f"both@{d}") for d in DEFAULT_WINDOW] + [(FIT, f"both@{FIT_EDGE}")]
+    jobs = [(path, mode) for path in (DEFAULT, EFFORT, WINDOW_EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE,
+                                      ANKLE, RESETS)
+            for mode in MODES] + [(DEFAULT, f"both@{d}") for d in DEFAULT_WINDOW] + [(FIT, f"both@{FIT_EDGE}")] + [
+        (WINDOW_EFFORT, f"both@{d}") for d in WINDOW_EFFORT_OFFSETS] + [(EFFORT, f"both@{WINDOW_EFFORT_OFFSETS[1]}")]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
 
 
@@ -138,7 +149,8 @@ def knee_summaries(walks) -> dict:
     return {mode: walks[(KNEE, mode)] for mode in MODES}
 
 
-@pytest.mark.parametrize("path", [DEFAULT, EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [DEFAULT, EFFORT, WINDOW_EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF],
+                         ids=lambda p: p.stem)
 def test_the_shipped_config_is_the_reference_step_and_flat_ground(path):
     cfg = load_config(path)
     assert cfg.integrator.dt_s == 1e-4 and cfg.integrator.method == "rk4"
@@ -170,7 +182,8 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
-NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, EFFORT: (1.3, 0.25, 100), FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100),
+NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, EFFORT: (1.3, 0.25, 100), WINDOW_EFFORT: (1.3, 0.25, 100),
+                 FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100),
                  COCONTRACTION: (1.3, 0.3, 100),
                  HEEL: (1.3, 0.3, 100),
                  KNEE: (1.0, 0.2, 100),
@@ -314,11 +327,32 @@ def test_the_effort_gait_lowers_the_effort_of_the_default_at_its_kinematics(walk
         assert new["swing_knee_peak_rad"] <= old["swing_knee_peak_rad"] + 0.1, mode  # flexion is negative
 
 
+def test_the_window_effort_gait_lowers_the_effort_and_keeps_the_reset_phase_window(walks):
+    """What configs/pipeline_window_effort.yaml's gait (session 16) does: in every mode at least
+    ``WINDOW_EFFORT_GAIN`` less sum of a^2 than the default, every joint's RMS against Winter at most
+    ``EFFORT_RMS_SLACK`` above the default's, the swing knee at most 0.1 rad less flexed (README: 0.76-0.77 against
+    0.82 rad); and with both reset phases shifted by each of ``WINDOW_EFFORT_OFFSETS`` it walks 60 s in mode both,
+    where tuned_effort (the same homotopy without that condition) falls at the later offset."""
+    assert load_config(WINDOW_EFFORT).body.preset == DEFAULT_BODY
+    for mode in MODES:
+        new, old = walks[(WINDOW_EFFORT, mode)], walks[(DEFAULT, mode)]
+        assert new["mean_activation_sq"] < old["mean_activation_sq"] - WINDOW_EFFORT_GAIN, mode
+        for joint in ("hip", "knee", "ankle"):
+            assert new["rms"][joint] <= old["rms"][joint] + EFFORT_RMS_SLACK, (mode, joint)
+        assert new["swing_knee_peak_rad"] <= old["swing_knee_peak_rad"] + 0.1, mode  # flexion is negative
+    for d in WINDOW_EFFORT_OFFSETS:
+        s = walks[(WINDOW_EFFORT, f"both@{d}")]
+        assert s["status"] == "walking" and s["time_walked_s"] == pytest.approx(60.0, abs=0.01), d
+    edge = walks[(EFFORT, f"both@{WINDOW_EFFORT_OFFSETS[1]}")]
+    assert edge["status"] == "fell" and edge["time_walked_s"] < 60.0
+
+
 @pytest.mark.parametrize("path, mode", [
     pytest.param(path, mode, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [],
                  id=f"{path.stem}-{mode}")
     for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
                          (EFFORT, "issue 14 open: RMS hip 0.15-0.16, knee 0.27-0.28, ankle 0.20-0.21 rad, effort 3.7"),
+                         (WINDOW_EFFORT, "issue 14 open: RMS hip 0.16, knee 0.27, ankle 0.21 rad, effort 3.6"),
                          (FIT, "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1"),
                          (VMAX, "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2"),
                          (COCONTRACTION, "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1"),

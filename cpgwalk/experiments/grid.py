@@ -341,11 +341,13 @@ def run_grid(ctx: Context, entries: Sequence[ConfigEntry], grid: GridSpec, modes
     groups = _groups(ctx, entries, modes)
 
     def run_on(g: GridSpec, name: str, rs: Sequence[Replicate]) -> list[dict]:
+        # the summary's key for the base grid is "paper"; the progress bar names what was asked for
+        shown = g.text if g.text in GRID_PRESETS else "custom"
         out = []
         for r in rs:
             tag = "" if r.nominal else f", seed replicate {r.index}"
-            out += [{**row, "grid": name} for row in run_grid_cells(ctx, groups, g.cells(), f"Fig. 7 {name} grid{tag}",
-                                                                   r)]
+            out += [{**row, "grid": name} for row in run_grid_cells(ctx, groups, g.cells(),
+                                                                   f"Fig. 7 {shown} grid{tag}", r)]
         return out
 
     rows = run_on(grid, "paper", reps)
