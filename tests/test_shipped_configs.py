@@ -196,9 +196,10 @@ def test_pyproject_lists_every_package_of_the_tree():
     found = {p.parent.relative_to(REPO).as_posix().replace("/", ".")
              for top in ("cpgwalk", "optimize") for p in (REPO / top).rglob("__init__.py")
              if "__pycache__" not in p.parts}
-    assert found | {"cpgwalk.configs"} == listed
+    assert found | {"cpgwalk.configs", "cpgwalk.configs.body"} == listed  # the data folders configs/, configs/body/
     assert tool["package-dir"] == {"cpgwalk.configs": "configs"}
-    assert set(tool["package-data"]["cpgwalk.configs"]) == {"*.yaml", "body/*.yaml"}
+    assert tool["package-data"]["cpgwalk.configs"] == ["*.yaml"]
+    assert tool["package-data"]["cpgwalk.configs.body"] == ["*.yaml"]
     assert not (REPO / "cpgwalk" / "configs").exists()  # one copy in git: configs/
 
 
@@ -218,7 +219,7 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     src = tmp_path / "src"  # a clean copy, so no stale build/ folder of the work tree leaks into the wheel
     src.mkdir()
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc")
-    for name in ("pyproject.toml", "README.md"):
+    for name in ("pyproject.toml", "README.md", "LICENSE"):
         shutil.copy2(REPO / name, src / name)
     for name in ("cpgwalk", "optimize", "configs"):
         shutil.copytree(REPO / name, src / name, ignore=ignore)
@@ -234,6 +235,7 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     for n in shipped.names():
         assert f"cpgwalk/configs/{n}.yaml" in members, n
     assert "cpgwalk/viewer.html" in members
+    assert any(m.endswith(".dist-info/licenses/LICENSE") for m in members)  # license-files (PEP 639)
     for p in (REPO / "cpgwalk").rglob("*.py"):
         if "__pycache__" not in p.parts:
             assert p.relative_to(REPO).as_posix() in members, p
