@@ -16,7 +16,8 @@ region around such a gait is narrow, README "Toward a human-like gait"), so this
    muscle's five weights move a fraction ``lam`` of the way (``--steps``, largest first: 0.5, 0.25, 0.1, 0.05).
    A step is kept when the gait still passes the check: in every ``--modes`` (both, none) it walks
    ``--seconds`` (20 s) at ``--dt`` (0.25 ms) with its reset phases calibrated on its own reset-free walk
-   (App. A.2, :func:`optimize.verify.calibrated_job`) inside the acceptance box (``--speed``, ``--pitch``,
+   (App. A.2; one reset-free walk, then the resetting modes in parallel, :func:`optimize.verify.calibrated_walks`)
+   inside the acceptance box (``--speed``, ``--pitch``,
    the mean |phase jump| ``--max-jump``; cycle 0.9-1.1 s). A kept step keeps the calibrated phases.
 3. **Rounds.** After every muscle had its turn the target is recomputed from the new gait; the tool stops
    after a round with no kept step, after a round that lowered the effort by less than ``--min-gain`` (0.005),
@@ -107,22 +108,20 @@ SHIFT_MODE = "both"
 def check(cfg: Config, modes: list[str], seconds: float, dt: float, box: Box, workers: int | None,
           rms_max: dict[str, float] | None = None,
           phase_offsets: Sequence[float] = ()) -> tuple[bool, Config, dict]:
-    """Does ``cfg`` pass ``box`` in every mode (calibrated phases, :func:`optimize.verify.calibrated_job`), with
+    """Does ``cfg`` pass ``box`` in every mode (phases calibrated once, :func:`optimize.verify.calibrated_walks`), with
     each joint's RMS against Winter App. A at most ``rms_max[joint]`` [rad] (no bound without it)?
     With ``phase_offsets`` [rad] it must also walk ``seconds`` in mode both with both calibrated reset phases
     shifted by each offset (walked only when everything else passed; no box on those walks: they test the
     reset-phase window, not neutral resets).
     Returns (passed, the config with the calibrated phases and ``cfg``'s own mode, ``{mode: measures}``, with
     ``"shifted"``: ``{offset: {"walked_s", "speed_mps", "fails"}}`` when the offsets were walked)."""
-    from cpgwalk.sim.batch import map_jobs
-
-    from .verify import calibrated_job
+    from .verify import calibrated_walks
 
     c = replace(cfg, **{"integrator.dt_s": dt})
-    res = map_jobs(calibrated_job, [(c, m, seconds, 3.0, 0.0) for m in modes], workers=workers)
+    res = calibrated_walks(c, tuple(modes), seconds, 3.0, 0.0, workers=workers)
     out, ok, cal = {}, True, None
-    for m, r in zip(modes, res, strict=True):
-        s = r["summary"]
+    for m in modes:
+        s = res["summaries"][m]
         fails = box.failures(s, seconds)
         for j, hi in (rms_max or {}).items():
             v = s.get(f"rms_{j}_rad", math.nan)
@@ -134,7 +133,7 @@ def check(cfg: Config, modes: list[str], seconds: float, dt: float, box: Box, wo
                   "rms": {j: s.get(f"rms_{j}_rad", math.nan) for j in ("hip", "knee", "ankle")},
                   "jump_rad": s.get("reset_jump_rad"), "fails": fails}
         if cal is None and m != "none":
-            cal = r["config"]
+            cal = res["configs"][m]
     pr = (cal or cfg).nervous.phase_reset
     kept = replace(cfg, **{"nervous.phase_reset.phi_off_rad": pr.phi_off_rad,
                            "nervous.phase_reset.phi_contact_rad": pr.phi_contact_rad})

@@ -27,7 +27,13 @@ from pathlib import Path
 import numpy as np
 
 from cpgwalk.config import Config, ConfigError, dump_config, load_config, replace
-from cpgwalk.experiments.neutral import NEUTRAL_JUMP_RAD
+from cpgwalk.experiments.neutral import (
+    NEUTRAL_JUMP_RAD,
+    calibrated_config,
+    calibration_from,
+    reset_jumps,
+    walk_with_resets_on,
+)
 from cpgwalk.sim.batch import RolloutJob, rollout_batch
 
 from .settings import load_settings
@@ -76,36 +82,68 @@ def calibrated_job(args: tuple[Config, str, float, float, float]) -> dict:
 
 
 def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transient: float,
-                     resets_on: float) -> dict:
+                     resets_on: float, workers: int | None = 1) -> dict:
     """:func:`calibrated_job` for several ``modes`` on one reset-free walk (it is walked once, the phases
     calibrated on it once): ``{"free": summary, "summaries": {mode: summary}, "configs": {mode: config}}``.
     Mode ``none``'s summary is the reset-free walk's (with its RMS); ``free`` is that walk's summary without
-    the RMS unless ``none`` is among ``modes``."""
-    from cpgwalk.experiments.neutral import calibrated_config, calibration_from, reset_jumps, walk_with_resets_on
+    the RMS unless ``none`` is among ``modes``.
+
+    ``workers`` other than 1 (None: :func:`cpgwalk.sim.batch.map_jobs`'s default): after the reset-free walk
+    (in this process), the walks of the resetting modes run on a process pool, with the same results as
+    ``workers=1``."""
     from cpgwalk.measures import summarize
+    from cpgwalk.sim.batch import map_jobs
+
+    free, cal, error = _free_walk(cfg, seconds, transient)
+    if cal is None:
+        bad = {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0, "error": error}
+        return {"summaries": {m: dict(bad) for m in modes}, "configs": dict.fromkeys(modes, cfg),
+                "free": summarize(free, transient_s=transient)}
+    resetting = [m for m in modes if m != "none"]
+    walked = dict(zip(resetting, map_jobs(_mode_walk_job, [(cfg, cal, m, seconds, transient, resets_on)
+                                                           for m in resetting], workers=workers), strict=True))
+    if "none" in modes:
+        walked["none"] = (_measured(free, transient, cal, resets_on), calibrated_config(cfg, cal, "none"))
+    summaries = {m: walked[m][0] for m in modes}
+    configs = {m: walked[m][1] for m in modes}
+    return {"summaries": summaries, "configs": configs,
+            "free": summaries["none"] if "none" in summaries else summarize(free, transient_s=transient)}
+
+
+def _free_walk(cfg: Config, seconds: float, transient: float):
+    """``cfg``'s reset-free walk of ``seconds`` and the reset phases calibrated on it (App. A.2): (trajectory,
+    calibration or None, why not)."""
     from cpgwalk.sim.simulator import Simulator
 
     free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"})).rollout(seconds)
     try:
-        cal = calibration_from(free, cfg, transient_s=transient)
+        return free, calibration_from(free, cfg, transient_s=transient), None
     except ConfigError as exc:
-        bad = {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0, "error": str(exc)}
-        return {"summaries": {m: dict(bad) for m in modes}, "configs": dict.fromkeys(modes, cfg),
-                "free": summarize(free, transient_s=transient)}
-    summaries, configs = {}, {}
-    for mode in modes:
-        cc = calibrated_config(cfg, cal, mode)
-        traj = free if mode == "none" else walk_with_resets_on(cc, seconds, resets_on)
-        s = summarize(traj, transient_s=transient)
-        if traj.status == "walking":  # RMS of hip, knee, ankle against Winter App. A (the status table's measure)
-            from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+        return free, None, str(exc)
 
-            s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
-        j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
-        s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
-        summaries[mode], configs[mode] = s, cc
-    return {"summaries": summaries, "configs": configs,
-            "free": summaries["none"] if "none" in summaries else summarize(free, transient_s=transient)}
+
+def _measured(traj, transient: float, cal, resets_on: float) -> dict:
+    """The summary of one walk of :func:`calibrated_walks`: :func:`cpgwalk.measures.summarize` after
+    ``transient`` [s], for a walk that did not fall the RMS of hip, knee, ankle against Winter App. A (the
+    status table's measure), and the mean |phase jump| at the calibrated phases (``reset_jump_rad``)."""
+    from cpgwalk.measures import summarize
+
+    s = summarize(traj, transient_s=transient)
+    if traj.status == "walking":
+        from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+
+        s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
+    j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
+    s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
+    return s
+
+
+def _mode_walk_job(args: tuple) -> tuple[dict, Config]:
+    """One resetting mode of :func:`calibrated_walks`: ``(cfg, calibration, mode, seconds, transient,
+    resets_on)`` -> (summary, the calibrated config in ``mode``)."""
+    cfg, cal, mode, seconds, transient, resets_on = args
+    cc = calibrated_config(cfg, cal, mode)
+    return _measured(walk_with_resets_on(cc, seconds, resets_on), transient, cal, resets_on), cc
 
 
 def candidates(run: Path, top: int, walking_only: bool = True,

@@ -100,8 +100,20 @@ def test_the_step_solves_the_damped_normal_equations():
     assert edge[0] >= 0.0 and edge[1] <= 0.0
 
 
+def _same(a: dict, b: dict) -> bool:
+    """Equal summaries, NaN equal to NaN (a summary that crossed a process boundary holds new NaN objects)."""
+    return a.keys() == b.keys() and all(
+        (isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y)) or x == y
+        for x, y in ((a[k], b[k]) for k in a))
+
+
 def test_calibrated_walks_equal_one_calibrated_job_per_mode(tuned):
-    """One reset-free walk for several modes gives, mode by mode, what separate calibrated_job calls give."""
+    """One reset-free walk for several modes gives, mode by mode, what separate calibrated_job calls give, and
+    what the App. A.2 steps composed by hand give (walk without resets, calibrate on it, walk with the resets
+    switched on at 5 s); with 2 workers the same again."""
+    from cpgwalk import Simulator
+    from cpgwalk.experiments.neutral import calibrated_config, calibration_from, walk_with_resets_on
+    from cpgwalk.measures import summarize
     from optimize.verify import calibrated_job, calibrated_walks
 
     cfg = replace(tuned, **{"integrator.dt_s": 5e-4})
@@ -109,10 +121,22 @@ def test_calibrated_walks_equal_one_calibrated_job_per_mode(tuned):
     res = calibrated_walks(cfg, modes, 8.0, 3.0, 5.0)
     for mode in modes:
         one = calibrated_job((cfg, mode, 8.0, 3.0, 5.0))
-        assert res["summaries"][mode] == one["summary"], mode
+        assert _same(res["summaries"][mode], one["summary"]), mode
         assert res["configs"][mode] == one["config"], mode
-    assert res["free"] == calibrated_job((cfg, "none", 8.0, 3.0, 5.0))["free"]
+    assert _same(res["free"], calibrated_job((cfg, "none", 8.0, 3.0, 5.0))["free"])
     assert res["summaries"]["contact"]["reset_jump_rad"] > 0.0  # the resets ran
+
+    free = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"})).rollout(8.0)
+    cal = calibration_from(free, cfg, transient_s=3.0)
+    by_hand = summarize(walk_with_resets_on(calibrated_config(cfg, cal, "both"), 8.0, 5.0), transient_s=3.0)
+    for k in ("time_walked_s", "mean_speed_mps", "gait_cycle_s", "mean_activation_sq"):
+        assert res["summaries"]["both"][k] == by_hand[k], k
+    assert res["summaries"]["none"]["mean_speed_mps"] == summarize(free, transient_s=3.0)["mean_speed_mps"]
+
+    par = calibrated_walks(cfg, modes, 8.0, 3.0, 5.0, workers=2)
+    for mode in modes:
+        assert _same(par["summaries"][mode], res["summaries"][mode]), mode
+        assert par["configs"][mode] == res["configs"][mode], mode
 
 
 def test_the_check_walks_every_check_mode_and_fails_on_any(tuned, monkeypatch):
