@@ -13,7 +13,8 @@ tuning cost) as a config, with phase_reset.mode set to the first of ``--modes``.
 With ``--calibrate`` (for runs tuned with ``objective.calibrate_resets``, whose reset phases are derived, not
 tuned) each candidate's phi_off / phi_contact are first calibrated at the check's step on its own reset-free
 walk (App. A.2), every mode then walks with them, and a candidate also has to keep the mean |phase jump| of
-every reset mode at or below ``--max-jump`` (0.05 rad, the protocol's neutrality threshold).
+every reset mode at or below ``--max-jump`` (0.05 rad, the protocol's neutrality threshold). Each candidate
+walks reset-free once (:func:`calibrated_checks`); its phases then serve every mode.
 """
 
 from __future__ import annotations
@@ -108,6 +109,29 @@ def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transi
     configs = {m: walked[m][1] for m in modes}
     return {"summaries": summaries, "configs": configs,
             "free": summaries["none"] if "none" in summaries else summarize(free, transient_s=transient)}
+
+
+def calibrated_checks(cfgs: list[Config], modes: tuple[str, ...], seconds: float, transient: float,
+                      resets_on: float, workers: int | None = None, progress: bool = False) -> list[dict]:
+    """:func:`calibrated_walks` of each of ``cfgs`` (the candidates of ``optimize.verify --calibrate``), in order.
+
+    Several candidates run one to a pool job (each walks reset-free once, then its resetting modes); a single
+    candidate runs its resetting modes on the pool instead. Either way the results are those of
+    :func:`calibrated_job` for every (candidate, mode), with one reset-free walk per candidate instead of one per
+    (candidate, mode)."""
+    from cpgwalk.sim.batch import map_jobs
+
+    if len(cfgs) == 1:
+        return [calibrated_walks(cfgs[0], modes, seconds, transient, resets_on, workers=workers)]
+    return map_jobs(_calibrated_walks_job, [(c, modes, seconds, transient, resets_on) for c in cfgs],
+                    workers=workers, progress=progress, desc="calibrate + walk")
+
+
+def _calibrated_walks_job(args: tuple) -> dict:
+    """One candidate of :func:`calibrated_checks`: ``(cfg, modes, seconds, transient, resets_on)`` ->
+    :func:`calibrated_walks` in this process (it is a pool job itself)."""
+    cfg, modes, seconds, transient, resets_on = args
+    return calibrated_walks(cfg, modes, seconds, transient, resets_on, workers=1)
 
 
 def _free_walk(cfg: Config, seconds: float, transient: float):
@@ -337,14 +361,14 @@ def main(argv: list[str] | None = None) -> int:
 
     def check(jobs: list) -> None:
         """Walk ``jobs`` (every mode of some candidates) into ``res`` (and ``calibrated``)."""
-        if a.calibrate:
-            from cpgwalk.sim.batch import map_jobs
-
-            out = map_jobs(calibrated_job, [(with_mode(j.config, "none", a.dt), j.tag[1], a.seconds, 3.0,
-                                             a.resets_on) for j in jobs],
-                           workers=a.workers, progress=True, desc="calibrate + walk")
-            res.update({j.tag: o["summary"] for j, o in zip(jobs, out, strict=True)})
-            calibrated.update({j.tag: o["config"] for j, o in zip(jobs, out, strict=True)})
+        if a.calibrate:  # one reset-free walk per candidate, its phases calibrated once for every mode
+            config_of = {j.tag[0]: j.config for j in jobs}
+            modes = tuple(dict.fromkeys(j.tag[1] for j in jobs))
+            out = calibrated_checks([with_mode(c, "none", a.dt) for c in config_of.values()], modes, a.seconds,
+                                    3.0, a.resets_on, workers=a.workers, progress=True)
+            for i, o in zip(config_of, out, strict=True):
+                res.update({(i, m): o["summaries"][m] for m in modes})
+                calibrated.update({(i, m): o["configs"][m] for m in modes})
         else:
             res.update({r["tag"]: r["summary"] for r in rollout_batch(jobs, workers=a.workers, progress=True)})
 

@@ -476,9 +476,15 @@ def test_a_single_experiment_writes_the_report_of_all_the_folder_holds(tmp_path,
     assert res["report"] == str(tmp_path / "report.md")
     assert "## 2  Tolerance of perturbing forces" in text and "Not run (`--experiment grid`)" not in text
     assert "Not run (`--experiment posture`)" in text
+    assert "the last run of each experiment" not in text  # one run made it all: its command is the header's
     run_experiments([PAPER], "posture", tmp_path, s)
     text2 = (tmp_path / "report.md").read_text()
     assert "Not run (`--experiment grid`)" not in text2 and "Not run (`--experiment posture`)" not in text2
+    # the header names both runs behind the report, not only the last one
+    history = json.loads((tmp_path / "run.json").read_text())["history"]
+    runs = [ln for ln in text2.splitlines() if ln.startswith("- `--experiment ")]
+    assert [ln.split("`")[1] for ln in runs] == ["--experiment grid", "--experiment posture"]
+    assert all(f"finished {h['finished']}" in ln for h, ln in zip(history, runs, strict=True))
 
 
 def test_experiment_code_does_not_import_gymnasium_cma_or_sb3(import_probe):

@@ -139,6 +139,27 @@ def test_calibrated_walks_equal_one_calibrated_job_per_mode(tuned):
         assert par["configs"][mode] == res["configs"][mode], mode
 
 
+def test_calibrated_checks_equal_one_calibrated_job_per_candidate_and_mode(tuned):
+    """optimize.verify --calibrate's check (one reset-free walk per candidate): for two candidates, on 2 workers
+    and on 1, and for one candidate alone, every (candidate, mode) gets what its own calibrated_job gives."""
+    from optimize.verify import calibrated_checks, calibrated_job
+
+    base = replace(tuned, **{"integrator.dt_s": 5e-4})
+    faster = base.nervous.posture.v_com_ref_m_s + 0.05
+    cands = [base, replace(base, **{"nervous.posture.v_com_ref_m_s": faster})]
+    modes = ("none", "both")
+    want = [{m: calibrated_job((c, m, 6.0, 3.0, 0.0)) for m in modes} for c in cands]
+    for workers, cfgs in ((2, cands), (1, cands), (2, cands[1:])):
+        got = calibrated_checks(cfgs, modes, 6.0, 3.0, 0.0, workers=workers)
+        assert len(got) == len(cfgs)
+        for g, w in zip(got, want[len(cands) - len(cfgs):], strict=True):
+            for m in modes:
+                assert _same(g["summaries"][m], w[m]["summary"]), (workers, m)
+                assert g["configs"][m] == w[m]["config"], (workers, m)
+    # the two candidates differ, so the comparison can tell them apart
+    assert want[0]["both"]["config"] != want[1]["both"]["config"]
+
+
 def test_the_check_walks_every_check_mode_and_fails_on_any(tuned, monkeypatch):
     """--check-modes off contact both: the check reports each mode (plus none) with the measures of that mode's
     calibrated walk; a candidate that falls in one mode only (here contact, forced) does not pass."""

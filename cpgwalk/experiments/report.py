@@ -238,6 +238,23 @@ def _integration_lines(run: dict) -> list[str]:
     return out
 
 
+def _runs_behind(history: list[dict]) -> list[str]:
+    """The report's list of the runs whose results it holds: the last run of each ``--experiment`` in the
+    folder's ``run.json`` history, oldest first (nothing when one experiment made everything)."""
+    last: dict[str, dict] = {}
+    for h in history:
+        last.pop(str(h.get("experiment")), None)  # a re-run moves to the end
+        last[str(h.get("experiment"))] = h
+    if len(last) < 2:
+        return []
+    L = ["The results come from these runs in this folder (the last run of each experiment):", ""]
+    for name, h in last.items():
+        wall = h.get("wall_s")
+        took = f", {wall:.0f} s" if isinstance(wall, (int, float)) else ""
+        L.append(f"- `--experiment {name}`, finished {h.get('finished', '?')}{took}: `{h.get('command', '')}`")
+    return L + [""]
+
+
 def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
     """Write ``<out>/report.md`` from the experiment summaries in ``out``; returns its path."""
     out = Path(out)
@@ -258,6 +275,7 @@ def build_report(out: str | Path, labels: Sequence[str] | None = None) -> Path:
     if run:
         L += [f"Generated {run.get('finished', run.get('started', ''))} by `{run.get('command', '')}` "
               f"(cpgwalk {run.get('version', '?')}, code digest `{run.get('code_digest', '?')}`).", ""]
+        L += _runs_behind(run.get("history", []))
         L += ["| parameter set | file | dt [s] | K_phi | phase reset of the config |", "|---|---|---|---|---|"]
         for c in run.get("configs", []):
             L.append(f"| {c['label']} | `{c['path']}` | {c.get('dt_s')} | {c.get('K_phi')} | {c.get('mode')} |")
