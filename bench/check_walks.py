@@ -100,7 +100,8 @@ def main(argv: list[str] | None = None) -> int:
         t_new.append(wall["shared"])
         ratios.append(wall["per_mode"] / wall["shared"])
     fig = {"config": a.config, "seconds": a.seconds, "dt_s": a.dt, "workers": a.workers, "repeats": a.repeats,
-           "candidates": a.candidates, "modes": list(modes), "per_mode_s": statistics.median(t_old), "shared_s": statistics.median(t_new),
+           "candidates": a.candidates, "modes": list(modes),
+           "per_mode_s": statistics.median(t_old), "shared_s": statistics.median(t_new),
            "speedup": statistics.median(ratios), "ratios": ratios}
     what = "one check" if a.candidates == 1 else f"{a.candidates} candidates"
     print(f"{what} ({len(modes)} modes, {a.seconds:g} s at {a.dt * 1e3:g} ms, {a.workers} workers): per mode "

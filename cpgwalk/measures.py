@@ -228,7 +228,7 @@ def heel_midstance(traj: Trajectory, P: np.ndarray, t_from: float = 0.0, leg: in
     """
     c, _ = steps(traj, leg)
     c = c[c >= t_from]
-    h = [heel_height(traj.q[min(int(np.searchsorted(traj.t, a + f * (b - a))), len(traj.t) - 1)], P, leg)
+    h = [heel_height(traj.q[int(traj.index_at(a + f * (b - a)))], P, leg)
          for a, b in zip(c[:-1], c[1:], strict=True) for f in np.linspace(window[0], window[1], samples)]
     return float(np.mean(h)) if h else math.nan
 
@@ -236,7 +236,8 @@ def heel_midstance(traj: Trajectory, P: np.ndarray, t_from: float = 0.0, leg: in
 def knee_stop(traj: Trajectory, cfg: Config, t_from: float = 0.0, leg: int = 0) -> dict[str, float]:
     """How much of ``leg``'s stance the knee spends pressed into its extension stop, and the torque the stop
     carries there (the paper's range-of-motion spring-damper, Sect. 2.1: beyond the knee's upper limit a torque
-    ``-k (theta - hi) - c omega``, only ever pushing back into the range; the same law as the kernel's).
+    ``-k (theta - hi) - c omega``, only ever pushing back into the range; computed by the kernel's own law,
+    :func:`cpgwalk.sim.model.knee_limit_torque`).
 
     Stance is where the foot's vertical GRF is positive; the averages are over the recorded stance samples at or
     after ``t_from`` (the record step, ``integrator.record_dt_s``).
@@ -258,16 +259,15 @@ def knee_stop(traj: Trajectory, cfg: Config, t_from: float = 0.0, leg: int = 0) 
         ``stance_stop_torque_Nm`` (mean limit torque over all stance samples [N m]; negative flexes the knee,
         i.e. the stop holds an extending load), NaN with no stance sample after ``t_from``.
     """
-    j = cfg.body.joints
-    hi = j.knee_range_rad[1]
+    from .params import build_params
+    from .sim.model import knee_limit_torque
+
     sel = (traj.t >= t_from) & (traj.grf[:, leg, 1] > 0.0)
     if not sel.any():
         return {"stance_fraction_on_stop": math.nan, "stance_stop_torque_Nm": math.nan}
     th = traj.q[sel, 4 + 3 * leg]
-    om = traj.qd[sel, 4 + 3 * leg]
-    on = th > hi
-    tau = np.where(on, np.minimum(0.0, -j.knee_limit_stiffness_Nm_per_rad * (th - hi)
-                                  - j.knee_limit_damping_Nms_per_rad * om), 0.0)
+    on = th > cfg.body.joints.knee_range_rad[1]
+    tau = knee_limit_torque(th, traj.qd[sel, 4 + 3 * leg], build_params(cfg))
     return {"stance_fraction_on_stop": float(on.mean()), "stance_stop_torque_Nm": float(tau.mean())}
 
 

@@ -471,7 +471,7 @@ def plot_stick_diagram(traj: Trajectory, P: np.ndarray, path: str | os.PathLike,
     a = max(float(traj.t[0]), t_end - window_s) if t_start is None else max(float(t_start), float(traj.t[0]))
     b = min(a + window_s, t_end)
     times = np.arange(a, b + 1e-9, interval_s)
-    idx = np.unique(np.clip(np.searchsorted(traj.t, times - 1e-9), 0, len(traj.t) - 1))
+    idx = np.unique(traj.index_at(times))
     lms = [landmarks(traj.q[i], P) for i in idx]
     xs = np.concatenate([lm[..., 0].ravel() for lm in lms])
     ys = np.concatenate([lm[..., 1].ravel() for lm in lms])

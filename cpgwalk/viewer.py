@@ -273,7 +273,7 @@ def view_data(run: Run, max_rate_hz: float = MAX_RATE_HZ, max_frames: int = MAX_
         rec: dict[str, Any] = {"t": round(te, 4), "leg": leg, "kind": L.EVENT_KINDS[kind] if 0 <= kind < len(
             L.EVENT_KINDS) else str(kind)}
         if kind in (L.EV_CONTACT, L.EV_OFF):
-            i = int(np.clip(np.searchsorted(traj.t, te), 0, len(traj.t) - 1))
+            i = int(traj.index_at(te))
             lm = landmarks(traj.q[i], P)
             pt = lm[leg, 3] if kind == L.EV_CONTACT else lm[leg, 6]  # heel at contact, toe at foot off
             rec["x"] = round(float(pt[0]), 4)

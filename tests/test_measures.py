@@ -169,6 +169,48 @@ def test_knee_stop_share_and_torque_by_hand():
     assert left["stance_fraction_on_stop"] == 1.0 and left["stance_stop_torque_Nm"] == pytest.approx(-60.0)
 
 
+def test_knee_limit_torque_is_the_kernels_law_by_hand():
+    """cpgwalk.sim.model.knee_limit_torque (the kernel's own range-of-motion law, which knee_stop uses) against a
+    hand calculation at both ends of tuned_resets' knee range (-2.8 .. -0.1 rad, k = 2000 N m/rad, c = 300
+    N m s/rad), and one clear line for arrays of two shapes."""
+    from cpgwalk import load_config
+    from cpgwalk.params import build_params
+    from cpgwalk.sim.model import knee_limit_torque
+
+    cfg = load_config("tuned_resets")
+    lo, hi = cfg.body.joints.knee_range_rad
+    assert (lo, hi) == (-2.8, -0.1)
+    theta = np.array([-0.5, -0.08, -0.09, -0.09, lo - 0.01, lo - 0.01])
+    omega = np.array([3.0, 0.0, 0.5, -1.0, 0.0, 1.0])
+    # by hand: inside the range 0; -2000 * 0.02 = -40; -2000 * 0.01 - 300 * 0.5 = -170; -20 + 300 -> 0 (it only
+    # pushes back); below the lower limit +2000 * 0.01 = +20; +20 - 300 -> 0
+    want = [0.0, -40.0, -170.0, 0.0, 20.0, 0.0]
+    np.testing.assert_allclose(knee_limit_torque(theta, omega, build_params(cfg)), want, rtol=1e-12, atol=1e-9)
+    with pytest.raises(ValueError, match=r"theta and omega must be \(n,\) arrays of one shape, got \(6,\) and \(5,\)"):
+        knee_limit_torque(theta, omega[:5], build_params(cfg))
+
+
+def test_index_at_is_the_first_sample_at_or_after_each_time():
+    """Trajectory.index_at, the one "sample at time t" of the measures, plots, figures and viewer: at a sample;
+    1e-12 s before one (that sample); 1e-12 s after one (a rounding error: still that sample) but 1e-6 s after
+    it the next; between samples the next; before the start and after the end clipped; a scalar gives a
+    scalar."""
+    tr = _times_only(np.arange(5) * 0.1)
+    times = np.array([0.2, 0.3 - 1e-12, 0.2 + 1e-12, 0.2 + 1e-6, 0.25, -1.0, 9.0])
+    assert tr.index_at(times).tolist() == [2, 3, 2, 3, 3, 0, 4]
+    assert int(tr.index_at(0.1)) == 1 and np.ndim(tr.index_at(0.1)) == 0
+
+
+def _times_only(t: np.ndarray) -> Trajectory:
+    """A recorded trajectory whose only content is its sample times ``t`` [s]."""
+    import dataclasses
+
+    from cpgwalk.sim import model as L
+
+    base = Trajectory.from_buffer(np.zeros((len(t), L.RECORD_COLUMNS)), np.zeros((0, 4)), "walking", 0.5, 0.0)
+    return dataclasses.replace(base, t=t)
+
+
 def test_mean_drive_sq_by_hand_and_the_tuning_term():
     """The drive measure is the mean over samples of sum_m max(0, Mov_m + Pos_m)^2 (the eq. 3 input before its
     clip to 1), by hand on two samples, and the tuner's ``drive`` term is (D - target) / tol of it, capped."""

@@ -209,6 +209,15 @@ def _limit(theta, omega, lo, hi, k, c):
 
 
 @nb.njit(**JIT)
+def limit_torques(theta, omega, lo, hi, k, c):
+    """:func:`_limit` of each sample: ``theta``, ``omega`` (n,) [rad, rad/s] -> (n,) [N m] (for analysis)."""
+    out = np.empty(theta.shape[0])
+    for i in range(theta.shape[0]):
+        out[i] = _limit(theta[i], omega[i], lo, hi, k, c)
+    return out
+
+
+@nb.njit(**JIT)
 def joint_torques(x, P, tau):
     """Joint viscosity, knee/ankle limits and the (diagnostic, default-off) joint servo, added to ``tau``."""
     kp = P[P_SERVO_KP]

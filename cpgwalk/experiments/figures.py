@@ -209,7 +209,7 @@ def _stick_strip(ax, traj: Trajectory, P: np.ndarray, interval_s: float, t_mark:
     span = traj.t[-1] - traj.t[0]
     interval = max(interval_s, span / max_figures)
     times = np.arange(traj.t[0], traj.t[-1] + 1e-9, interval)
-    idx = np.unique(np.clip(np.searchsorted(traj.t, times - 1e-9), 0, len(traj.t) - 1))
+    idx = np.unique(traj.index_at(times))
     xs, ys = [], []
     for i in idx:
         lm = landmarks(traj.q[i], P)

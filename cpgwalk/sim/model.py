@@ -26,6 +26,7 @@ import numpy as np
 from ..core import layout as L
 from ..core.contact import ground_height as _ground_height
 from ..core.dynamics import link_frames as _link_frames
+from ..core.muscles import limit_torques as _limit_torques
 
 LEG_NAMES: tuple[str, ...] = L.LEG_NAMES
 N_Q: int = L.NQ
@@ -77,6 +78,16 @@ def landmarks(q: np.ndarray, P: np.ndarray) -> np.ndarray:
     out = np.zeros((2, 13, 2))
     _link_frames(np.ascontiguousarray(q, dtype=float), P, out)
     return out
+
+
+def knee_limit_torque(theta: np.ndarray, omega: np.ndarray, P: np.ndarray) -> np.ndarray:
+    """The knee's range-of-motion torque [N m] at knee angles ``theta`` [rad] and rates ``omega`` [rad/s] (both
+    (n,)), by the kernel's own law (Sect. 2.1: a spring-damper beyond the range that only pushes back into it)."""
+    th = np.ascontiguousarray(theta, dtype=float)
+    om = np.ascontiguousarray(omega, dtype=float)
+    if th.shape != om.shape or th.ndim != 1:
+        raise ValueError(f"theta and omega must be (n,) arrays of one shape, got {th.shape} and {om.shape}")
+    return _limit_torques(th, om, P[L.P_KNEE_LO], P[L.P_KNEE_HI], P[L.P_KNEE_LK], P[L.P_KNEE_LC])
 
 
 def body_weight_N(P: np.ndarray) -> float:

@@ -91,6 +91,11 @@ class Trajectory:
         """Joint angle series; ``name`` in hip | knee | ankle, ``leg`` 0 right, 1 left."""
         return self.q[:, 3 + 3 * leg + ("hip", "knee", "ankle").index(name)]
 
+    def index_at(self, times: float | np.ndarray) -> np.ndarray:
+        """Index of the first sample at or after each of ``times`` [s] (a sample less than 1 ns earlier counts as
+        at it, against rounding), clipped to the record: an integer array of the shape of ``times``."""
+        return np.clip(np.searchsorted(self.t, np.asarray(times, dtype=float) - 1e-9), 0, len(self.t) - 1)
+
     def event_times(self, kind: str, leg: int) -> np.ndarray:
         k = L.EV_NAMES.index(kind)
         e = self.events
