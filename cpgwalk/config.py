@@ -417,7 +417,8 @@ class FallCriterion:
 class Scenario:
     duration_s: float = _f("s", 0, None, lo_open=True)
     initial_state: str = field(default="winter_heel_contact", metadata={"doc": (
-        "'winter_heel_contact' (built from Winter's angles at right heel contact) or a path to a saved state .npz")})
+        "'winter_heel_contact' (built from Winter's angles at right heel contact) or a path to a saved state .npz "
+        "(relative to the config file's folder if the file is there, else to the working directory)")})
     initial_speed_m_s: float = _f("m/s", 0, 5, default=1.4)
     initial_trunk_pitch_rad: float = _f("rad", -0.5, 0.5, default=-0.012, doc=(
         "trunk pitch of the Winter initial state; default = the paper's reference -0.012 rad (App. A.3)"))
@@ -702,7 +703,20 @@ def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None)
         data = read_yaml(path)
         base = path.parent
     _inline_body(data, base, "the config mapping" if isinstance(source, dict) else str(source))
+    if not isinstance(source, dict):
+        _state_beside(data, base)
     return data
+
+
+def _state_beside(data: dict, base: Path) -> None:
+    """A relative ``scenario.initial_state`` path that names a file beside the config (in ``base``, its folder)
+    becomes that file's path, so that a config and its saved start state travel together; any other value is
+    left as it is (``winter_heel_contact``, an absolute path, or a path relative to the working directory)."""
+    scen = data.get("scenario")
+    spec = scen.get("initial_state") if isinstance(scen, dict) else None
+    if isinstance(spec, str) and spec != "winter_heel_contact" and not Path(spec).is_absolute() \
+            and (base / spec).is_file():
+        scen["initial_state"] = str(base / spec)
 
 
 DERIVED_BODY_KEYS = ("preset", "base", "source", "set")

@@ -104,6 +104,35 @@ def test_save_midrun_reload_continue_is_bit_identical(tmp_path):
     assert_bit_identical(via_cfg.rollout(0.3), second)
 
 
+def test_a_config_finds_its_saved_start_state_beside_it(tmp_path, monkeypatch):
+    """``scenario.initial_state: start.npz`` in a config file names the file beside the config, from any working
+    directory; a relative path that is not beside it stays relative to the working directory (as before)."""
+    import yaml
+
+    from cpgwalk.config import read_yaml
+
+    sim = Simulator.from_config(PAPER)
+    sim.step(2000)
+    folder = tmp_path / "gait"
+    folder.mkdir()
+    sim.get_state().save(folder / "start.npz")
+    data = read_yaml(PAPER)
+    data["scenario"]["initial_state"] = "start.npz"
+    data["body"] = str(PAPER.parent / data["body"])
+    (folder / "cfg.yaml").write_text(yaml.safe_dump(data))
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    cfg = load_config(folder / "cfg.yaml")
+    assert cfg.scenario.initial_state == str(folder / "start.npz")
+    assert Simulator(cfg).time == pytest.approx(0.2)  # the saved state's clock: 2000 steps of 0.1 ms
+    (elsewhere / "here.npz").write_bytes((folder / "start.npz").read_bytes())
+    data["scenario"]["initial_state"] = "here.npz"  # not beside the config: the working directory's
+    (folder / "cfg2.yaml").write_text(yaml.safe_dump(data))
+    assert load_config(folder / "cfg2.yaml").scenario.initial_state == "here.npz"
+    assert Simulator(load_config(folder / "cfg2.yaml")).time == pytest.approx(0.2)
+
+
 def test_saved_state_rejected_by_incompatible_config(tmp_path):
     sim = Simulator.from_config(PAPER)
     sim.step(10)
