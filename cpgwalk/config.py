@@ -710,13 +710,13 @@ def resolve_dict(source: str | os.PathLike | dict, base_dir: Path | None = None)
 
 def _state_beside(data: dict, base: Path) -> None:
     """A relative ``scenario.initial_state`` path that names a file beside the config (in ``base``, its folder)
-    becomes that file's path, so that a config and its saved start state travel together; any other value is
+    becomes that file's absolute path, so that a config and its saved start state travel together; any other value is
     left as it is (``winter_heel_contact``, an absolute path, or a path relative to the working directory)."""
     scen = data.get("scenario")
     spec = scen.get("initial_state") if isinstance(scen, dict) else None
     if isinstance(spec, str) and spec != "winter_heel_contact" and not Path(spec).is_absolute() \
             and (base / spec).is_file():
-        scen["initial_state"] = str(base / spec)
+        scen["initial_state"] = str((base / spec).resolve())  # absolute: it holds wherever the config is dumped
 
 
 DERIVED_BODY_KEYS = ("preset", "base", "source", "set")

@@ -124,7 +124,7 @@ def test_a_config_finds_its_saved_start_state_beside_it(tmp_path, monkeypatch):
     elsewhere.mkdir()
     monkeypatch.chdir(elsewhere)
     cfg = load_config(folder / "cfg.yaml")
-    assert cfg.scenario.initial_state == str(folder / "start.npz")
+    assert cfg.scenario.initial_state == str((folder / "start.npz").resolve())
     assert Simulator(cfg).time == pytest.approx(0.2)  # the saved state's clock: 2000 steps of 0.1 ms
     (elsewhere / "here.npz").write_bytes((folder / "start.npz").read_bytes())
     data["scenario"]["initial_state"] = "here.npz"  # not beside the config: the working directory's
