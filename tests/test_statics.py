@@ -211,3 +211,20 @@ def test_the_pulse_fit_script_recovers_a_pattern_made_of_its_own_pulses():
     assert mod.shifted_r2(A, s, w, rho, om, d + np.pi) < 0.99
     r2, shift = mod.best_shift(A, s, w, rho, om)
     assert r2 == pytest.approx(1.0, abs=1e-9) and shift == pytest.approx(d)
+
+
+def test_the_param_region_script_walks_tiny_steps_like_the_gait_and_refuses_bad_options(capsys):
+    """docs/gait/param_region.py: steps of 1e-7 per coordinate are the gait itself for a short walk, so every
+    direction walks in both modes as the unstepped gait does; a tenth of the range falls in every direction
+    (the gait's region is narrower than 5e-3, README); bad options and configs give one line and exit 2."""
+    mod = _docs_module("param_region")
+    args = ["tuned", "--directions", "2", "--seconds", "4", "--start-at", "2", "--workers", "1"]
+    assert mod.main([*args, "--radii", "1e-7", "0.1"]) == 0
+    out = capsys.readouterr().out
+    assert "unstepped: none walking 4.0 s, both walking 4.0 s" in out
+    rows = {ln.split()[0]: ln for ln in out.splitlines() if ln.strip().startswith(("1e-07", "1e-01"))}
+    assert rows["1e-07"].split()[1:7] == ["2", "/", "2", "2", "/", "2"], rows
+    assert rows["1e-01"].split()[1:3] == ["0", "/"] and "2 / 2" not in rows["1e-01"], rows
+    assert mod.main([*args, "--radii", "1.5"]) == 2
+    assert mod.main(["no_such_config", "--workers", "1"]) == 2
+    assert "param_region: error:" in capsys.readouterr().err
