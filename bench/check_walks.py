@@ -25,7 +25,6 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import math
 import statistics
 import sys
 import time
@@ -37,15 +36,10 @@ from cpgwalk import load_config  # noqa: E402
 from cpgwalk.config import ConfigError, replace  # noqa: E402
 from cpgwalk.io import atomic_write_text  # noqa: E402
 from cpgwalk.sim.batch import map_jobs  # noqa: E402
+from optimize.records import config_diff  # noqa: E402
 from optimize.verify import calibrated_checks, calibrated_job  # noqa: E402
 
 MODES = ("both", "none", "off", "contact")  # the order of configs/pipeline_window_effort.yaml's stage
-
-
-def _same(a: dict, b: dict) -> bool:
-    return a.keys() == b.keys() and all(
-        (isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y)) or x == y
-        for x, y in ((a[k], b[k]) for k in a))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -93,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
             t0 = time.perf_counter()
             out[fn.__name__] = fn()
             wall[fn.__name__] = time.perf_counter() - t0
-        if not all(_same(out["per_mode"][key], out["shared"][key]) for key in keys):
+        if any(config_diff(out["per_mode"][key], out["shared"][key]) for key in keys):  # NaN equals NaN
             print("check_walks: error: the two ways gave different summaries", file=sys.stderr)
             return 1
         t_old.append(wall["per_mode"])

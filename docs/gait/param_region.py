@@ -27,16 +27,16 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 
-def _walk(args: tuple) -> tuple[str, float]:
-    """(status, time walked [s]) of ``cfg`` in ``mode`` with calibrated phases: ``(cfg, mode, seconds)``. Mode
-    ``none`` is the reset-free walk itself; a resetting mode whose reset-free walk gave no phases to calibrate
-    is ``uncalibrated``."""
+def _walk(args: tuple) -> dict[str, tuple[str, float]]:
+    """``{mode: (status, time walked [s])}`` of ``cfg`` in each of ``modes`` with calibrated phases, on one
+    reset-free walk: ``(cfg, modes, seconds)``. Mode ``none`` is the reset-free walk itself; a resetting mode
+    whose reset-free walk gave no phases to calibrate is ``uncalibrated``."""
     from optimize.verify import calibrated_walks
 
-    cfg, mode, seconds = args
-    res = calibrated_walks(cfg, (mode,), seconds, 3.0, 0.0, workers=1)
-    s = res["free"] if mode == "none" else res["summaries"][mode]
-    return s["status"], float(s["time_walked_s"])
+    cfg, modes, seconds = args
+    res = calibrated_walks(cfg, tuple(modes), seconds, 3.0, 0.0, workers=1)
+    return {m: (s["status"], float(s["time_walked_s"]))
+            for m, s in ((m, res["free"] if m == "none" else res["summaries"][m]) for m in modes)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -79,10 +79,11 @@ def main(argv: list[str] | None = None) -> int:
         if space.decode(u0).scenario.initial_state != str(start):
             raise AssertionError("the parameter space dropped the steady start")
         signs = np.random.default_rng(a.seed).choice([-1.0, 1.0], size=(a.directions, space.n))
-        keys = [(r, m, k) for r in a.radii for m in a.modes for k in range(a.directions)]
-        jobs = [(space.decode(np.clip(u0 + r * signs[k], 0.0, 1.0)), m, a.seconds) for r, m, k in keys]
-        out = dict(zip(keys, map_jobs(_walk, jobs, workers=a.workers, progress=True, desc="walks"), strict=True))
-        base_ok = {m: _walk((base, m, a.seconds)) for m in a.modes}
+        steps = [(r, k) for r in a.radii for k in range(a.directions)]
+        jobs = [(space.decode(np.clip(u0 + r * signs[k], 0.0, 1.0)), a.modes, a.seconds) for r, k in steps]
+        walks = map_jobs(_walk, jobs, workers=a.workers, progress=True, desc="steps")
+        out = {(r, m, k): w[m] for (r, k), w in zip(steps, walks, strict=True) for m in a.modes}
+        base_ok = _walk((base, a.modes, a.seconds))
     print(f"{a.config}: {space.n} parameters of {a.tune_config}; steady start at {a.start_at:g} s of the reset-free "
           f"walk; {a.directions} corner directions (seed {a.seed}); {a.seconds:g} s at 0.1 ms, phases calibrated")
     print("unstepped: " + ", ".join(f"{m} {s} {t:.1f} s" for m, (s, t) in base_ok.items()))
