@@ -51,7 +51,10 @@ def run_summary(run: Path) -> str:
         return (f"{run}: co-contraction homotopy, {meta['kept_steps']} kept steps, {meta['wall_s']:.0f} s wall, "
                 f"shipped step {meta['passed']}\n  command: {meta['command']}")
     if run_kind(run) == "fit":
-        return (f"{run}: Levenberg-Marquardt fit to Winter's cycle, {meta['accepted']} accepted iterations, "
+        st = run / "state.json"
+        method = json.loads(st.read_text()).get("args", {}).get("method", "lm") if st.exists() else "lm"
+        how = "compass-search fit" if method == "compass" else "Levenberg-Marquardt fit"
+        return (f"{run}: {how} to Winter's cycle, {meta['accepted']} accepted iterations, "
                 f"{meta['wall_s']:.0f} s wall, shipped {meta['passed']}\n  command: {meta['command']}")
     rows = list(csv.DictReader(open(run / "log.csv")))
     last = rows[-1] if rows else {}

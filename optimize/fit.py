@@ -34,6 +34,12 @@ in place of the paper's trial and error (Sect. 2.4), like the tuner; nothing in 
    grows by 1.5 (the full step won, up to ``--max-radius``) or becomes the winner's; when no step passes it
    shrinks by 4, with the same Jacobian. The run stops after ``--iterations`` or when the radius falls below
    ``--min-radius``.
+With ``--method compass`` (session 19) steps 2, 3 and 5 are replaced by a compass search, one parameter at a
+time (:mod:`optimize.compass`): every iteration walks each parameter's move of +-its step (starting at
+``--radius``) in the residual walk, then applies the moves that lowered the cost, best first, each checked as in
+step 4 and kept when it passes and still lowers the cost (at most ``--moves`` per iteration); the steps of the
+parameters that did not move shrink. ``--h``, ``--damping``, ``--fractions`` and ``--max-radius`` are unused there.
+
 6. **Final check.** As :mod:`optimize.cocontraction`'s: the accepted gaits, the last first, walk
    ``--final-seconds`` (60 s) at ``--final-dt`` (0.1 ms) in ``--final-modes`` (all four) from the initial state,
    phases calibrated; the first that passes is written to ``--write`` and ``DIR/best.yaml``.
@@ -66,6 +72,7 @@ from .verify import Box
 
 JOINTS = ("hip", "knee", "ankle")
 RESIDUAL_MODES = ("none", "both")  # reset modes of the residual walk (both: the shipped mode)
+METHODS = ("lm", "compass")  # the search: Levenberg-Marquardt steps, or one coordinate at a time (optimize.compass)
 GROW, SHRINK = 1.5, 4.0  # trust-radius factors after a full step / after no passing step (our choices)
 
 
@@ -97,6 +104,8 @@ class FitSettings:
     fractions: tuple = (1.0, 0.5, 0.25, 0.125)  # of the radius, one candidate step each
     residual_mode: str = "none"  # reset mode of the residual walk: none, or both (the shipped mode)
     check_modes: tuple = ("both",)  # reset modes step 4's check walks, besides none (calibrated phases)
+    method: str = "lm"  # lm: the steps 2-5 above; compass: one coordinate at a time (optimize.compass)
+    moves: int = 12  # compass: at most this many accepted moves per iteration
 
     def check(self) -> None:
         """Raise ``ConfigError`` naming the first bad option."""
@@ -139,6 +148,10 @@ class FitSettings:
                               f"{', '.join(RESETTING_MODES)}, each once (the check always walks none)")
         if not 0.0 < self.speed[0] < self.speed[1]:
             raise ConfigError(f"--speed {self.speed[0]} {self.speed[1]}: expected 0 < LO < HI [m/s]")
+        if self.method not in METHODS:
+            raise ConfigError(f"--method {self.method!r}: expected {' or '.join(METHODS)}")
+        if not isinstance(self.moves, int) or isinstance(self.moves, bool) or self.moves < 1:
+            raise ConfigError(f"--moves {self.moves}: must be a whole number, at least 1")
 
     @property
     def box(self) -> Box:
@@ -190,12 +203,12 @@ def _residual_job(args: tuple[Config, FitSettings]) -> tuple[list | None, dict]:
     return (None if r is None else r.tolist()), info
 
 
-def _candidate_job(args: tuple[Config, FitSettings]) -> dict:
+def candidate(cfg: Config, s: FitSettings, workers: int | None = 1) -> dict:
     """Residuals, then step 4's check: ``{"r", "info", "passed", "fails", "config" (phases calibrated),
-    "check": {mode: measures}}``."""
+    "check": {mode: measures}}``. ``workers`` other than 1: the check's resetting modes walk on a pool (the same
+    results)."""
     from .verify import calibrated_walks
 
-    cfg, s = args
     r, info = residuals(cfg, s)
     out = {"r": None if r is None else r.tolist(), "info": info, "passed": False, "fails": [], "config": cfg,
            "check": {}}
@@ -203,7 +216,7 @@ def _candidate_job(args: tuple[Config, FitSettings]) -> dict:
         out["fails"] = [f"residual walk: {info['status']}"]
         return out
     res = calibrated_walks(replace(cfg, **{"integrator.dt_s": s.dt}), tuple(s.check_modes), s.check_seconds, 3.0,
-                           s.resets_on)
+                           s.resets_on, workers=workers)
     box, fails = s.box, []
     for mode, summ in (("none", res["free"]), *res["summaries"].items()):
         f = box.failures(summ, s.check_seconds)
@@ -214,6 +227,11 @@ def _candidate_job(args: tuple[Config, FitSettings]) -> dict:
     out.update(passed=not fails, fails=fails, config=replace(cfg, **{
         "nervous.phase_reset.phi_off_rad": pr.phi_off_rad, "nervous.phase_reset.phi_contact_rad": pr.phi_contact_rad}))
     return out
+
+
+def _candidate_job(args: tuple[Config, FitSettings]) -> dict:
+    """:func:`candidate` on a pool worker (its check serial)."""
+    return candidate(*args)
 
 
 def jacobian(space, u: np.ndarray, r0: np.ndarray, s: FitSettings, workers: int | None) -> tuple[np.ndarray, int]:
@@ -318,6 +336,10 @@ def run(cfg: Config, out: Path, s: FitSettings, tune_config: str = "configs/tune
         cur = load_config(out / st["current"])
         space = _space(cur, tune_config)
         u = np.clip(space.x0, 0.0, 1.0)
+        if s.method == "compass":
+            _compass_iteration(st, cur, space, u, s, out, tune_config, workers, log, t0)
+            save(st)
+            continue
         if J is None:
             r0, info0 = residuals(space.decode(u), s)
             if r0 is None:
@@ -366,6 +388,43 @@ def run(cfg: Config, out: Path, s: FitSettings, tune_config: str = "configs/tune
     return [out / f for f in st["files"]]
 
 
+def _compass_iteration(st: dict, cur: Config, space, u: np.ndarray, s: FitSettings, out: Path, tune_config: str,
+                       workers: int | None, log, t0: float) -> None:
+    """One iteration of ``--method compass`` (:mod:`optimize.compass`), recorded in ``st`` and the log."""
+    from .compass import iteration
+
+    r0, info0 = residuals(space.decode(u), s)
+    if r0 is None:
+        raise ConfigError(f"fit: {out / st['current']} no longer walks its residual walk ({info0['status']})")
+    st["cost"] = float(r0 @ r0)  # the current file's own cost (in mode both its phases were recalibrated)
+    steps = np.asarray(st.get("steps") or [s.radius] * space.n, dtype=float)
+    new, cost, steps_after, part = iteration(cur, st["cost"], steps, s, lambda c: _space(c, tune_config), workers)
+    it = st["iteration"] + 1
+    line = {"iteration": it, "method": "compass", "cost_before": st["cost"], "step_max": float(steps.max()), **part}
+    moved = [m["name"] for m in part["moves"] if m["accepted"]]
+    if new is not None:
+        name = f"iter_{it:03d}.yaml"
+        dump_config(new, out / name, f"optimize.fit --method compass iteration {it}: cost {cost:.6g} (was "
+                    f"{st['cost']:.6g}), moved {', '.join(moved)}")
+        line.update(accepted=True, cost=cost, file=name)
+        st.update(current=name, cost=cost, files=[*st["files"], name])
+    else:
+        line.update(accepted=False, cost=st["cost"])
+    st.update(iteration=it, steps=steps_after.tolist(), radius=float(steps_after.max()))
+    line["wall_s"] = time.time() - t0
+    with open(out / "iterations.jsonl", "a") as fh:
+        fh.write(json.dumps(json_safe(line)) + "\n")
+    if new is not None:
+        rms, inf = part["info"]["rms"], part["info"]
+        legs = "; ".join(f"{side} " + " / ".join(f"{rms[side][j]:.3f}" for j in JOINTS) for side in rms)
+        log(f"iteration {it}: cost {cost:.5f}, {len(moved)} of {part['improving']} improving moves accepted "
+            f"({', '.join(moved)}); RMS hip / knee / ankle {legs} rad, effort {inf['effort']:.3f}, speed "
+            f"{inf['speed_mps']:.3f} m/s; largest step now {st['radius']:.3g} ({line['wall_s']:.0f} s)")
+    else:
+        log(f"iteration {it}: no move accepted ({part['improving']} of {part['scanned']} lowered the scan's cost); "
+            f"largest step now {st['radius']:.3g} ({line['wall_s']:.0f} s)")
+
+
 def main(argv: list[str] | None = None) -> int:
     d = FitSettings()
     ap = argparse.ArgumentParser(prog="python -m optimize.fit", description=__doc__.split("\n\n")[0])
@@ -393,6 +452,11 @@ def main(argv: list[str] | None = None) -> int:
                     help="reset mode of the residual walk (both: the current iterate's calibrated phases, from t = 0)")
     ap.add_argument("--check-modes", nargs="+", default=list(d.check_modes),
                     help="reset modes step 4's check walks besides none: off, contact, both (default both)")
+    ap.add_argument("--method", default=d.method, choices=METHODS,
+                    help="lm: Levenberg-Marquardt steps of all parameters; compass: one parameter at a time, steps "
+                         "starting at --radius (optimize.compass)")
+    ap.add_argument("--moves", type=int, default=d.moves,
+                    help="compass: at most this many accepted moves per iteration")
     ap.add_argument("--workers", type=int, default=None)
     a = ap.parse_args(argv)
     try:
@@ -401,7 +465,7 @@ def main(argv: list[str] | None = None) -> int:
             "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations", "check_seconds",
             "resets_on", "pitch", "max_jump")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
             speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode,
-            check_modes=tuple(a.check_modes))
+            check_modes=tuple(a.check_modes), method=a.method, moves=a.moves)
         s.check()
         if not a.final_seconds > 3.0:
             raise ConfigError(f"--final-seconds {a.final_seconds}: must be above 3 s")
@@ -430,7 +494,8 @@ def main(argv: list[str] | None = None) -> int:
         if best is None:
             print("error: no accepted gait passes the final check", file=sys.stderr)
             return 1
-        note = f"{a.config} fitted to Winter's cycle ({best.name} of python -m optimize.fit, {wall / 60:.1f} min)"
+        how = "" if s.method == "lm" else f" --method {s.method}"
+        note = f"{a.config} fitted to Winter's cycle ({best.name} of python -m optimize.fit{how}, {wall / 60:.1f} min)"
         write_result(a.out, a.write, best_cfg, note, best.name)
     except (ConfigError, OSError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)

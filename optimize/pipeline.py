@@ -52,7 +52,7 @@ from cpgwalk.config import RESET_MODES, RESETTING_MODES, ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
 from .finalize import tune_elapsed
-from .fit import RESIDUAL_MODES, valid_check_modes
+from .fit import METHODS, RESIDUAL_MODES, valid_check_modes
 
 KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "verify", "finalize", "pipeline")
 STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "pipeline")  # the kinds that start from a config
@@ -61,7 +61,7 @@ COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt"
 FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle",
                "w_effort", "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
                "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions", "final_seconds",
-               "final_dt", "final_modes", "residual_mode", "check_modes")
+               "final_dt", "final_modes", "residual_mode", "check_modes", "method", "moves")
 LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions",
                 "check_modes", "phase_offsets")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
@@ -124,6 +124,10 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     ok = isinstance(v, list) and valid_check_modes(v)
                 elif key == "residual_mode":
                     ok = v in RESIDUAL_MODES
+                elif key == "method":
+                    ok = v in METHODS
+                elif key == "moves":
+                    ok = isinstance(v, int) and not isinstance(v, bool) and v >= 1
                 elif lists:
                     ok = isinstance(v, list) and v and all(isinstance(x, (int, float)) for x in v)
                 else:
@@ -132,6 +136,8 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     raise ConfigError(f"{where}.{key} = {v!r}: expected " + (
                         "the path of a tuning config" if key == "tune_config" else
                         " or ".join(RESIDUAL_MODES) if key == "residual_mode" else
+                        " or ".join(METHODS) if key == "method" else
+                        "a whole number >= 1" if key == "moves" else
                         f"a list of {', '.join(RESETTING_MODES)}, each once (quote \"off\")" if key == "check_modes"
                         else
                         "a non-empty list" if lists else "a number"))

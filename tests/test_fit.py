@@ -176,8 +176,8 @@ def test_the_check_walks_every_check_mode_and_fails_on_any(tuned, monkeypatch):
     assert out["passed"], out["fails"]
     real = verify.calibrated_walks
 
-    def contact_falls(*args):
-        res = real(*args)
+    def contact_falls(*args, **kw):
+        res = real(*args, **kw)
         if "contact" in res["summaries"]:
             res["summaries"]["contact"] = {**res["summaries"]["contact"], "status": "fallen", "time_walked_s": 4.0}
         return res

@@ -141,7 +141,7 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
                                                                      "tuned_nonneutral", "tuned_knee", "tuned_ankle",
                                                                      "tuned_resets", "tuned_cocontraction",
                                                                      "tuned_vmax", "tuned_fit", "tuned_effort",
-                                                                     "tuned_window_effort"}
+                                                                     "tuned_window_effort", "tuned_compass"}
     assert {"body/winter_h0918", "body/winter_h0918_vmax20"} <= {n for n, k in kinds.items() if k == "body"}
     assert {n for n, k in kinds.items() if k == "body"} == {n for n in shipped.names() if n.startswith("body/")}
     assert {n for n, k in kinds.items() if k == "tune"} == {n for n in shipped.names() if n.startswith("tune")
@@ -158,7 +158,8 @@ def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, ca
     for name, what in (("body/winter_h0918", "body preset"), ("tune_walk", "tuning config")):
         assert main(["simulate", name, "--seconds", "0.05", "--out", "run", "--quiet"]) == 2
         err = capsys.readouterr().err.strip()
-        shipped_models = ("paper, tuned, tuned_ankle, tuned_cocontraction, tuned_effort, tuned_fit, tuned_heel, "
+        shipped_models = ("paper, tuned, tuned_ankle, tuned_cocontraction, tuned_compass, tuned_effort, tuned_fit, "
+                          "tuned_heel, "
                           "tuned_knee, "
                           "tuned_nonneutral, tuned_resets, tuned_stiff, tuned_vmax, tuned_window_effort")
         assert len(err.splitlines()) == 1 and what in err and shipped_models in err, err
@@ -198,7 +199,7 @@ def test_pyproject_lists_every_package_of_the_tree():
              if "__pycache__" not in p.parts}
     assert found | {"cpgwalk.configs", "cpgwalk.configs.body"} == listed  # the data folders configs/, configs/body/
     assert tool["package-dir"] == {"cpgwalk.configs": "configs"}
-    assert tool["package-data"]["cpgwalk.configs"] == ["*.yaml"]
+    assert tool["package-data"]["cpgwalk.configs"] == ["*.yaml", "*.npz"]  # npz: start states beside configs
     assert tool["package-data"]["cpgwalk.configs.body"] == ["*.yaml"]
     assert not (REPO / "cpgwalk" / "configs").exists()  # one copy in git: configs/
 
@@ -235,6 +236,8 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     for n in shipped.names():
         assert f"cpgwalk/configs/{n}.yaml" in members, n
     assert "cpgwalk/viewer.html" in members
+    for p in (REPO / "configs").glob("*.npz"):  # start states beside their configs (scenario.initial_state)
+        assert f"cpgwalk/configs/{p.name}" in members, p
     assert any(m.endswith(".dist-info/licenses/LICENSE") for m in members)  # license-files (PEP 639)
     for p in (REPO / "cpgwalk").rglob("*.py"):
         if "__pycache__" not in p.parts:
@@ -253,6 +256,10 @@ def test_wheel_installs_and_runs_from_an_empty_directory(tmp_path):
     assert Path(site[0]).resolve().is_relative_to(Path(site[1]).resolve()), site
     assert Path(site[1]).resolve().is_relative_to(venv.resolve()), site
 
+    r = subprocess.run([str(py), "-c", "from cpgwalk import load_config; import pathlib; "
+                        "p = pathlib.Path(load_config('tuned_compass').scenario.initial_state); "
+                        "print(p.is_file(), p.name)"], env=env, cwd=empty, capture_output=True, text=True)
+    assert r.stdout.split() == ["True", "tuned_compass_start.npz"], r.stderr  # its start state came along
     r = subprocess.run([str(venv / "bin" / "cpgwalk"), "simulate", "tuned", "--seconds", "2", "--quiet",
                         "--view"], env=env, cwd=empty, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

@@ -9,6 +9,14 @@ cpgwalk.experiments.window); its hip is closer to Winter than tuned_fit's, and w
 ``test_the_default_walks_in_a_wider_reset_phase_window_than_the_fit_gait``; what this file expects of the default
 is in the ``DEFAULT_*`` block below, the one place to re-pin when it changes.
 
+The default's legs walk alike (``DEFAULT_SYMMETRY``, in every mode), and issue 14's RMS bounds are checked on both
+legs.
+
+configs/tuned_compass.yaml (the compass search of optimize.fit, from the default's steady state, session 19; not the
+default) walks 60 s in every mode with neutral resets from its own start state (tuned_compass_start.npz), its knee
+at least ``COMPASS_KNEE_GAIN`` closer to Winter than the default's on each leg at a bounded cost to the hip and
+ankle; without resets it limps (``COMPASS_LIMP``), with resets its step times agree (``COMPASS_EVEN``).
+
 configs/tuned_effort.yaml (configs/pipeline_effort.yaml, from the default, session 15; not the default) walks 60 s in
 every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with at least ``EFFORT_GAIN`` less effort (sum of a^2)
 than the default and every joint within ``EFFORT_RMS_SLACK`` of the default's RMS against Winter.
@@ -76,10 +84,15 @@ DEFAULT_WALK = (1.3, 0.25, 100)  # its 60 s walks: lowest speed [m/s] (issue 14'
 DEFAULT_BODY = "winter_h0918_vmax20"  # its body preset
 DEFAULT_ISSUE14 = "issue 14 open: RMS hip 0.17, knee 0.27, ankle 0.20 rad, effort 4.3 (speed 1.31-1.32 m/s passes)"
 """The strict-xfail reason of its issue-14 bounds; None once it meets them."""
+DEFAULT_SYMMETRY = (0.02, 0.02, 0.01, 0.01)  # its legs in the second half of its 60 s walks: largest
+#   right-minus-left phase at contact and at foot-off [rad], step-time asymmetry (fraction), largest difference of
+#   the legs' RMS against Winter at any joint [rad] (docs/gait/symmetry.txt: VA's third weight at 30 % makes a limp
+#   of 0.21 rad, 14 % and 0.09 rad at the knee)
 DEFAULT_WINDOW = (-0.02, 0.02)  # offsets [rad] of both reset phases at which it still walks 60 s in mode both
 FIT_EDGE = 0.002  # the offset [rad] at which tuned_fit, the session-13 default, falls in mode both
 # ----
 
+SYMMETRY_FROM_S = 30.0  # the legs are compared from here on (from Winter's pose a left-right swing takes ~20 s to die)
 FIT = CONFIGS / "tuned_fit.yaml"  # the default of session 13, the start of the default's pipeline
 EFFORT = CONFIGS / "tuned_effort.yaml"  # the default with its co-contraction lowered (session 15)
 EFFORT_GAIN = 0.4  # at least this much less sum of a^2 than the default, in every mode (README: 3.71-3.72 against
@@ -91,6 +104,15 @@ WINDOW_EFFORT_GAIN = 0.5  # at least this much less sum of a^2 than the default,
 #                           4.28-4.30)
 WINDOW_EFFORT_OFFSETS = (-0.02, 0.015)  # its homotopy's --phase-offsets [rad]: it walks 60 s in mode both with both
 #                                         reset phases shifted by each, where tuned_effort falls at +0.015 rad
+COMPASS = CONFIGS / "tuned_compass.yaml"  # the default's knee freed by the compass search (session 19; not the
+#   default), walked from its own start state tuned_compass_start.npz (from Winter's pose it falls with resets)
+COMPASS_KNEE_GAIN = 0.04  # its knee RMS against Winter at least this much below the default's, each leg (README:
+#                           0.21-0.23 against 0.27)
+COMPASS_HIP_SLACK = 0.03  # its hip at most this far above the default's, each leg (README: up to 0.194 against 0.174)
+COMPASS_ANKLE_SLACK = 0.005  # its ankle at most this far above the default's, each leg
+COMPASS_LIMP = (0.05, 0.04)  # without resets: at least this |right-minus-left phase at contact| [rad] and step-time
+#                              asymmetry (README: 0.11 rad and 7 %)
+COMPASS_EVEN = (0.03, 0.025)  # with resets (off, contact, both): at most these (README: 0.001-0.018 rad, 0.4-1.9 %)
 VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12
 COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11
 HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10
@@ -105,7 +127,7 @@ MODES = ("none", "off", "contact", "both")
 def _walk(job: tuple[Path, str]) -> dict:
     import numpy as np
 
-    from cpgwalk.experiments.neutral import reset_jumps, walk_with_resets_on
+    from cpgwalk.experiments.neutral import leg_asymmetry, reset_jumps, walk_with_resets_on
     from cpgwalk.experiments.window import shifted
     from cpgwalk.measures import heel_midstance, summarize, swing_knee_peaks
     from cpgwalk.params import build_params
@@ -123,6 +145,8 @@ def _walk(job: tuple[Path, str]) -> dict:
     pr = cfg.nervous.phase_reset
     s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=transient)["mean_abs_rad"]
     s["rms"] = rms_vs_winter(mean_joint_cycle(traj, transient))
+    s["rms_left"] = rms_vs_winter(mean_joint_cycle(traj, transient, leg=1))
+    s["asymmetry"] = leg_asymmetry(traj, cfg, SYMMETRY_FROM_S) if s["status"] == "walking" else {}
     s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, transient)))
     s["heel_midstance_m"] = heel_midstance(traj, build_params(cfg), transient)
     return s
@@ -131,8 +155,8 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, EFFORT, WINDOW_EFFORT, FIT, VMAX, COCONTRACTION, HEEL, STIFF, KNEE,
-                                      ANKLE, RESETS)
+    jobs = [(path, mode) for path in (DEFAULT, EFFORT, WINDOW_EFFORT, COMPASS, FIT, VMAX, COCONTRACTION, HEEL, STIFF,
+                                      KNEE, ANKLE, RESETS)
             for mode in MODES] + [(DEFAULT, f"both@{d}") for d in DEFAULT_WINDOW] + [(FIT, f"both@{FIT_EDGE}")] + [
         (WINDOW_EFFORT, f"both@{d}") for d in WINDOW_EFFORT_OFFSETS] + [(EFFORT, f"both@{WINDOW_EFFORT_OFFSETS[1]}")]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
@@ -183,6 +207,7 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
 NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, EFFORT: (1.3, 0.25, 100), WINDOW_EFFORT: (1.3, 0.25, 100),
+                 COMPASS: (1.3, 0.25, 100),
                  FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100),
                  COCONTRACTION: (1.3, 0.3, 100),
                  HEEL: (1.3, 0.3, 100),
@@ -198,6 +223,38 @@ def test_a_tuned_gait_walks_60_s_with_neutral_resets(walks, path, mode):
     _assert_walks_60_s(s, min_speed, max_pitch_rad=max_pitch, min_cycles=min_cycles)
     if mode != "none":
         assert s["reset_jump_rad"] <= 0.05
+
+
+@pytest.mark.parametrize("mode", ("none", "both"))
+def test_the_compass_gait_frees_the_knee_at_a_small_cost_to_the_hip(walks, mode):
+    c, d = walks[(COMPASS, mode)], walks[(DEFAULT, mode)]
+    assert 1.3 <= c["mean_speed_mps"] <= 1.5
+    for leg in ("rms", "rms_left"):
+        assert c[leg]["knee"] <= d[leg]["knee"] - COMPASS_KNEE_GAIN, (c[leg], d[leg])
+        assert c[leg]["hip"] <= d[leg]["hip"] + COMPASS_HIP_SLACK, (c[leg], d[leg])
+        assert c[leg]["ankle"] <= d[leg]["ankle"] + COMPASS_ANKLE_SLACK, (c[leg], d[leg])
+
+
+def test_the_compass_gait_limps_without_resets_and_its_resets_even_its_steps(walks):
+    """Without resets its legs settle into different cycles (a limp); the per-leg resets of eq. 7 bring the step
+    times back together (README, Known limitations, session 19)."""
+    a = walks[(COMPASS, "none")]["asymmetry"]
+    assert abs(a["contact_rad"]) >= COMPASS_LIMP[0] and a["step_asymmetry"] >= COMPASS_LIMP[1], a
+    for mode in ("off", "contact", "both"):
+        a = walks[(COMPASS, mode)]["asymmetry"]
+        assert abs(a["contact_rad"]) <= COMPASS_EVEN[0] and a["step_asymmetry"] <= COMPASS_EVEN[1], (mode, a)
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_the_default_walks_with_both_legs_alike(walks, mode):
+    """A gait scientist's first look: left-right symmetry. One pair phi_off, phi_contact (App. A.2) can be neutral
+    only for legs that agree, and the status table's RMS is the right leg's."""
+    s = walks[(DEFAULT, mode)]
+    contact, off, steps, rms = DEFAULT_SYMMETRY
+    a = s["asymmetry"]
+    assert abs(a["contact_rad"]) <= contact and abs(a["off_rad"]) <= off and a["step_asymmetry"] <= steps, a
+    for j in ("hip", "knee", "ankle"):
+        assert s["rms_left"][j] == pytest.approx(s["rms"][j], abs=rms), (j, s["rms"], s["rms_left"])
 
 
 def test_the_knee_flexing_gait_flexes_its_swing_knee_and_tracks_the_hip(summaries, knee_summaries):
@@ -353,6 +410,7 @@ def test_the_window_effort_gait_lowers_the_effort_and_keeps_the_reset_phase_wind
     for path, reason in ((DEFAULT, DEFAULT_ISSUE14),
                          (EFFORT, "issue 14 open: RMS hip 0.15-0.16, knee 0.27-0.28, ankle 0.20-0.21 rad, effort 3.7"),
                          (WINDOW_EFFORT, "issue 14 open: RMS hip 0.16, knee 0.27, ankle 0.21 rad, effort 3.6"),
+                         (COMPASS, "issue 14 open: RMS hip 0.17-0.19, knee 0.21-0.23, ankle 0.19-0.20 rad, effort 4.6"),
                          (FIT, "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1"),
                          (VMAX, "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2"),
                          (COCONTRACTION, "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1"),
@@ -364,7 +422,7 @@ def test_the_window_effort_gait_lowers_the_effort_and_keeps_the_reset_phase_wind
     for mode in ("none", "both")])
 def test_issue14_kinematics_effort_and_speed(walks, path, mode):
     s = walks[(path, mode)]
-    rms = s["rms"]
-    assert rms["hip"] <= 0.12 and rms["knee"] <= 0.20 and rms["ankle"] <= 0.15
+    for rms in (s["rms"], s["rms_left"]):  # both legs: a limp would pass on one
+        assert rms["hip"] <= 0.12 and rms["knee"] <= 0.20 and rms["ankle"] <= 0.15
     assert s["mean_activation_sq"] <= 2.0
     assert 1.3 <= s["mean_speed_mps"] <= 1.5

@@ -244,6 +244,47 @@ def phase_spread(traj, cfg: Config, t_from: float = -math.inf) -> dict:
     return out
 
 
+def leg_asymmetry(traj, cfg: Config, t_from: float = -math.inf) -> dict:
+    """How differently the two legs walk (session 19): what one pair phi^Off, phi^Contact (App. A.2) cannot absorb.
+
+    For each kind (``off``, ``contact``), the right leg's circular mean oscillator phase at its own events
+    + tau_tactile minus the left leg's (as :func:`calibration_from` reads them, from ``t_from`` on), wrapped to
+    [-pi, pi) [rad]. In a left-right symmetric gait both are about 0. A reset sets both legs to the same phase,
+    so with a difference ``d`` no phase pair can be neutral for both legs: the least mean |jump| it can give is
+    about ``|d| / 2``. Also the step times (right contact after left contact, and the reverse) and their
+    asymmetry ``|T_R - T_L| / mean`` (a common gait symmetry index, e.g. Patterson et al. 2010).
+
+    Returns
+    -------
+    dict
+        ``off_rad``, ``contact_rad``, ``step_right_s``, ``step_left_s``, ``step_asymmetry`` (NaN where an event
+        is missing).
+    """
+    from ..measures import steps
+
+    read = _event_phases(traj, cfg, t_from, traj.end_time)
+    out: dict = {}
+    for kind in ("off", "contact"):
+        ph = [read[kind][leg][1] for leg in (0, 1)]
+        if min(len(p) for p in ph) == 0:
+            out[f"{kind}_rad"] = math.nan
+            continue
+        m = [circular_stats(p)[0] for p in ph]
+        out[f"{kind}_rad"] = float(wrap_angle(m[0] - m[1]))
+    c = [np.asarray(steps(traj, leg)[0]) for leg in (0, 1)]
+    c = [x[x >= t_from] for x in c]
+    times = sorted([(float(t), 0) for t in c[0]] + [(float(t), 1) for t in c[1]])
+    step = {0: [], 1: []}  # a leg's step time: from the other leg's contact to its own
+    for (t0, l0), (t1, l1) in zip(times[:-1], times[1:], strict=True):
+        if l0 != l1:
+            step[l1].append(t1 - t0)
+    r, left = (float(np.mean(step[k])) if step[k] else math.nan for k in (0, 1))
+    both = not (math.isnan(r) or math.isnan(left))
+    out.update(step_right_s=r, step_left_s=left,
+               step_asymmetry=abs(r - left) / (0.5 * (r + left)) if both else math.nan)
+    return out
+
+
 def walk_with_resets_on(cfg: Config, seconds: float, resets_on_s: float = 0.0):
     """Roll ``cfg`` out for ``seconds`` [s], its phase resets switched on only after ``resets_on_s`` [s].
 

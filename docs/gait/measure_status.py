@@ -4,7 +4,10 @@ posture shares of eq. 11), and what a gait scientist looks at first: the swing k
 at heel contact, the vertical GRF of the right foot over stance (first peak, valley, second peak, in body
 weights; Winter: about 1.1 / 0.75 / 1.1), the right heel's height above the ground in mid-stance (15-35 % of
 the stride; Winter's foot is flat then), and how much of stance the right knee spends on its -0.1 rad extension
-stop with the mean torque the stop carries (the paper's own gait reaches that stop, Sect. 3.1).
+stop with the mean torque the stop carries (the paper's own gait reaches that stop, Sect. 3.1). Since session 19
+also the left leg's RMS vs Winter (``rms_left``; ``rms`` is the right leg's) and the legs' symmetry over the
+walk's second half (``asymmetry``: :func:`cpgwalk.experiments.neutral.leg_asymmetry`, right-minus-left
+oscillator phase at contact and foot-off [rad] and the step-time asymmetry).
 
     python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
     python docs/gait/measure_status.py configs/tuned_stiff.yaml > docs/gait_stiff/status_60s.jsonl
@@ -81,7 +84,7 @@ def heel_midstance_mm(t, cfg, contacts) -> float:
 
 
 def walk(args: tuple[str, str, float]) -> dict:
-    from cpgwalk.experiments.neutral import reset_jumps, walk_with_resets_on
+    from cpgwalk.experiments.neutral import leg_asymmetry, reset_jumps, walk_with_resets_on
     from cpgwalk.measures import posture_share, summarize
     from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
 
@@ -97,6 +100,8 @@ def walk(args: tuple[str, str, float]) -> dict:
             "speed": s["mean_speed_mps"], "cycle": s["gait_cycle_s"], "cycle_sd": s["gait_cycle_std_s"],
             "stance": s["stance_fraction"], "pitch": s["trunk_pitch_max_abs_rad"],
             "rms": rms_vs_winter(mean_joint_cycle(t, t0)), "effort": s["mean_activation_sq"],
+            "rms_left": rms_vs_winter(mean_joint_cycle(t, t0, leg=1)),
+            "asymmetry": leg_asymmetry(t, cfg, max(t0, 30.0)) if s["status"] == "walking" else None,
             "knee_min": float(t.q[late, 4].min()) if late.any() else math.nan, "jump": j["mean_abs_rad"],
             "jump_off": j["off"]["mean_rad"], "jump_contact": j["contact"]["mean_rad"],
             "posture_share": posture_share(t), "resets_on_s": resets_on, **stance_profile(t, cfg, t0)}
