@@ -22,7 +22,8 @@ robustness   mean over the push set of ``1 - t_walked / T_push``; each push run 
 kinematics   ``(e / tol)^2``, e = mean over hip, knee, ankle of the RMS error of the   [0, cap]
              (weighted by ``objective.kinematics_joints``, all 1 by default)
              right leg's mean gait cycle after the transient against Winter App. A
-             (:func:`cpgwalk.plots.rms_vs_winter`) [rad]
+             (:func:`cpgwalk.plots.rms_vs_winter`) [rad]; with ``objective.kinematics_legs:
+             both`` each joint's RMS is the mean of the two legs' (session 19)
 reset_       ``(j / tol)^2``, j = mean |phase jump| of the resets after the          [0, cap]
 neutrality   transient (the phase reset to minus the phase just before, wrapped;
              :func:`cpgwalk.experiments.neutral.reset_jumps`) [rad]; 0 without
@@ -128,9 +129,13 @@ def gait_measures(traj: Any, obj: ObjectiveSettings, cfg: Config | None = None) 
     late = traj.t >= traj.start_time + obj.transient_s
     speed = exact_mean(traj.com_vx[late]) if late.any() else math.nan
     pitch = traj.trunk_pitch[late] - obj.terms.pitch.target
-    cyc = leg_cycles(traj, obj.transient_s, 0, fallback=False)
-    rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc)) if cyc.n else {j: math.nan for j in ("hip", "knee",
-                                                                                                  "ankle")}
+    legs = (0, 1) if obj.kinematics_legs == "both" else (0,)
+    per_leg = []
+    for leg in legs:
+        cyc = leg_cycles(traj, obj.transient_s, leg, fallback=False)
+        per_leg.append(rms_vs_winter(mean_joint_cycle(traj, leg=leg, cycles=cyc)) if cyc.n
+                       else {j: math.nan for j in ("hip", "knee", "ankle")})
+    rms = {j: sum(r[j] for r in per_leg) / len(per_leg) for j in ("hip", "knee", "ankle")}
     jumps = reset_jumps(traj, *traj.meta["reset_targets_rad"], t_from=traj.start_time + obj.transient_s)
     return {
         "time_walked_s": s["time_walked_s"],

@@ -160,6 +160,9 @@ class ObjectiveSettings:
         "or measured (computed on the part walked)"))
     terms: Terms = field(default_factory=Terms)
     kinematics_joints: JointWeights = field(default_factory=JointWeights)
+    kinematics_legs: str = _choice("right", "both", default="right", doc=(
+        "legs of the kinematics term's RMS: right (as every recorded run) or both (their mean; a gait that limps "
+        "cannot then pass on one leg, session 19)"))
     also_mode: str = _choice("", "none", "off", "contact", "both", default="", doc=(
         "if set, every candidate is also evaluated with this phase-reset mode and the term values of the two "
         "runs are averaged (a candidate counts as walking only if both runs walk)"))

@@ -104,3 +104,26 @@ def test_the_knee_stop_carries_torque_only_beyond_its_range(capsys):
         if grf == 0.0:  # swing: the mean knee is well inside its range, so the stop is 0 at every sample
             assert knee < hi - 0.05 and stop == 0.0
     assert mod.main(["tuned", "--transient", "20"]) == 2
+
+
+def test_the_tuners_kinematics_term_can_count_both_legs():
+    """``objective.kinematics_legs``: right (every recorded run) measures the right leg, both the mean of the two
+    legs' RMS, each computed by :func:`cpgwalk.plots.rms_vs_winter` on that leg's own cycles; on a limp they
+    differ."""
+    from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter
+    from optimize.objective import gait_measures
+    from optimize.settings import load_settings
+
+    cfg = load_config("tuned_compass", {"nervous.phase_reset.mode": "none"})
+    tr = Simulator(cfg).rollout(30.0)
+    right = load_settings(None, {"objective.transient_s": 15.0}).objective
+    both = load_settings(None, {"objective.transient_s": 15.0, "objective.kinematics_legs": "both"}).objective
+    by_leg = [rms_vs_winter(mean_joint_cycle(tr, leg=leg, cycles=leg_cycles(tr, 15.0, leg, fallback=False)))
+              for leg in (0, 1)]
+    mr, mb = gait_measures(tr, right, cfg), gait_measures(tr, both, cfg)
+    for j in ("hip", "knee", "ankle"):
+        assert mr[f"rms_{j}_rad"] == by_leg[0][j]
+        assert mb[f"rms_{j}_rad"] == pytest.approx((by_leg[0][j] + by_leg[1][j]) / 2, abs=1e-15)
+    assert max(abs(by_leg[0][j] - by_leg[1][j]) for j in ("hip", "knee", "ankle")) > 0.005  # a limp
+    with pytest.raises(Exception, match="kinematics_legs"):
+        load_settings(None, {"objective.kinematics_legs": "left"})
