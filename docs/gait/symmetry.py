@@ -1,15 +1,16 @@
 """Left-right symmetry along the direction that frees a gait's stance knee (session 19).
 
 The default's knee sits on its extension stop through stance partly because VA (the vasti) is on in its third
-pulse, late stance (``docs/gait/knee_moments``: at 40-45 % of the cycle VA and RF extend the knee with about
-100 N m against the flexors' 33). Lowering that one weight frees the knee in the reset-free walk, but the gait
+pulse, late stance (``docs/gait/knee_moments.py``: at 40-45 % of the cycle VA and RF extend the knee with
+106-110 N m against the flexors' 33-39). Lowering that one weight frees the knee in the reset-free walk, but the gait
 then stops being left-right symmetric. This script measures that: for each scale ``s`` of ``--weight`` (default
 ``VA[2]``, the paper's w_VA,3; the other 63 parameters as shipped), the gait walks ``--seconds`` without phase
 resetting at 0.1 ms from two starts:
 
 * ``steady``: the gait's own steady state (the shipped gait's reset-free walk at ``--start-at`` seconds, right
   leg as it stands there; as ``docs/gait/param_region.py``);
-* ``shipped``: the shipped initial state (Winter's pose at right heel contact).
+* ``shipped``: the config's own initial state (Winter's pose at right heel contact for every shipped gait but
+  tuned_compass, which starts from its saved state).
 
 Printed per start, from the last ``--window`` seconds: the right-minus-left oscillator phase at foot contact
 and foot-off (:func:`cpgwalk.experiments.neutral.leg_asymmetry`; a common reset phase pair cannot be neutral
