@@ -14,10 +14,13 @@ in place of the paper's trial and error (Sect. 2.4), like the tuner; nothing in 
    ``sum_j w_j^2 RMS_j^2``. Both legs count, so an asymmetric gait costs more (App. A.2's one phi_off and one
    phi_contact cannot be neutral for two legs that differ). Then four more:
    ``w_speed (v - v*)``, ``w_cycle (T - T*)``, ``w_effort sum_m a_m^2`` and ``w_pitch mean(theta_trunk)``, all
-   over the same window. Their default weights are our choices. With ``--residual-mode both`` the residual walk
-   has phase resetting (mode both, the shipped mode) at the current iterate's calibrated phases, from the initial
-   state, so the fit sees the gait that is shipped and judged; the current cost is then re-measured after each
-   accepted step, whose phases the check recalibrated.
+   over the same window. With ``--w-symmetry`` above 0 (session 19; default 0, the vector is then as before) two
+   more: ``w_symmetry`` times the right-minus-left oscillator phase at foot contact and at foot-off
+   (:func:`cpgwalk.experiments.neutral.leg_asymmetry`), so that a gait that limps costs more. Their default
+   weights are our choices. With ``--residual-mode both`` the residual walk has phase resetting (mode both, the
+   shipped mode) at the current iterate's calibrated phases, from the initial state, so the fit sees the gait
+   that is shipped and judged; the current cost is then re-measured after each accepted step, whose phases the
+   check recalibrated.
 2. **Jacobian.** Forward differences of step ``--h`` (0.004) in the tuner's normalised space (the ``space`` of
    ``--tune-config``, :class:`optimize.space.ParamSpace`: the same parameters and bounds as ``cpgwalk tune``).
    A column whose walk falls is left 0: that parameter does not move in this iteration.
@@ -90,6 +93,7 @@ class FitSettings:
     w_cycle: float = 1.0  # rad per s
     w_effort: float = 0.02  # rad per unit of sum a^2
     w_pitch: float = 0.5  # rad per rad
+    w_symmetry: float = 0.0  # rad per rad of right-minus-left phase at contact and foot-off (0: not in the vector)
     h: float = 0.004
     damping: float = 1.0e-3
     radius: float = 0.02
@@ -125,7 +129,8 @@ class FitSettings:
             raise ConfigError(f"--radius {self.radius}: must lie in [--min-radius, --max-radius] = "
                               f"[{self.min_radius}, {self.max_radius}]")
         for flag, v in (("--w-speed", self.w_speed), ("--w-cycle", self.w_cycle), ("--w-effort", self.w_effort),
-                        ("--w-pitch", self.w_pitch), ("--damping", self.damping)):
+                        ("--w-pitch", self.w_pitch), ("--w-symmetry", self.w_symmetry),
+                        ("--damping", self.damping)):
             if not (v >= 0 and math.isfinite(v)):
                 raise ConfigError(f"{flag} {v}: must be >= 0")
         bad = set(self.joints) - set(JOINTS)
@@ -195,6 +200,15 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     info.update(rms=rms, speed_mps=speed, cycle_s=cycle, effort=effort, pitch_rad=pitch)
     extra = [s.w_speed * (speed - s.speed_target), s.w_cycle * (cycle - s.cycle_target), s.w_effort * effort,
              s.w_pitch * pitch]
+    if s.w_symmetry > 0.0:
+        from cpgwalk.experiments.neutral import leg_asymmetry
+
+        a = leg_asymmetry(tr, c, tr.start_time + s.transient)
+        info["asymmetry_rad"] = {"contact": a["contact_rad"], "off": a["off_rad"]}
+        if math.isnan(a["contact_rad"]) or math.isnan(a["off_rad"]):
+            info["status"] = f"no foot events of both legs after {s.transient:g} s"
+            return None, info
+        extra += [s.w_symmetry * a["contact_rad"], s.w_symmetry * a["off_rad"]]
     return np.concatenate([*parts, np.array(extra)]), info
 
 
@@ -434,7 +448,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tune-config", default="configs/tune_ankle.yaml",
                     help="tuning config whose `space` gives the fitted parameters and their bounds")
     for name in ("seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle", "w_effort",
-                 "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "check_seconds", "resets_on",
+                 "w_pitch", "w_symmetry", "h", "damping", "radius", "min_radius", "max_radius", "check_seconds",
+                 "resets_on",
                  "pitch", "max_jump"):
         ap.add_argument("--" + name.replace("_", "-"), type=float, default=getattr(d, name))
     ap.add_argument("--iterations", type=int, default=d.iterations)
@@ -462,7 +477,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         s = FitSettings(**{k: getattr(a, k) for k in (
             "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle", "w_effort",
-            "w_pitch", "h", "damping", "radius", "min_radius", "max_radius", "iterations", "check_seconds",
+            "w_pitch", "w_symmetry", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
+            "check_seconds",
             "resets_on", "pitch", "max_jump")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
             speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode,
             check_modes=tuple(a.check_modes), method=a.method, moves=a.moves)

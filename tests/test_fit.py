@@ -68,6 +68,26 @@ def test_residuals_square_to_the_rms_of_both_legs(tuned, mode):
     assert 0.9 < cycles.mean() < 1.1 and r[-3] == pytest.approx(s.w_cycle * (cycles.mean() - 1.0), rel=1e-9)
 
 
+def test_the_symmetry_residuals_are_the_legs_phase_differences(tuned):
+    """--w-symmetry 2: two more entries, 2 x the right-minus-left phase at contact and at foot-off of the same walk
+    (:func:`cpgwalk.experiments.neutral.leg_asymmetry`, tested by hand in tests/test_symmetry.py); the others are
+    those of the default vector, which has none (w 0)."""
+    from cpgwalk.experiments.neutral import leg_asymmetry
+    from cpgwalk.sim.simulator import Simulator
+
+    s = fit.FitSettings(seconds=8.0, transient=3.0, dt=5e-4)
+    r0, _ = fit.residuals(tuned, s)
+    r2, info = fit.residuals(tuned, dataclasses.replace(s, w_symmetry=2.0))
+    assert len(r2) == len(r0) + 2 and np.array_equal(r2[:-2], r0)
+    c = replace(tuned, **{"nervous.phase_reset.mode": "none", "integrator.dt_s": 5e-4})
+    a = leg_asymmetry(Simulator(c).rollout(8.0), c, 3.0)
+    assert r2[-2] == pytest.approx(2.0 * a["contact_rad"], abs=1e-12)
+    assert r2[-1] == pytest.approx(2.0 * a["off_rad"], abs=1e-12)
+    assert info["asymmetry_rad"] == {"contact": a["contact_rad"], "off": a["off_rad"]}
+    with pytest.raises(ConfigError, match="--w-symmetry -1"):
+        dataclasses.replace(s, w_symmetry=-1.0).check()
+
+
 def test_the_jacobian_of_an_affine_residual_is_its_matrix(tuned, monkeypatch):
     space = fit._space(tuned, "configs/tune_ankle.yaml")
     rng = np.random.default_rng(3)
