@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 import pytest
+from docs_scripts import docs_module
 
 from cpgwalk import Simulator, load_config
 from cpgwalk.config import MUSCLES
@@ -184,23 +185,12 @@ def test_the_docs_script_runs_and_names_the_push_off(capsys):
     assert mod.main(["no_such_config"]) == 2
 
 
-def _docs_module(name: str):
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parents[1] / "docs" / "gait" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(name, path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
 def test_the_pulse_fit_script_recovers_a_pattern_made_of_its_own_pulses():
     """docs/gait/pulse_fit_winter.py: a profile built from the pulses (eq. 5-6 after eq. 2) with known weights is
     fitted exactly at its own shift (r2 = 1) and not at another."""
     from optimize.pulses import filtered_pulses
 
-    mod = _docs_module("pulse_fit_winter")
+    mod = docs_module("pulse_fit_winter")
     cfg = load_config("tuned")
     pu, rho, om = cfg.nervous.pulses, cfg.body.muscles.rho_rad_s, cfg.nervous.omega_rad_s
     s, w = np.asarray(pu.start_rad), np.asarray(pu.width_rad)
@@ -217,7 +207,7 @@ def test_the_param_region_script_walks_tiny_steps_like_the_gait_and_refuses_bad_
     """docs/gait/param_region.py: steps of 1e-7 per coordinate are the gait itself for a short walk, so every
     direction walks in both modes as the unstepped gait does; a tenth of the range falls in every direction
     (the gait's region is narrower than 5e-3, README); bad options and configs give one line and exit 2."""
-    mod = _docs_module("param_region")
+    mod = docs_module("param_region")
     args = ["tuned", "--directions", "2", "--seconds", "4", "--start-at", "2", "--workers", "1"]
     assert mod.main([*args, "--radii", "1e-7", "0.1"]) == 0
     out = capsys.readouterr().out

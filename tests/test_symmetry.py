@@ -12,24 +12,14 @@ What is checked against an independent reference:
 
 from __future__ import annotations
 
-import importlib.util
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from docs_scripts import docs_module
 
 from cpgwalk import Simulator, load_config
 from cpgwalk.experiments import neutral
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _docs_module(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "docs" / "gait" / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def test_leg_asymmetry_by_hand(monkeypatch):
@@ -65,7 +55,7 @@ def test_the_default_walks_with_legs_that_agree():
 
 
 def test_less_vasti_in_late_stance_splits_the_gait_into_two_mirror_images(capsys):
-    mod = _docs_module("symmetry")
+    mod = docs_module("symmetry")
     assert mod.main(["tuned", "--scales", "1.0", "0.3", "--seconds", "40", "--workers", "1"]) == 0
     rows = {}
     for ln in capsys.readouterr().out.splitlines():
@@ -84,7 +74,7 @@ def test_less_vasti_in_late_stance_splits_the_gait_into_two_mirror_images(capsys
 
 
 def test_the_symmetry_script_refuses_bad_options(capsys):
-    mod = _docs_module("symmetry")
+    mod = docs_module("symmetry")
     assert mod.main(["tuned", "--weight", "XX[9]"]) == 2
     assert mod.main(["tuned", "--scales", "-1"]) == 2
     assert mod.main(["no_such_config"]) == 2
@@ -93,7 +83,7 @@ def test_the_symmetry_script_refuses_bad_options(capsys):
 
 
 def test_the_knee_stop_carries_torque_only_beyond_its_range(capsys):
-    mod = _docs_module("knee_moments")
+    mod = docs_module("knee_moments")
     assert mod.main(["tuned", "--seconds", "6", "--transient", "2"]) == 0
     rows = [ln.split() for ln in capsys.readouterr().out.splitlines()[2:]]
     assert len(rows) == 21
