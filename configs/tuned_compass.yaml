@@ -1,3 +1,4 @@
+# The default's knee freed by a compass search (session 19; not the default); it limps without resets.
 # Produced by optimize.fit from runs/s19/tuned_steady.yaml, in these stages (README: tuning pipeline):
 # runs/s19/compassB: compass-search fit to Winter's cycle, 8 accepted iterations, 1096 s wall, shipped iter_008.yaml
 #   command: python -m optimize.fit runs/s19/tuned_steady.yaml --out runs/s19/compassB --write runs/s19/compassB.yaml --workers 2 --method compass --radius 0.05 --min-radius 0.005 --max-radius 0.05 --iterations 8 --moves 12 --check-seconds 20 --resets-on 0 --check-modes off contact both

@@ -54,6 +54,31 @@ def gait_cycles(traj: Trajectory, t_from: float = 0.0) -> dict[str, np.ndarray]:
     return {"cycle_s": np.asarray(cyc), "stance_fraction": np.asarray(stance)}
 
 
+def step_times(traj: Trajectory, t_from: float = -math.inf) -> dict[str, float]:
+    """Mean step time of each leg from ``t_from`` [s] on, and their asymmetry (session 19's measure).
+
+    A leg's step time is the time from the other leg's heel contact to its own (contacts from the core's event
+    log, :func:`steps`). ``step_asymmetry`` is ``|T_R - T_L| / mean(T_R, T_L)``, a common gait symmetry index
+    (e.g. Patterson et al. 2010): 0 for a symmetric gait, 0.07 when one leg's steps are 7 % longer.
+
+    Returns
+    -------
+    dict
+        ``step_right_s``, ``step_left_s`` [s] and ``step_asymmetry`` [-] (NaN where a leg has no step).
+    """
+    c = [np.asarray(steps(traj, leg)[0]) for leg in (0, 1)]
+    c = [x[x >= t_from] for x in c]
+    times = sorted([(float(t), 0) for t in c[0]] + [(float(t), 1) for t in c[1]])
+    step: dict[int, list[float]] = {0: [], 1: []}
+    for (t0, l0), (t1, l1) in zip(times[:-1], times[1:], strict=True):
+        if l0 != l1:
+            step[l1].append(t1 - t0)
+    r, left = (float(np.mean(step[k])) if step[k] else math.nan for k in (0, 1))
+    both = not (math.isnan(r) or math.isnan(left))
+    return {"step_right_s": r, "step_left_s": left,
+            "step_asymmetry": abs(r - left) / (0.5 * (r + left)) if both else math.nan}
+
+
 def exact_mean(a) -> float:
     """Mean with an exactly rounded sum (``math.fsum``): unlike ``np.mean`` its last bits do not depend on the
     array's memory alignment, so results are bit-identical in every process (serial, pool, dask)."""

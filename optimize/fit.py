@@ -31,8 +31,10 @@ in place of the paper's trial and error (Sect. 2.4), like the tuner; nothing in 
    reset phases calibrated on that walk (App. A.2, :func:`optimize.verify.calibrated_walks`), in each of
    ``--check-modes`` (default both; ``off contact both`` walks every reset mode, as the final check does) with
    the resets switched on at ``--resets-on`` (8 s; 0: from the initial state), all inside the box
-   (``--speed``, cycle 0.9-1.1 s, ``--pitch``, the mean |phase jump| ``--max-jump``). The residual walk
-   alone does not see a gait that falls after 20 s or whose reset map drifts.
+   (``--speed``, cycle 0.9-1.1 s, ``--pitch``, the mean |phase jump| ``--max-jump``, and with
+   ``--max-asymmetry`` (session 20; default inf, no bound) the step asymmetry ``|T_R - T_L| / mean`` of every
+   walk over its later half, :func:`optimize.verify.symmetry_from`). The residual walk alone does not see a gait
+   that falls after 20 s, whose reset map drifts, or that limps in a mode it does not walk.
 5. **Accept.** The lowest cost among the steps that pass, if it is lower than the current one. The radius then
    grows by 1.5 (the full step won, up to ``--max-radius``) or becomes the winner's; when no step passes it
    shrinks by 4, with the same Jacobian. The run stops after ``--iterations`` or when the radius falls below
@@ -110,6 +112,7 @@ class FitSettings:
     check_modes: tuple = ("both",)  # reset modes step 4's check walks, besides none (calibrated phases)
     method: str = "lm"  # lm: the steps 2-5 above; compass: one coordinate at a time (optimize.compass)
     moves: int = 12  # compass: at most this many accepted moves per iteration
+    max_asymmetry: float = math.inf  # step 4's bound on each mode's step asymmetry (inf: none)
 
     def check(self) -> None:
         """Raise ``ConfigError`` naming the first bad option."""
@@ -153,6 +156,8 @@ class FitSettings:
                               f"{', '.join(RESETTING_MODES)}, each once (the check always walks none)")
         if not 0.0 < self.speed[0] < self.speed[1]:
             raise ConfigError(f"--speed {self.speed[0]} {self.speed[1]}: expected 0 < LO < HI [m/s]")
+        if not (isinstance(self.max_asymmetry, (int, float)) and self.max_asymmetry > 0):
+            raise ConfigError(f"--max-asymmetry {self.max_asymmetry}: must be above 0 (inf: no bound)")
         if self.method not in METHODS:
             raise ConfigError(f"--method {self.method!r}: expected {' or '.join(METHODS)}")
         if not isinstance(self.moves, int) or isinstance(self.moves, bool) or self.moves < 1:
@@ -160,7 +165,8 @@ class FitSettings:
 
     @property
     def box(self) -> Box:
-        return Box(speed_mps=tuple(self.speed), pitch_max_abs_rad=self.pitch, reset_jump_max_rad=self.max_jump)
+        return Box(speed_mps=tuple(self.speed), pitch_max_abs_rad=self.pitch, reset_jump_max_rad=self.max_jump,
+                   step_asymmetry_max=self.max_asymmetry)
 
 
 def valid_check_modes(modes) -> bool:
@@ -450,7 +456,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in ("seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle", "w_effort",
                  "w_pitch", "w_symmetry", "h", "damping", "radius", "min_radius", "max_radius", "check_seconds",
                  "resets_on",
-                 "pitch", "max_jump"):
+                 "pitch", "max_jump", "max_asymmetry"):
         ap.add_argument("--" + name.replace("_", "-"), type=float, default=getattr(d, name))
     ap.add_argument("--iterations", type=int, default=d.iterations)
     ap.add_argument("--joints", type=float, nargs=3, default=[d.joints[j] for j in JOINTS],
@@ -479,7 +485,7 @@ def main(argv: list[str] | None = None) -> int:
             "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle", "w_effort",
             "w_pitch", "w_symmetry", "h", "damping", "radius", "min_radius", "max_radius", "iterations",
             "check_seconds",
-            "resets_on", "pitch", "max_jump")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
+            "resets_on", "pitch", "max_jump", "max_asymmetry")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
             speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode,
             check_modes=tuple(a.check_modes), method=a.method, moves=a.moves)
         s.check()

@@ -61,7 +61,8 @@ COCONTRACTION_OPTIONS = ("steps", "rounds", "min_gain", "modes", "seconds", "dt"
 FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_speed", "cycle_target", "w_cycle",
                "w_effort", "w_pitch", "w_symmetry", "h", "damping", "radius", "min_radius", "max_radius",
                "iterations", "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions",
-               "final_seconds", "final_dt", "final_modes", "residual_mode", "check_modes", "method", "moves")
+               "final_seconds", "final_dt", "final_modes", "residual_mode", "check_modes", "method", "moves",
+               "max_asymmetry")
 LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions",
                 "check_modes", "phase_offsets")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -49,6 +50,7 @@ class Box:
     cycle_s: tuple[float, float] = (0.9, 1.1)
     pitch_max_abs_rad: float = 0.2
     reset_jump_max_rad: float = float("inf")
+    step_asymmetry_max: float = float("inf")  # session 20: |T_R - T_L| / mean over the walk's later half
 
     def failures(self, s: dict, seconds: float) -> list[str]:
         """What ``s`` (a :func:`cpgwalk.measures.summarize` dict) misses; empty if it passes."""
@@ -65,6 +67,9 @@ class Box:
         j = s.get("reset_jump_rad", 0.0)
         if not (j <= self.reset_jump_max_rad):
             out.append(f"reset jump {j:.3f} rad")
+        a = s.get("step_asymmetry", math.nan)
+        if math.isfinite(self.step_asymmetry_max) and not (a <= self.step_asymmetry_max):
+            out.append(f"step asymmetry {a:.3f}")
         return out
 
 
@@ -99,7 +104,7 @@ def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transi
     if cal is None:
         bad = {**summarize(free), "status": "uncalibrated", "time_walked_s": 0.0, "error": error}
         return {"summaries": {m: dict(bad) for m in modes}, "configs": dict.fromkeys(modes, cfg),
-                "free": summarize(free, transient_s=transient)}
+                "free": _free_summary(free, transient)}
     resetting = [m for m in modes if m != "none"]
     walked = dict(zip(resetting, map_jobs(_mode_walk_job, [(cfg, cal, m, seconds, transient, resets_on)
                                                            for m in resetting], workers=workers), strict=True))
@@ -108,7 +113,17 @@ def calibrated_walks(cfg: Config, modes: tuple[str, ...], seconds: float, transi
     summaries = {m: walked[m][0] for m in modes}
     configs = {m: walked[m][1] for m in modes}
     return {"summaries": summaries, "configs": configs,
-            "free": summaries["none"] if "none" in summaries else summarize(free, transient_s=transient)}
+            "free": summaries["none"] if "none" in summaries else _free_summary(free, transient)}
+
+
+def _free_summary(free, transient: float) -> dict:
+    """The reset-free walk's summary when mode none is not among the modes: without the RMS, with the step
+    asymmetry (as :func:`_measured`'s)."""
+    from cpgwalk.measures import step_times, summarize
+
+    s = summarize(free, transient_s=transient)
+    s["step_asymmetry"] = step_times(free, symmetry_from(free, transient, 0.0))["step_asymmetry"]
+    return s
 
 
 def calibrated_checks(cfgs: list[Config], modes: tuple[str, ...], seconds: float, transient: float,
@@ -149,8 +164,9 @@ def _free_walk(cfg: Config, seconds: float, transient: float):
 def _measured(traj, transient: float, cal, resets_on: float) -> dict:
     """The summary of one walk of :func:`calibrated_walks`: :func:`cpgwalk.measures.summarize` after
     ``transient`` [s], for a walk that did not fall the RMS of hip, knee, ankle against Winter App. A (the
-    status table's measure), and the mean |phase jump| at the calibrated phases (``reset_jump_rad``)."""
-    from cpgwalk.measures import summarize
+    status table's measure), the mean |phase jump| at the calibrated phases (``reset_jump_rad``) and the step
+    asymmetry from :func:`symmetry_from` on (``step_asymmetry``, :func:`cpgwalk.measures.step_times`)."""
+    from cpgwalk.measures import step_times, summarize
 
     s = summarize(traj, transient_s=transient)
     if traj.status == "walking":
@@ -159,7 +175,15 @@ def _measured(traj, transient: float, cal, resets_on: float) -> dict:
         s.update({f"rms_{j}_rad": v for j, v in rms_vs_winter(mean_joint_cycle(traj, transient)).items()})
     j = reset_jumps(traj, cal.phi_off_rad, cal.phi_contact_rad, t_from=max(transient, resets_on))
     s["reset_jump_rad"] = j["mean_abs_rad"] if j["n"] else 0.0
+    s["step_asymmetry"] = step_times(traj, symmetry_from(traj, transient, resets_on))["step_asymmetry"]
     return s
+
+
+def symmetry_from(traj, transient: float, resets_on: float) -> float:
+    """Where :func:`_measured` starts its step asymmetry [s]: the later half of the walk, and not before the
+    transient or the resets' switch-on. Our choice: a limp grows out of a symmetric start over some cycles
+    (``docs/gait/symmetry.txt``), so the first half would hide part of it."""
+    return max(transient, resets_on, 0.5 * (traj.start_time + traj.end_time))
 
 
 def _mode_walk_job(args: tuple) -> tuple[dict, Config]:

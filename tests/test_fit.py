@@ -208,6 +208,27 @@ def test_the_check_walks_every_check_mode_and_fails_on_any(tuned, monkeypatch):
     assert fit._candidate_job((tuned, SMALL))["passed"]  # the default check walks both only
 
 
+def test_the_check_bounds_the_step_asymmetry_of_every_walk():
+    """--max-asymmetry: tuned_compass limps without resets (its 20 s reset-free walk's steps are 3-4 % apart over
+    the later half), so a 2 % bound fails it in mode none only, with the value that
+    :func:`cpgwalk.measures.step_times` gives on an independent rollout; a 5 % bound (and the default, none)
+    passes it."""
+    from cpgwalk.measures import step_times
+    from cpgwalk.sim.simulator import Simulator
+
+    cfg = load_config("tuned_compass")
+    s = fit.FitSettings(seconds=8.0, transient=3.0, check_seconds=20.0, resets_on=0.0,
+                        check_modes=("off", "contact", "both"))
+    c = replace(cfg, **{"nervous.phase_reset.mode": "none"})
+    tr = Simulator(c).rollout(20.0)  # from its start state, at 6 s
+    a = step_times(tr, 0.5 * (tr.start_time + tr.end_time))["step_asymmetry"]
+    assert 0.03 < a < 0.05, a
+    out = fit.candidate(cfg, dataclasses.replace(s, max_asymmetry=0.02), workers=1)
+    assert out["fails"] == [f"none: step asymmetry {a:.3f}"]
+    assert fit.candidate(cfg, dataclasses.replace(s, max_asymmetry=0.05), workers=1)["passed"]
+    assert fit.candidate(cfg, s, workers=1)["passed"]
+
+
 @pytest.fixture(scope="module")
 def straight(tmp_path_factory, tuned):
     out = tmp_path_factory.mktemp("fit") / "straight"
@@ -296,6 +317,7 @@ def test_a_resume_with_other_options_or_start_is_refused(straight, tmp_path):
     (["--final-dt", "0.01"], "--final-dt 0.01"),
     (["--check-modes", "none"], "--check-modes none: give one or more of off, contact, both"),
     (["--check-modes", "both", "both"], "--check-modes both both"),
+    (["--max-asymmetry", "0"], "--max-asymmetry 0.0: must be above 0"),
 ])
 def test_bad_options_are_one_clear_line_and_write_nothing(tmp_path, capsys, args, msg):
     out = tmp_path / "x"

@@ -141,7 +141,8 @@ def test_cpgwalk_configs_lists_every_name_with_a_description(capsys):
                                                                      "tuned_nonneutral", "tuned_knee", "tuned_ankle",
                                                                      "tuned_resets", "tuned_cocontraction",
                                                                      "tuned_vmax", "tuned_fit", "tuned_effort",
-                                                                     "tuned_window_effort", "tuned_compass"}
+                                                                     "tuned_window_effort", "tuned_compass",
+                                                                     "tuned_symmetric"}
     assert {"body/winter_h0918", "body/winter_h0918_vmax20"} <= {n for n, k in kinds.items() if k == "body"}
     assert {n for n, k in kinds.items() if k == "body"} == {n for n in shipped.names() if n.startswith("body/")}
     assert {n for n, k in kinds.items() if k == "tune"} == {n for n in shipped.names() if n.startswith("tune")
@@ -161,7 +162,8 @@ def test_simulating_a_body_preset_or_tuning_config_says_what_it_is(elsewhere, ca
         shipped_models = ("paper, tuned, tuned_ankle, tuned_cocontraction, tuned_compass, tuned_effort, tuned_fit, "
                           "tuned_heel, "
                           "tuned_knee, "
-                          "tuned_nonneutral, tuned_resets, tuned_stiff, tuned_vmax, tuned_window_effort")
+                          "tuned_nonneutral, tuned_resets, tuned_stiff, tuned_symmetric, tuned_vmax, "
+                          "tuned_window_effort")
         assert len(err.splitlines()) == 1 and what in err and shipped_models in err, err
         assert not (elsewhere / "run").exists()
 

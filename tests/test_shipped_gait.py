@@ -17,6 +17,10 @@ default) walks 60 s in every mode with neutral resets from its own start state (
 at least ``COMPASS_KNEE_GAIN`` closer to Winter than the default's on each leg at a bounded cost to the hip and
 ankle; without resets it limps (``COMPASS_LIMP``), with resets its step times agree (``COMPASS_EVEN``).
 
+configs/tuned_symmetric.yaml (the same compass search with ``--max-asymmetry 0.02``, session 20; not the default)
+walks 60 s in every mode with neutral resets from the same start state, its knee at least ``SYMMETRIC_KNEE_GAIN``
+closer to Winter than the default's on each leg, and its legs walk alike in every mode (``SYMMETRIC_ALIKE``).
+
 configs/tuned_effort.yaml (configs/pipeline_effort.yaml, from the default, session 15; not the default) walks 60 s in
 every mode with neutral resets from t = 0 at 1.3-1.6 m/s, with at least ``EFFORT_GAIN`` less effort (sum of a^2)
 than the default and every joint within ``EFFORT_RMS_SLACK`` of the default's RMS against Winter.
@@ -113,6 +117,12 @@ COMPASS_ANKLE_SLACK = 0.005  # its ankle at most this far above the default's, e
 COMPASS_LIMP = (0.05, 0.04)  # without resets: at least this |right-minus-left phase at contact| [rad] and step-time
 #                              asymmetry (README: 0.11 rad and 7 %)
 COMPASS_EVEN = (0.03, 0.025)  # with resets (off, contact, both): at most these (README: 0.001-0.018 rad, 0.4-1.9 %)
+SYMMETRIC = CONFIGS / "tuned_symmetric.yaml"  # the compass search with every walk's step times within 2 % (session
+#   20; not the default), from tuned_compass's start state
+SYMMETRIC_KNEE_GAIN = 0.04  # its knee RMS at least this much below the default's, each leg (README: 0.219-0.224
+#                             against 0.27)
+SYMMETRIC_ALIKE = (0.02, 0.02, 0.015, 0.01)  # every mode: |phase at contact|, |phase at foot-off| [rad], step-time
+#   asymmetry, |right - left RMS| [rad] at most these (README: up to 0.012 rad, 0.8 %, 0.007 rad)
 VMAX = CONFIGS / "tuned_vmax.yaml"  # the default of session 12
 COCONTRACTION = CONFIGS / "tuned_cocontraction.yaml"  # the default of session 11
 HEEL = CONFIGS / "tuned_heel.yaml"  # the default of sessions 9-10
@@ -155,8 +165,8 @@ def _walk(job: tuple[Path, str]) -> dict:
 @pytest.fixture(scope="module")
 def walks() -> dict:
     """The shipped gaits in every mode, in one batch: {(path, mode): summary}."""
-    jobs = [(path, mode) for path in (DEFAULT, EFFORT, WINDOW_EFFORT, COMPASS, FIT, VMAX, COCONTRACTION, HEEL, STIFF,
-                                      KNEE, ANKLE, RESETS)
+    jobs = [(path, mode) for path in (DEFAULT, EFFORT, WINDOW_EFFORT, COMPASS, SYMMETRIC, FIT, VMAX, COCONTRACTION,
+                                      HEEL, STIFF, KNEE, ANKLE, RESETS)
             for mode in MODES] + [(DEFAULT, f"both@{d}") for d in DEFAULT_WINDOW] + [(FIT, f"both@{FIT_EDGE}")] + [
         (WINDOW_EFFORT, f"both@{d}") for d in WINDOW_EFFORT_OFFSETS] + [(EFFORT, f"both@{WINDOW_EFFORT_OFFSETS[1]}")]
     return dict(zip(jobs, map_jobs(_walk, jobs, workers=2), strict=True))
@@ -207,7 +217,7 @@ def test_the_stiff_gaits_resets_are_neutral(summaries, mode):
 # the default and the other tuned gaits: (lowest accepted speed [m/s], largest |pitch| [rad], fewest cycles) of
 # their 60 s walks; tuned_ankle's resets come on at 8 s (ANKLE_RESETS_ON_S), so it is measured over fewer cycles
 NEUTRAL_WALKS = {DEFAULT: DEFAULT_WALK, EFFORT: (1.3, 0.25, 100), WINDOW_EFFORT: (1.3, 0.25, 100),
-                 COMPASS: (1.3, 0.25, 100),
+                 COMPASS: (1.3, 0.25, 100), SYMMETRIC: (1.3, 0.25, 100),
                  FIT: (1.3, 0.2, 100), VMAX: (1.3, 0.2, 100),
                  COCONTRACTION: (1.3, 0.3, 100),
                  HEEL: (1.3, 0.3, 100),
@@ -243,6 +253,21 @@ def test_the_compass_gait_limps_without_resets_and_its_resets_even_its_steps(wal
     for mode in ("off", "contact", "both"):
         a = walks[(COMPASS, mode)]["asymmetry"]
         assert abs(a["contact_rad"]) <= COMPASS_EVEN[0] and a["step_asymmetry"] <= COMPASS_EVEN[1], (mode, a)
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_the_symmetric_gait_frees_the_knee_with_both_legs_alike(walks, mode):
+    """The compass search held to step times within 2 % in every mode (``--max-asymmetry 0.02``) freed the knee
+    about as far as tuned_compass's, without its limp (README, Known limitations, session 20)."""
+    c, d = walks[(SYMMETRIC, mode)], walks[(DEFAULT, mode)]
+    assert 1.3 <= c["mean_speed_mps"] <= 1.5
+    contact, off, steps, rms = SYMMETRIC_ALIKE
+    a = c["asymmetry"]
+    assert abs(a["contact_rad"]) <= contact and abs(a["off_rad"]) <= off and a["step_asymmetry"] <= steps, a
+    for leg in ("rms", "rms_left"):
+        assert c[leg]["knee"] <= d[leg]["knee"] - SYMMETRIC_KNEE_GAIN, (c[leg], d[leg])
+    for j in ("hip", "knee", "ankle"):
+        assert c["rms_left"][j] == pytest.approx(c["rms"][j], abs=rms), (j, c["rms"], c["rms_left"])
 
 
 @pytest.mark.parametrize("mode", MODES)
@@ -411,6 +436,7 @@ def test_the_window_effort_gait_lowers_the_effort_and_keeps_the_reset_phase_wind
                          (EFFORT, "issue 14 open: RMS hip 0.15-0.16, knee 0.27-0.28, ankle 0.20-0.21 rad, effort 3.7"),
                          (WINDOW_EFFORT, "issue 14 open: RMS hip 0.16, knee 0.27, ankle 0.21 rad, effort 3.6"),
                          (COMPASS, "issue 14 open: RMS hip 0.17-0.19, knee 0.21-0.23, ankle 0.19-0.20 rad, effort 4.6"),
+                         (SYMMETRIC, "issue 14 open: RMS hip 0.17-0.18, knee 0.22, ankle 0.19 rad, effort 4.65"),
                          (FIT, "issue 14 open: RMS hip 0.20, knee 0.26, ankle 0.20 rad, effort 4.1"),
                          (VMAX, "issue 14 open: RMS hip 0.20, knee 0.30, ankle 0.19 rad, effort 4.2"),
                          (COCONTRACTION, "issue 14 open: RMS hip 0.17, knee 0.34, ankle 0.27 rad, effort 4.1"),

@@ -117,3 +117,13 @@ def test_the_tuners_kinematics_term_can_count_both_legs():
     assert max(abs(by_leg[0][j] - by_leg[1][j]) for j in ("hip", "knee", "ankle")) > 0.005  # a limp
     with pytest.raises(Exception, match="kinematics_legs"):
         load_settings(None, {"objective.kinematics_legs": "left"})
+
+
+@pytest.mark.parametrize("argv, msg", [
+    ([], "usage:"), (["--help"], "usage:"), (["no_such_config"], "no_such_config"),
+    (["tuned", "x"], "RESETS_ON_S x"), (["tuned", "70"], "RESETS_ON_S 70")])
+def test_the_status_script_refuses_bad_arguments_in_one_line(capsys, argv, msg):
+    mod = docs_module("measure_status")
+    assert mod.main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and msg in err[0], err

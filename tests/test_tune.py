@@ -463,6 +463,11 @@ def test_verify_box_names_every_miss():
     assert Box().failures(bad, 60.0) == ["fell at 24.20 s", "speed 1.100 m/s", "cycle 1.200 s", "|pitch| 0.210 rad"]
     assert Box().failures({**ok, "gait_cycle_s": math.nan}, 60.0) == ["cycle nan s"]
     assert Box().failures({**ok, "mean_speed_mps": 1.6}, 60.0) == []  # the box is closed
+    sym = Box(step_asymmetry_max=0.02)  # session 20: only a finite bound checks the step asymmetry
+    assert sym.failures({**ok, "step_asymmetry": 0.02}, 60.0) == []
+    assert sym.failures({**ok, "step_asymmetry": 0.031}, 60.0) == ["step asymmetry 0.031"]
+    assert sym.failures({**ok, "step_asymmetry": math.nan}, 60.0) == ["step asymmetry nan"]
+    assert Box().failures({**ok, "step_asymmetry": math.nan}, 60.0) == []
 
 
 def test_verify_rejects_the_tiny_runs_candidates(serial_run, tmp_path, capsys):

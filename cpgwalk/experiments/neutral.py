@@ -251,8 +251,7 @@ def leg_asymmetry(traj, cfg: Config, t_from: float = -math.inf) -> dict:
     + tau_tactile minus the left leg's (as :func:`calibration_from` reads them, from ``t_from`` on), wrapped to
     [-pi, pi) [rad]. In a left-right symmetric gait both are about 0. A reset sets both legs to the same phase,
     so with a difference ``d`` no phase pair can be neutral for both legs: the least mean |jump| it can give is
-    about ``|d| / 2``. Also the step times (right contact after left contact, and the reverse) and their
-    asymmetry ``|T_R - T_L| / mean`` (a common gait symmetry index, e.g. Patterson et al. 2010).
+    about ``|d| / 2``. Also the step times and their asymmetry (:func:`cpgwalk.measures.step_times`).
 
     Returns
     -------
@@ -260,7 +259,7 @@ def leg_asymmetry(traj, cfg: Config, t_from: float = -math.inf) -> dict:
         ``off_rad``, ``contact_rad``, ``step_right_s``, ``step_left_s``, ``step_asymmetry`` (NaN where an event
         is missing).
     """
-    from ..measures import steps
+    from ..measures import step_times
 
     read = _event_phases(traj, cfg, t_from, traj.end_time)
     out: dict = {}
@@ -271,17 +270,7 @@ def leg_asymmetry(traj, cfg: Config, t_from: float = -math.inf) -> dict:
             continue
         m = [circular_stats(p)[0] for p in ph]
         out[f"{kind}_rad"] = float(wrap_angle(m[0] - m[1]))
-    c = [np.asarray(steps(traj, leg)[0]) for leg in (0, 1)]
-    c = [x[x >= t_from] for x in c]
-    times = sorted([(float(t), 0) for t in c[0]] + [(float(t), 1) for t in c[1]])
-    step = {0: [], 1: []}  # a leg's step time: from the other leg's contact to its own
-    for (t0, l0), (t1, l1) in zip(times[:-1], times[1:], strict=True):
-        if l0 != l1:
-            step[l1].append(t1 - t0)
-    r, left = (float(np.mean(step[k])) if step[k] else math.nan for k in (0, 1))
-    both = not (math.isnan(r) or math.isnan(left))
-    out.update(step_right_s=r, step_left_s=left,
-               step_asymmetry=abs(r - left) / (0.5 * (r + left)) if both else math.nan)
+    out.update(step_times(traj, t_from))
     return out
 
 

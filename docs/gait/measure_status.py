@@ -107,7 +107,28 @@ def walk(args: tuple[str, str, float]) -> dict:
             "posture_share": posture_share(t), "resets_on_s": resets_on, **stance_profile(t, cfg, t0)}
 
 
-if __name__ == "__main__":
-    resets_on = float(sys.argv[2]) if len(sys.argv) > 2 else 0.0
-    for r in map_jobs(walk, [(sys.argv[1], m, resets_on) for m in MODES], workers=2):
+def main(argv: list[str]) -> int:
+    """``CONFIG [RESETS_ON_S]``: print one JSON line per mode; a bad argument is one line on stderr (exit 2)."""
+    from cpgwalk.config import ConfigError
+
+    if not 1 <= len(argv) <= 2 or argv[0].startswith("-"):
+        print("usage: python docs/gait/measure_status.py CONFIG [RESETS_ON_S]", file=sys.stderr)
+        return 2
+    try:
+        load_config(argv[0])
+        try:
+            resets_on = float(argv[1]) if len(argv) > 1 else 0.0
+        except ValueError:
+            resets_on = math.nan
+        if not 0.0 <= resets_on < 57.0:
+            raise ConfigError(f"RESETS_ON_S {argv[1]}: expected a number of seconds in [0, 57)")
+    except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    for r in map_jobs(walk, [(argv[0], m, resets_on) for m in MODES], workers=2):
         print(json.dumps(r))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
