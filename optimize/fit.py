@@ -225,8 +225,8 @@ def _residual_job(args: tuple[Config, FitSettings]) -> tuple[list | None, dict]:
 
 def candidate(cfg: Config, s: FitSettings, workers: int | None = 1) -> dict:
     """Residuals, then step 4's check: ``{"r", "info", "passed", "fails", "config" (phases calibrated),
-    "check": {mode: measures}}``. ``workers`` other than 1: the check's resetting modes walk on a pool (the same
-    results)."""
+    "check": {mode: {"walked_s", "speed_mps", "jump_rad", "step_asymmetry"}}}``. ``workers`` other than 1: the
+    check's resetting modes walk on a pool (the same results)."""
     from .verify import calibrated_walks
 
     r, info = residuals(cfg, s)
@@ -242,7 +242,8 @@ def candidate(cfg: Config, s: FitSettings, workers: int | None = 1) -> dict:
         f = box.failures(summ, s.check_seconds)
         fails += [f"{mode}: {x}" for x in f]
         out["check"][mode] = {"walked_s": summ["time_walked_s"], "speed_mps": summ["mean_speed_mps"],
-                              "jump_rad": summ.get("reset_jump_rad")}
+                              "jump_rad": summ.get("reset_jump_rad"),
+                              "step_asymmetry": summ.get("step_asymmetry")}
     pr = res["configs"][s.check_modes[0]].nervous.phase_reset
     out.update(passed=not fails, fails=fails, config=replace(cfg, **{
         "nervous.phase_reset.phi_off_rad": pr.phi_off_rad, "nervous.phase_reset.phi_contact_rad": pr.phi_contact_rad}))

@@ -192,7 +192,7 @@ def test_the_check_walks_every_check_mode_and_fails_on_any(tuned, monkeypatch):
     for mode in ("off", "contact", "both"):
         one = verify.calibrated_job((cfg, mode, s.check_seconds, 3.0, s.resets_on))["summary"]
         assert out["check"][mode] == {"walked_s": one["time_walked_s"], "speed_mps": one["mean_speed_mps"],
-                                      "jump_rad": one["reset_jump_rad"]}
+                                      "jump_rad": one["reset_jump_rad"], "step_asymmetry": one["step_asymmetry"]}
     assert out["passed"], out["fails"]
     real = verify.calibrated_walks
 
