@@ -25,7 +25,6 @@ one after another with their check's modes on the pool).
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 
 import numpy as np
@@ -36,9 +35,11 @@ SHRINK = 0.7
 """Factor on the step of a coordinate that did not move in an iteration (our choice)."""
 
 
-def cost_of(r) -> float:
-    """``sum r^2`` of a residual vector, ``inf`` for a walk that fell (``None``)."""
-    return math.inf if r is None else float(np.sum(np.asarray(r, dtype=float) ** 2))
+def moved_point(u: np.ndarray, i: int, delta: float) -> np.ndarray:
+    """``u`` (normalised, shape (n,)) with coordinate ``i`` moved by ``delta``, clipped to [0, 1]."""
+    x = u.copy()
+    x[i] = min(1.0, max(0.0, u[i] + delta))
+    return x
 
 
 def scan(cur: Config, steps: np.ndarray, s, space_of: Callable, workers: int | None) -> list[dict]:
@@ -46,15 +47,14 @@ def scan(cur: Config, steps: np.ndarray, s, space_of: Callable, workers: int | N
     ``[{"index", "name", "sign", "cost", "status"}]`` (moves that the bounds leave at the same point are left out)."""
     from cpgwalk.sim.batch import map_jobs
 
-    from .fit import _residual_job
+    from .fit import _residual_job, cost_of
 
     space = space_of(cur)
     u = np.clip(space.x0, 0.0, 1.0)
     moves, points = [], []
     for i in range(space.n):
         for sign in (1.0, -1.0):
-            x = u.copy()
-            x[i] = min(1.0, max(0.0, u[i] + sign * steps[i]))
+            x = moved_point(u, i, sign * steps[i])
             if x[i] != u[i]:
                 moves.append({"index": i, "name": space.names[i], "sign": sign})
                 points.append(x)
@@ -80,7 +80,7 @@ def iteration(cur: Config, cost: float, steps: np.ndarray, s, space_of: Callable
 
     Returns (the gait after the accepted moves, its phases calibrated, or ``None`` when none was accepted; its
     cost; the new steps; the log line ``{"scanned", "improving", "moves": [...], "info", "check"}``)."""
-    from .fit import candidate
+    from .fit import candidate, cost_of
 
     moves = scan(cur, steps, s, space_of, workers)
     order = ranked(moves, cost)
@@ -91,8 +91,7 @@ def iteration(cur: Config, cost: float, steps: np.ndarray, s, space_of: Callable
         space = space_of(cur)
         u = np.clip(space.x0, 0.0, 1.0)
         i = m["index"]
-        x = u.copy()
-        x[i] = min(1.0, max(0.0, u[i] + m["sign"] * steps[i]))
+        x = moved_point(u, i, m["sign"] * steps[i])
         if x[i] == u[i]:
             continue
         c = candidate(space.decode(x), s, workers)

@@ -218,6 +218,16 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     return np.concatenate([*parts, np.array(extra)]), info
 
 
+def cost_of(r) -> float:
+    """``sum r^2`` of a residual vector (a :func:`candidate`'s ``r``), ``inf`` for a walk that fell (``None``)."""
+    return math.inf if r is None else float(np.sum(np.asarray(r, dtype=float) ** 2))
+
+
+def _rms_text(rms: dict) -> str:
+    """``{leg: {joint: rad}}`` as the log lines write it: ``right h / k / a; left h / k / a``."""
+    return "; ".join(f"{side} " + " / ".join(f"{rms[side][j]:.3f}" for j in JOINTS) for side in rms)
+
+
 def _residual_job(args: tuple[Config, FitSettings]) -> tuple[list | None, dict]:
     r, info = residuals(*args)
     return (None if r is None else r.tolist()), info
@@ -373,7 +383,7 @@ def run(cfg: Config, out: Path, s: FitSettings, tune_config: str = "configs/tune
         res = map_jobs(_candidate_job, [(space.decode(u + d), s) for d in steps], workers=workers)
         best = None
         for f, d, c in zip(s.fractions, steps, res, strict=True):
-            cost = float(np.sum(np.asarray(c["r"]) ** 2)) if c["r"] is not None else math.inf
+            cost = cost_of(c["r"])
             c.update(fraction=f, cost=cost, predicted=float(np.sum((J @ d + r0) ** 2)), step_max=float(np.abs(d).max()))
             if c["passed"] and (best is None or cost < best["cost"]):
                 best = c
@@ -399,9 +409,8 @@ def run(cfg: Config, out: Path, s: FitSettings, tune_config: str = "configs/tune
             fh.write(json.dumps(json_safe(line)) + "\n")
         save(st)
         if line["accepted"]:
-            rms, inf = best["info"]["rms"], best["info"]
-            legs = "; ".join(f"{side} " + " / ".join(f"{rms[side][j]:.3f}" for j in JOINTS) for side in rms)
-            log(f"iteration {it}: cost {st['cost']:.5f}, RMS hip / knee / ankle {legs} rad, effort "
+            inf = best["info"]
+            log(f"iteration {it}: cost {st['cost']:.5f}, RMS hip / knee / ankle {_rms_text(inf['rms'])} rad, effort "
                 f"{inf['effort']:.3f}, speed {inf['speed_mps']:.3f} m/s ({line['wall_s']:.0f} s)")
         else:
             log(f"iteration {it}: no step passed; radius now {st['radius']:.2g} ({line['wall_s']:.0f} s)")
@@ -436,11 +445,10 @@ def _compass_iteration(st: dict, cur: Config, space, u: np.ndarray, s: FitSettin
     with open(out / "iterations.jsonl", "a") as fh:
         fh.write(json.dumps(json_safe(line)) + "\n")
     if new is not None:
-        rms, inf = part["info"]["rms"], part["info"]
-        legs = "; ".join(f"{side} " + " / ".join(f"{rms[side][j]:.3f}" for j in JOINTS) for side in rms)
+        inf = part["info"]
         log(f"iteration {it}: cost {cost:.5f}, {len(moved)} of {part['improving']} improving moves accepted "
-            f"({', '.join(moved)}); RMS hip / knee / ankle {legs} rad, effort {inf['effort']:.3f}, speed "
-            f"{inf['speed_mps']:.3f} m/s; largest step now {st['radius']:.3g} ({line['wall_s']:.0f} s)")
+            f"({', '.join(moved)}); RMS hip / knee / ankle {_rms_text(inf['rms'])} rad, effort {inf['effort']:.3f}, "
+            f"speed {inf['speed_mps']:.3f} m/s; largest step now {st['radius']:.3g} ({line['wall_s']:.0f} s)")
     else:
         log(f"iteration {it}: no move accepted ({part['improving']} of {part['scanned']} lowered the scan's cost); "
             f"largest step now {st['radius']:.3g} ({line['wall_s']:.0f} s)")

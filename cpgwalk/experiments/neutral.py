@@ -274,6 +274,20 @@ def leg_asymmetry(traj, cfg: Config, t_from: float = -math.inf) -> dict:
     return out
 
 
+def reset_free_state(cfg: Config, seconds: float):
+    """The simulator state after ``seconds`` [s] of ``cfg``'s walk without phase resetting, from its initial state.
+
+    A steady start: saved (``SimState.save``) and given as ``scenario.initial_state``, a gait starts in its own
+    reset-free cycle instead of Winter's pose (``docs/gait/symmetry.py``, ``docs/gait/param_region.py``;
+    ``configs/tuned_compass_start.npz`` is the default's at 6 s). Only the mode changes: K_phi stays the config's.
+    """
+    from ..sim.simulator import Simulator
+
+    sim = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"}))
+    sim.rollout(seconds)
+    return sim.get_state()
+
+
 def walk_with_resets_on(cfg: Config, seconds: float, resets_on_s: float = 0.0):
     """Roll ``cfg`` out for ``seconds`` [s], its phase resets switched on only after ``resets_on_s`` [s].
 

@@ -56,8 +56,9 @@ def main(argv: list[str] | None = None) -> int:
         print("param_region: error: --directions and --workers >= 1, --seconds > 3, --radii in (0, 1)",
               file=sys.stderr)
         return 2
-    from cpgwalk import Simulator, load_config
+    from cpgwalk import load_config
     from cpgwalk.config import ConfigError, replace
+    from cpgwalk.experiments.neutral import reset_free_state
     from cpgwalk.sim.batch import map_jobs
     from optimize.fit import _space
 
@@ -69,10 +70,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        sim = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"}))
-        sim.rollout(a.start_at)
         start = Path(tmp) / "steady.npz"
-        sim.get_state().save(start)
+        reset_free_state(cfg, a.start_at).save(start)
         base = replace(cfg, **{"scenario.initial_state": str(start)})
         space = _space(base, a.tune_config)  # every step keeps the steady start (decode starts from base)
         u0 = space.encode(base)

@@ -63,8 +63,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--start-at", type=float, default=6.0, help="steady start: the reset-free walk's state at [s]")
     ap.add_argument("--workers", type=int, default=2)
     a = ap.parse_args(argv)
-    from cpgwalk import Simulator, load_config
+    from cpgwalk import load_config
     from cpgwalk.config import MUSCLES, ConfigError, replace
+    from cpgwalk.experiments.neutral import reset_free_state
     from cpgwalk.sim.batch import map_jobs
 
     m = re.fullmatch(r"([A-Z]+)\[([0-4])\]", a.weight)
@@ -86,10 +87,8 @@ def main(argv: list[str] | None = None) -> int:
     w0 = list(cfg.nervous.weights[muscle])
     t_start = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        sim = Simulator(replace(cfg, **{"nervous.phase_reset.mode": "none"}))
-        sim.rollout(a.start_at)
         steady = Path(tmp) / "steady.npz"
-        sim.get_state().save(steady)
+        reset_free_state(cfg, a.start_at).save(steady)
         starts = {"steady": str(steady), "shipped": cfg.scenario.initial_state}
         jobs, keys = [], []
         for s in a.scales:
