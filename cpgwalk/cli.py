@@ -194,13 +194,15 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             state = None
 
     # ---- outputs: staged, then moved into place (summary.json last)
-    from .plots import leg_cycles, mean_joint_cycle, rms_vs_winter
+    from .plots import leg_cycles, mean_joint_cycle, rms_vs_winter, segment_rms_vs_winter
 
     cyc = leg_cycles(traj, args.transient, 0)
-    rms = rms_vs_winter(mean_joint_cycle(traj, cycles=cyc))
+    mean_cycle = mean_joint_cycle(traj, cycles=cyc)
+    rms = rms_vs_winter(mean_cycle)
     summary = summarize(traj, transient_s=args.transient)
     summary.update({
         "rms_vs_winter_rad": rms,
+        "rms_segments_rad": segment_rms_vs_winter(mean_cycle),
         "rms_vs_winter_cycles": {"n": cyc.n, "includes_transient": cyc.includes_transient,
                                  "leg": "right", "reference": "Winter App. A"},
         "config": cfg.name,

@@ -240,6 +240,40 @@ def heel_height(q: np.ndarray, P: np.ndarray, leg: int = 0) -> float:
     return float(y - L.ground_height(x, P))
 
 
+SOLE_POINTS = tuple(L.LANDMARKS.index(n) for n in ("heel", "heel_inner", "toe_inner", "toe"))
+"""Rows of the four sole points of a foot in :func:`cpgwalk.sim.model.landmarks`."""
+
+
+def playback_stride(q: np.ndarray, P: np.ndarray) -> float:
+    """How far the hip moves forward over a sequence of postures if the lowest sole point never slips.
+
+    A kinematic playback (our analysis tool, not the paper's): from posture ``k`` to ``k + 1`` the body is
+    carried by whichever of the 8 sole points lies lowest below the hip at ``k``, and the hip advances by minus
+    that point's forward displacement relative to the hip. This is exact for a rigid sole rolling without
+    slipping on level ground on the point that carries the body; the model's spring-damper contact slips a little
+    (``tests/test_playback.py``: within 0.5 % of a simulated walk's advance). For joint angles that keep both
+    feet level in double support; otherwise the result depends on which foot is the lower one.
+
+    Parameters
+    ----------
+    q : (n, 9) postures (:data:`cpgwalk.sim.model.Q_NAMES` order; the hip position, columns 0-1, is ignored).
+        Only the thigh angles from the vertical (trunk + hip), the knees and the ankles matter.
+    P : (NP,) the kernel parameter vector (:func:`cpgwalk.params.build_params`), for the body's geometry.
+
+    Returns
+    -------
+    float [m]: the hip's forward travel from posture 0 to posture n - 1.
+    """
+    q = np.array(q, float)
+    if q.ndim != 2 or q.shape[1] != 9 or len(q) < 2 or not np.isfinite(q).all():
+        raise ValueError(f"playback_stride needs (n >= 2, 9) finite postures, got shape {q.shape}")
+    q[:, :2] = 0.0
+    pts = np.array([L.landmarks(qk, P)[:, list(SOLE_POINTS)].reshape(-1, 2) for qk in q])
+    support = np.argmin(pts[:-1, :, 1], axis=1)
+    k = np.arange(len(q) - 1)
+    return float(-np.sum(pts[k + 1, support, 0] - pts[k, support, 0]))
+
+
 def heel_midstance(traj: Trajectory, P: np.ndarray, t_from: float = 0.0, leg: int = 0,
                    window: tuple[float, float] = (0.15, 0.35), samples: int = 5) -> float:
     """Mean height [m] of ``leg``'s heel above the ground in mid-stance: at ``samples`` evenly spaced instants

@@ -149,13 +149,13 @@ def mean_joint_cycle(traj: Trajectory, transient_s: float = 1.0, leg: int = 0,
 
     Returns
     -------
-    dict with ``pct`` (101,) [%], ``hip``, ``knee``, ``ankle`` (101,) [rad, Aoi signs] (NaN without a cycle),
-    ``n_cycles`` and ``includes_transient``.
+    dict with ``pct`` (101,) [%], ``hip``, ``knee``, ``ankle`` (101,) [rad, Aoi signs] and ``trunk`` (101,) [rad,
+    the trunk's pitch, leaning back +] (NaN without a cycle), ``n_cycles`` and ``includes_transient``.
     """
     cyc = leg_cycles(traj, transient_s, leg) if cycles is None else cycles
     out: dict = {"pct": cyc.pct.copy(), "n_cycles": cyc.n, "includes_transient": cyc.includes_transient}
-    for j in JOINTS:
-        st = cyc.stack(traj.t, traj.joint(j, leg))
+    for j, y in [(j, traj.joint(j, leg)) for j in JOINTS] + [("trunk", traj.trunk_pitch)]:
+        st = cyc.stack(traj.t, y)
         out[j] = st.mean(axis=0) if cyc.n else np.full(len(cyc.pct), np.nan)
     return out
 
@@ -212,6 +212,38 @@ def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
         d = d[np.isfinite(d)] if d is not None else np.zeros(0)
         out[j] = float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
     return out
+
+
+def segment_rms_vs_winter(cycle: dict) -> dict[str, float]:
+    """RMS errors of a (mean) simulated cycle's segment angles against Winter App. A's (Table A.3).
+
+    Parameters
+    ----------
+    cycle : mapping with ``hip`` and ``trunk`` [rad] on Winter's 101-point 1 % grid, as from
+        :func:`mean_joint_cycle`.
+
+    Returns
+    -------
+    dict [rad], each sqrt(mean(d^2)) over the 101 samples (NaN where the cycle is missing):
+    ``thigh``: the thigh's angle from the vertical (``hip + trunk``) against Winter's thigh segment;
+    ``trunk``: the trunk's pitch against Winter's trunk line (rib cage to greater trochanter);
+    ``hip_symmetric_trunk``: the hip angle against the hip a left-right symmetric body would have with Winter's
+    thigh and the symmetric part of Winter's trunk motion (:func:`cpgwalk.reference.winter_segments`).
+    """
+    from .reference import winter_segments
+
+    w = winter_segments()
+    hip, trunk = (np.asarray(cycle[k], float) for k in ("hip", "trunk"))
+    if hip.shape != w["pct"].shape or trunk.shape != w["pct"].shape:
+        raise ValueError(f"segment_rms_vs_winter needs hip and trunk on Winter's {len(w['pct'])}-point grid, got "
+                         f"{hip.shape} and {trunk.shape}")
+
+    def rms(d: np.ndarray) -> float:
+        d = d[np.isfinite(d)]
+        return float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
+
+    return {"thigh": rms(hip + trunk - w["thigh"]), "trunk": rms(trunk - w["trunk"]),
+            "hip_symmetric_trunk": rms(hip - w["hip_symmetric_trunk"])}
 
 
 # ============================================================================================ drawing

@@ -44,6 +44,73 @@ def winter_cycle(source: str = "appendixA") -> dict[str, np.ndarray]:
     return out
 
 
+def even_harmonics(x: np.ndarray) -> np.ndarray:
+    """The mean and the even harmonics of one periodic cycle sampled on a closed grid.
+
+    A left-right symmetric gait repeats every half cycle in any quantity the mirror leaves alone (the trunk's
+    pitch, the hip's height), so such a quantity has only even harmonics of the stride frequency; the odd ones
+    belong to one side.
+
+    Parameters
+    ----------
+    x : (n + 1,) samples at 0, 1/n, ..., 1 of the cycle, n even. ``x[-1]`` is the closing point: it is not
+        used (a measured cycle need not close exactly; Winter's hip misses by 0.009 rad) and gets ``x[0]``'s part.
+
+    Returns
+    -------
+    (n + 1,) the part of ``x`` made of its mean and harmonics 2, 4, 6, ... (Fourier series of ``x[:-1]``).
+    """
+    x = np.asarray(x, float)
+    if x.ndim != 1 or len(x) < 3 or (len(x) - 1) % 2:
+        raise ValueError(f"even_harmonics needs a 1-D closed cycle with an even number of intervals, got shape "
+                         f"{x.shape}")
+    n = len(x) - 1
+    c = np.fft.rfft(x[:-1])
+    c[1::2] = 0.0
+    y = np.fft.irfft(c, n)
+    return np.append(y, y[0])
+
+
+@lru_cache(maxsize=None)
+def winter_segments() -> dict[str, np.ndarray]:
+    """Winter's App. A thigh and trunk segment angles over the right leg's cycle, on the 1 % grid (101 points).
+
+    Winter's hip angle (Table A.4) is the thigh's segment angle minus the trunk's ("half HAT", Table A.3(d),
+    the line from the greater trochanter marker to the rib-cage marker). That trunk line swings with the right
+    thigh (amplitude about 8 deg at the stride frequency, 1.5 deg at the step frequency): a right-side motion
+    that no left-right symmetric model's trunk can make (:func:`even_harmonics`). ``hip_symmetric_trunk`` is
+    the hip angle such a model would have with Winter's right thigh and the symmetric part of Winter's trunk
+    motion (our construction, for analysis; issue 14's bounds stay against ``winter_cycle()["hip"]``).
+
+    Returns
+    -------
+    dict with ``pct`` (101,) [%] and, each (101,) [rad], Aoi's convention (angle from the vertical,
+    anticlockwise +, seen with progression to the right):
+    ``thigh`` (Table A.3(c) minus 90 deg; flexion +), ``trunk`` (Table A.3(d) minus 90 deg; leaning back +),
+    ``trunk_even`` (:func:`even_harmonics` of ``trunk`` less its drift: the trial's trunk line ends the cycle
+    0.026 rad above where it began, and that is taken out as a straight line first, our choice, so that the even
+    part is a smooth periodic curve) and ``hip_symmetric_trunk`` (``thigh - trunk_even``).
+    Sampled at the normalized file's ``frame_equiv`` (frame 28 + 0.69 per %) by linear interpolation of the
+    106-frame table, as that file's angles were (``shared/reference/gait/README.md``).
+    """
+    frames = _read_csv("winter_appendixA_joint_angles_106frames.csv")
+    fr = np.array([float(r["frame"]) for r in frames])
+    norm = _read_csv("winter_appendixA_normalized_1pct.csv")
+    at = np.array([float(r["frame_equiv"]) for r in norm])
+
+    def seg(key: str) -> np.ndarray:
+        return np.deg2rad(np.interp(at, fr, [float(r[key]) for r in frames]) - 90.0)
+
+    out = {"pct": np.array([float(r["pct_gait_cycle"]) for r in norm]),
+           "thigh": seg("thigh_segment_deg_A3c"), "trunk": seg("half_HAT_segment_deg_A3d")}
+    drift = (out["trunk"][-1] - out["trunk"][0]) * out["pct"] / 100.0  # the trial's cycle does not close
+    out["trunk_even"] = even_harmonics(out["trunk"] - drift)
+    out["hip_symmetric_trunk"] = out["thigh"] - out["trunk_even"]
+    for v in out.values():
+        v.flags.writeable = False
+    return out
+
+
 @lru_cache(maxsize=None)
 def emg_onoff(timing_set: str = "primary") -> dict[str, list[tuple[float, float]]]:
     """EMG on/off bursts (% gait cycle, 0 = heel contact) per Aoi muscle, from Perry (1992).

@@ -14,7 +14,11 @@ in place of the paper's trial and error (Sect. 2.4), like the tuner; nothing in 
    ``sum_j w_j^2 RMS_j^2``. Both legs count, so an asymmetric gait costs more (App. A.2's one phi_off and one
    phi_contact cannot be neutral for two legs that differ). Then four more:
    ``w_speed (v - v*)``, ``w_cycle (T - T*)``, ``w_effort sum_m a_m^2`` and ``w_pitch mean(theta_trunk)``, all
-   over the same window. With ``--w-symmetry`` above 0 (session 19; default 0, the vector is then as before) two
+   over the same window. With ``--hip-reference symmetric_trunk`` (session 21; default winter) the hip's
+   residual is taken against Winter's thigh minus the even part of his trunk line
+   (:func:`cpgwalk.reference.winter_segments`): the hip a left-right symmetric body can have, where App. A's
+   hip carries a right-side trunk swing (``docs/gait/hip_floor.py``); the logged RMS stays App. A's. With
+   ``--w-symmetry`` above 0 (session 19; default 0, the vector is then as before) two
    more: ``w_symmetry`` times the right-minus-left oscillator phase at foot contact and at foot-off
    (:func:`cpgwalk.experiments.neutral.leg_asymmetry`), so that a gait that limps costs more. Their default
    weights are our choices. With ``--residual-mode both`` the residual walk has phase resetting (mode both, the
@@ -78,6 +82,7 @@ from .verify import Box
 JOINTS = ("hip", "knee", "ankle")
 RESIDUAL_MODES = ("none", "both")  # reset modes of the residual walk (both: the shipped mode)
 METHODS = ("lm", "compass")  # the search: Levenberg-Marquardt steps, or one coordinate at a time (optimize.compass)
+HIP_REFERENCES = ("winter", "symmetric_trunk")  # the hip residual's reference (session 21; docs/gait/hip_floor.txt)
 GROW, SHRINK = 1.5, 4.0  # trust-radius factors after a full step / after no passing step (our choices)
 
 
@@ -113,6 +118,7 @@ class FitSettings:
     method: str = "lm"  # lm: the steps 2-5 above; compass: one coordinate at a time (optimize.compass)
     moves: int = 12  # compass: at most this many accepted moves per iteration
     max_asymmetry: float = math.inf  # step 4's bound on each mode's step asymmetry (inf: none)
+    hip_reference: str = "winter"  # the hip residual's reference: winter (App. A's hip), or symmetric_trunk
 
     def check(self) -> None:
         """Raise ``ConfigError`` naming the first bad option."""
@@ -162,6 +168,8 @@ class FitSettings:
             raise ConfigError(f"--method {self.method!r}: expected {' or '.join(METHODS)}")
         if not isinstance(self.moves, int) or isinstance(self.moves, bool) or self.moves < 1:
             raise ConfigError(f"--moves {self.moves}: must be a whole number, at least 1")
+        if self.hip_reference not in HIP_REFERENCES:
+            raise ConfigError(f"--hip-reference {self.hip_reference!r}: expected {' or '.join(HIP_REFERENCES)}")
 
     @property
     def box(self) -> Box:
@@ -180,6 +188,7 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     ``{"status", "walked_s", "rms": {leg: {joint: rad}}, "speed_mps", "cycle_s", "effort", "pitch_rad"}``."""
     from cpgwalk.measures import exact_mean, gait_cycles
     from cpgwalk.plots import leg_cycles, mean_joint_cycle, rms_vs_winter, winter_difference
+    from cpgwalk.reference import winter_segments
     from cpgwalk.sim.simulator import Simulator
 
     c = replace(cfg, **{"nervous.phase_reset.mode": s.residual_mode, "integrator.dt_s": s.dt})
@@ -195,6 +204,9 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
             return None, info
         mc = mean_joint_cycle(tr, leg=leg, cycles=cyc)
         d = winter_difference(mc)
+        if s.hip_reference == "symmetric_trunk":
+            d["hip"] = np.interp(winter_segments()["pct"], mc["pct"], mc["hip"]) - winter_segments()[
+                "hip_symmetric_trunk"]
         rms[side] = rms_vs_winter(mc)
         parts += [s.joints.get(j, 0.0) * d[j] / math.sqrt(2 * len(d[j])) for j in JOINTS]
     late = tr.t >= tr.start_time + s.transient
@@ -487,6 +499,10 @@ def main(argv: list[str] | None = None) -> int:
                          "starting at --radius (optimize.compass)")
     ap.add_argument("--moves", type=int, default=d.moves,
                     help="compass: at most this many accepted moves per iteration")
+    ap.add_argument("--hip-reference", default=d.hip_reference, choices=HIP_REFERENCES,
+                    help="the hip residual's reference: winter (App. A's hip angle, issue 14's), or "
+                         "symmetric_trunk (Winter's thigh minus the even part of his trunk line, "
+                         "cpgwalk.reference.winter_segments)")
     ap.add_argument("--workers", type=int, default=None)
     a = ap.parse_args(argv)
     try:
@@ -496,7 +512,7 @@ def main(argv: list[str] | None = None) -> int:
             "check_seconds",
             "resets_on", "pitch", "max_jump", "max_asymmetry")}, joints=dict(zip(JOINTS, a.joints, strict=True)),
             speed=tuple(a.speed), fractions=tuple(a.fractions), residual_mode=a.residual_mode,
-            check_modes=tuple(a.check_modes), method=a.method, moves=a.moves)
+            check_modes=tuple(a.check_modes), method=a.method, moves=a.moves, hip_reference=a.hip_reference)
         s.check()
         if not a.final_seconds > 3.0:
             raise ConfigError(f"--final-seconds {a.final_seconds}: must be above 3 s")

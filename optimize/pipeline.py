@@ -52,7 +52,7 @@ from cpgwalk.config import RESET_MODES, RESETTING_MODES, ConfigError, read_yaml
 from cpgwalk.io import atomic_write_text
 
 from .finalize import tune_elapsed
-from .fit import METHODS, RESIDUAL_MODES, valid_check_modes
+from .fit import HIP_REFERENCES, METHODS, RESIDUAL_MODES, valid_check_modes
 
 KINDS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "verify", "finalize", "pipeline")
 STARTS = ("tune", "calibrate", "desaturate", "cocontraction", "fit", "pipeline")  # the kinds that start from a config
@@ -62,7 +62,7 @@ FIT_OPTIONS = ("tune_config", "seconds", "transient", "dt", "speed_target", "w_s
                "w_effort", "w_pitch", "w_symmetry", "h", "damping", "radius", "min_radius", "max_radius",
                "iterations", "check_seconds", "resets_on", "pitch", "max_jump", "joints", "speed", "fractions",
                "final_seconds", "final_dt", "final_modes", "residual_mode", "check_modes", "method", "moves",
-               "max_asymmetry")
+               "max_asymmetry", "hip_reference")
 LIST_OPTIONS = ("steps", "modes", "speed", "final_modes", "joints", "fractions",
                 "check_modes", "phase_offsets")  # given as lists in a stage
 KEYS = {"tune": {"name", "kind", "base", "set", "tune_set", "tune_config", "generations", "popsize", "seed"},
@@ -127,6 +127,8 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                     ok = v in RESIDUAL_MODES
                 elif key == "method":
                     ok = v in METHODS
+                elif key == "hip_reference":
+                    ok = v in HIP_REFERENCES
                 elif key == "moves":
                     ok = isinstance(v, int) and not isinstance(v, bool) and v >= 1
                 elif lists:
@@ -138,6 +140,7 @@ def load_stages(path: Path, _open: tuple[Path, ...] = ()) -> list[dict]:
                         "the path of a tuning config" if key == "tune_config" else
                         " or ".join(RESIDUAL_MODES) if key == "residual_mode" else
                         " or ".join(METHODS) if key == "method" else
+                        " or ".join(HIP_REFERENCES) if key == "hip_reference" else
                         "a whole number >= 1" if key == "moves" else
                         f"a list of {', '.join(RESETTING_MODES)}, each once (quote \"off\")" if key == "check_modes"
                         else

@@ -99,6 +99,7 @@ def test_simulate_summary_keys(short_run):
     assert s["status"] in ("walking", "fell", "diverged")
     assert 0 < s["time_walked_s"] <= 0.5 + 1e-9
     assert set(s["rms_vs_winter_rad"]) == {"hip", "knee", "ankle"}
+    assert set(s["rms_segments_rad"]) == {"thigh", "trunk", "hip_symmetric_trunk"}
     assert s["config"] == "paper" and s["phase_reset"] == "both"
     assert s["dt_s"] == pytest.approx(1e-4)
     assert s["wall_time_s"] > 0 and s["real_time_factor"] > 0
@@ -252,6 +253,17 @@ def test_cycles_and_rms_of_synthetic_walk(P):
     # only the 100 % sample differs: the fake walk wraps to Winter's 0 % value, Winter's own cycle is not
     # periodic (ankle: 1.4 deg = 0.024 rad between 0 and 100 %), so RMS <= 0.025 / sqrt(101)
     assert all(v < 2.6e-3 for v in rms.values()), rms
+    # the fake walk's trunk is upright (pitch 0): its trunk error is Winter's trunk line, and its thigh (= its hip)
+    # misses Winter's thigh by the same line (hip = thigh - trunk, Tables A.3-A.4)
+    from cpgwalk.plots import segment_rms_vs_winter
+    from cpgwalk.reference import winter_segments
+
+    mc = mean_joint_cycle(tr, cycles=cyc)
+    assert np.all(mc["trunk"] == 0.0)
+    seg = segment_rms_vs_winter(mc)
+    line = math.sqrt(np.mean(np.asarray(winter_segments()["trunk"]) ** 2))
+    assert seg["trunk"] == pytest.approx(line, abs=1e-12)
+    assert seg["thigh"] == pytest.approx(line, abs=3e-3)
     # no cycle after the transient: all cycles are used and flagged
     cyc2 = leg_cycles(tr, transient_s=10.0)
     assert cyc2.n == 3 and cyc2.includes_transient

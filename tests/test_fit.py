@@ -88,6 +88,27 @@ def test_the_symmetry_residuals_are_the_legs_phase_differences(tuned):
         dataclasses.replace(s, w_symmetry=-1.0).check()
 
 
+def test_the_symmetric_trunk_hip_reference_moves_only_the_hip_residuals(tuned):
+    """--hip-reference symmetric_trunk: on the same walk each leg's hip entries move by w_hip (App. A's hip minus
+    the symmetric-trunk hip) / sqrt(2 x 101), Winter's own tables; knee, ankle, the last four and the logged RMS
+    (App. A's) stay; a bad name is refused."""
+    from cpgwalk.reference import winter_cycle, winter_segments
+
+    s = fit.FitSettings(seconds=8.0, transient=3.0, dt=5e-4, joints={"hip": 2.0, "knee": 1.0, "ankle": 1.0})
+    r0, i0 = fit.residuals(tuned, s)
+    r1, i1 = fit.residuals(tuned, dataclasses.replace(s, hip_reference="symmetric_trunk"))
+    n = 101
+    shift = 2.0 * (winter_cycle()["hip"] - winter_segments()["hip_symmetric_trunk"]) / math.sqrt(2 * n)
+    d = r1 - r0
+    for leg in (0, 1):
+        hip = slice(3 * n * leg, 3 * n * leg + n)
+        assert np.allclose(d[hip], shift, atol=1e-12)
+        assert not d[3 * n * leg + n:3 * n * (leg + 1)].any()
+    assert not d[-4:].any() and i1["rms"] == i0["rms"]
+    with pytest.raises(ConfigError, match="--hip-reference 'thigh': expected winter or symmetric_trunk"):
+        dataclasses.replace(s, hip_reference="thigh").check()
+
+
 def test_the_jacobian_of_an_affine_residual_is_its_matrix(tuned, monkeypatch):
     space = fit._space(tuned, "configs/tune_ankle.yaml")
     rng = np.random.default_rng(3)

@@ -39,6 +39,8 @@ def _write(tmp_path: Path, stages: list) -> Path:
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "moves": 0}], r"moves = 0: expected a whole number >= 1"),
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "max_asymmetry": "2 %"}],
      r"max_asymmetry = '2 %': expected a number"),
+    ([{"name": "a", "kind": "fit", "base": "x.yaml", "hip_reference": "thigh"}],
+     r"hip_reference = 'thigh': expected winter or symmetric_trunk"),
     ([{"name": "a", "kind": "cocontraction", "base": "x.yaml", "phase_offsets": 0.02}],
      r"stages\[0\].phase_offsets = 0.02: expected a non-empty list"),
     ([{"name": "a", "kind": "fit", "base": "x.yaml", "tune_config": "no/such.yaml"}],
@@ -416,7 +418,8 @@ def test_chain_options_are_checked_in_one_line(tmp_path):
 def test_a_fit_stage_runs_optimize_fit_and_counts_as_a_run(tmp_path):
     stages = _write(tmp_path, [
         {"name": "lm", "kind": "fit", "base": "configs/tuned.yaml", "iterations": 3, "joints": [1, 2, 2],
-         "fractions": [1, 0.5], "resets_on": 8, "max_asymmetry": 0.02},
+         "fractions": [1, 0.5], "resets_on": 8, "max_asymmetry": 0.02,
+         "hip_reference": "symmetric_trunk"},
         {"name": "fin", "kind": "finalize", "out": str(tmp_path / "out.yaml")}])
     r = subprocess.run([sys.executable, "-m", "optimize.pipeline", str(stages), "--out", str(tmp_path / "p"),
                         "--dry-run", "--workers", "2"], capture_output=True, text=True, cwd=ROOT)
@@ -424,6 +427,7 @@ def test_a_fit_stage_runs_optimize_fit_and_counts_as_a_run(tmp_path):
     first, fin = r.stdout.splitlines()[:2]
     assert (f"-m optimize.fit configs/tuned.yaml --out {tmp_path / 'p' / 'lm'} --write {tmp_path / 'p' / 'lm.yaml'}"
             " --workers 2 --iterations 3 --resets-on 8 --joints 1 2 2 --fractions 1 0.5 --max-asymmetry 0.02"
+            " --hip-reference symmetric_trunk"
             ) in first, first
     assert f"optimize.finalize {tmp_path / 'p' / 'lm'} --out" in fin and f"--config {tmp_path / 'p' / 'lm.yaml'}" in fin
 

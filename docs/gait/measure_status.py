@@ -7,7 +7,9 @@ the stride; Winter's foot is flat then), and how much of stance the right knee s
 stop with the mean torque the stop carries (the paper's own gait reaches that stop, Sect. 3.1). Since session 19
 also the left leg's RMS vs Winter (``rms_left``; ``rms`` is the right leg's) and the legs' symmetry over the
 walk's second half (``asymmetry``: :func:`cpgwalk.experiments.neutral.leg_asymmetry`, right-minus-left
-oscillator phase at contact and foot-off [rad] and the step-time asymmetry).
+oscillator phase at contact and foot-off [rad] and the step-time asymmetry). Since session 21 also the right
+leg's segment RMS (``rms_segments``, :func:`cpgwalk.plots.segment_rms_vs_winter`: the thigh and the trunk against
+Winter's Table A.3, and the hip against the hip a left-right symmetric body can have; ``docs/gait/hip_floor.py``).
 
     python docs/gait/measure_status.py configs/tuned.yaml > docs/gait/status_60s.jsonl
     python docs/gait/measure_status.py configs/tuned_stiff.yaml > docs/gait_stiff/status_60s.jsonl
@@ -86,7 +88,7 @@ def heel_midstance_mm(t, cfg, contacts) -> float:
 def walk(args: tuple[str, str, float]) -> dict:
     from cpgwalk.experiments.neutral import leg_asymmetry, reset_jumps, walk_with_resets_on
     from cpgwalk.measures import posture_share, summarize
-    from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+    from cpgwalk.plots import mean_joint_cycle, rms_vs_winter, segment_rms_vs_winter
 
     path, mode, resets_on = args
     cfg = load_config(path, {"nervous.phase_reset.mode": mode})
@@ -100,6 +102,7 @@ def walk(args: tuple[str, str, float]) -> dict:
             "speed": s["mean_speed_mps"], "cycle": s["gait_cycle_s"], "cycle_sd": s["gait_cycle_std_s"],
             "stance": s["stance_fraction"], "pitch": s["trunk_pitch_max_abs_rad"],
             "rms": rms_vs_winter(mean_joint_cycle(t, t0)), "effort": s["mean_activation_sq"],
+            "rms_segments": segment_rms_vs_winter(mean_joint_cycle(t, t0)),
             "rms_left": rms_vs_winter(mean_joint_cycle(t, t0, leg=1)),
             "asymmetry": leg_asymmetry(t, cfg, max(t0, 30.0)) if s["status"] == "walking" else None,
             "knee_min": float(t.q[late, 4].min()) if late.any() else math.nan, "jump": j["mean_abs_rad"],
