@@ -251,8 +251,8 @@ def playback_stride(q: np.ndarray, P: np.ndarray) -> float:
     carried by whichever of the 8 sole points lies lowest below the hip at ``k``, and the hip advances by minus
     that point's forward displacement relative to the hip. This is exact for a rigid sole rolling without
     slipping on level ground on the point that carries the body; the model's spring-damper contact slips a little
-    (``tests/test_playback.py``: within 0.5 % of a simulated walk's advance). For joint angles that keep both
-    feet level in double support; otherwise the result depends on which foot is the lower one.
+    (``tests/test_hip_reference.py``: within 0.5 % of a simulated walk's advance). For joint angles that keep
+    both feet level in double support; otherwise the result depends on which foot is the lower one.
 
     Parameters
     ----------

@@ -122,7 +122,7 @@ def part_playback(floor: float) -> list[str]:
              f"advance {min(ratios):.4f}..{max(ratios):.4f}",
              "Winter's knee and ankle, both legs half a cycle apart, thighs = Winter's hip + alpha (Winter's thigh -"
              " Winter's hip);",
-             "hip RMS floor = that of the best symmetric trunk (alpha x the even part of Winter's trunk line);",
+             "hip RMS floor = that with alpha x the even part of Winter's trunk line as the (symmetric) trunk;",
              "stride without lean / with the lean that levels the feet at heel contact (a constant lean leaves the"
              " hip angles alone):",
              "alpha | thigh range | hip RMS floor | stride [m] | speed at 0.95 s | at 0.987 s (Winter) | at 1.05 s"]
