@@ -141,7 +141,7 @@ def _walk(job: tuple[Path, str]) -> dict:
     from cpgwalk.experiments.window import shifted
     from cpgwalk.measures import heel_midstance, summarize, swing_knee_peaks
     from cpgwalk.params import build_params
-    from cpgwalk.plots import mean_joint_cycle, rms_vs_winter
+    from cpgwalk.plots import mean_joint_cycle, rms_vs_winter, segment_rms_vs_winter
 
     path, mode = job
     mode, _, offset = mode.partition("@")  # "both@0.02": both reset phases shifted by +0.02 rad
@@ -156,6 +156,7 @@ def _walk(job: tuple[Path, str]) -> dict:
     s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=transient)["mean_abs_rad"]
     s["rms"] = rms_vs_winter(mean_joint_cycle(traj, transient))
     s["rms_left"] = rms_vs_winter(mean_joint_cycle(traj, transient, leg=1))
+    s["rms_segments"] = segment_rms_vs_winter(mean_joint_cycle(traj, transient))
     s["asymmetry"] = leg_asymmetry(traj, cfg, SYMMETRY_FROM_S) if s["status"] == "walking" else {}
     s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, transient)))
     s["heel_midstance_m"] = heel_midstance(traj, build_params(cfg), transient)
@@ -280,6 +281,18 @@ def test_the_default_walks_with_both_legs_alike(walks, mode):
     assert abs(a["contact_rad"]) <= contact and abs(a["off_rad"]) <= off and a["step_asymmetry"] <= steps, a
     for j in ("hip", "knee", "ankle"):
         assert s["rms_left"][j] == pytest.approx(s["rms"][j], abs=rms), (j, s["rms"], s["rms_left"])
+
+
+@pytest.mark.parametrize("mode", ["none", "both"])
+def test_most_of_the_defaults_hip_miss_is_winters_one_sided_trunk_line(walks, mode):
+    """Session 21 (README, ``docs/gait/hip_floor.txt``): against the hip that a left-right symmetric body can have
+    (:func:`cpgwalk.reference.winter_segments`) the default's hip is within issue 14's 0.12 rad, where against App.
+    A's hip it is not, by at least 0.05 rad more; its thigh is within 0.13 rad of Winter's thigh (Table A.3)."""
+    s = walks[(DEFAULT, mode)]
+    seg = s["rms_segments"]
+    assert seg["hip_symmetric_trunk"] <= 0.12 < s["rms"]["hip"], (seg, s["rms"])
+    assert s["rms"]["hip"] - seg["hip_symmetric_trunk"] >= 0.05, (seg, s["rms"])
+    assert seg["thigh"] <= 0.13, seg
 
 
 def test_the_knee_flexing_gait_flexes_its_swing_knee_and_tracks_the_hip(summaries, knee_summaries):
