@@ -13,7 +13,6 @@ returned in their stored (JSON round-tripped) form, exactly as a later run reads
 
 from __future__ import annotations
 
-import sys
 from concurrent.futures import Executor, Future, as_completed
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
@@ -111,9 +110,9 @@ class Runner:
     def _bar(self, total: int, desc: str):
         if not self.progress or total == 0:
             return None
-        from tqdm.auto import tqdm
+        from ..progress import bar
 
-        return tqdm(total=total, desc=desc, leave=False, file=sys.stderr)
+        return bar(total=total, desc=desc)
 
     def _run(self, fn: Callable[[Any], Any], jobs: Sequence[Any], on_done: Callable[[int, Any], None],
              desc: str) -> None:

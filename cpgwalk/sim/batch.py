@@ -73,8 +73,8 @@ def map_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], executor: Executor |
 def _bar(it: Iterable, enabled: bool, desc: str, total: int | None = None):
     if not enabled:
         return it
-    from tqdm.auto import tqdm
-    return tqdm(it, desc=desc, total=total, leave=False)
+    from ..progress import bar
+    return bar(it, desc=desc, total=total)
 
 
 def rollout_batch(jobs: Sequence[RolloutJob], executor: Executor | None = None, workers: int | None = None,

@@ -32,12 +32,10 @@ _NO_REC = np.zeros((0, L.NREC))  # shared empty trajectory buffer of step() (not
 def _progress(total: float, enabled: bool, desc: str):
     if not enabled:
         return None
-    try:
-        from tqdm.auto import tqdm
-    except ImportError:  # pragma: no cover - tqdm is a core dependency
-        return None
-    return tqdm(total=round(total, 3), unit="sim s", desc=desc, leave=False,
-                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
+    from ..progress import bar
+
+    return bar(total=round(total, 3), unit="sim s", desc=desc,
+               bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
 
 
 def check_rollout_size(config: Config, seconds: float, flag: str = "seconds") -> None:
