@@ -13,7 +13,8 @@ Winter's trunk motion as an error. This script measures:
    and Winter's thigh angle (alpha 1) give, and so the hip RMS that issue 14's speed bound leaves;
 4. the shipped gaits (60 s at 0.1 ms as the status tables, modes none and both, cycles from 3 s): the hip RMS
    of the issue, the hip against the symmetric-trunk reference, the thigh and the trunk against Winter's
-   segments.
+   segments;
+5. whether Winter's ankle angle has another zero than this body's (his markers in foot-flat).
 
     python docs/gait/hip_floor.py > docs/gait/hip_floor.txt        # also writes docs/gait/hip_floor.png
 
@@ -149,6 +150,36 @@ def part_playback(floor: float) -> list[str]:
     return lines
 
 
+def part_ankle_zero() -> list[str]:
+    """Whether Winter's ankle angle has a zero that differs from this body's (0 with the shank upright over a flat
+    sole): over the stance frames where his foot is flat (the line from his heel marker to his toe marker within
+    1 deg of level; smoothed markers, ``winter_appendixA_markers_smoothed_wn35b.csv``), his Table A.4 ankle angle
+    against the shank's forward tilt (knee marker over ankle marker) plus that line's small inclination."""
+    import csv
+    from importlib import resources
+
+    with resources.files("cpgwalk.data").joinpath("winter_appendixA_markers_smoothed_wn35b.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    with resources.files("cpgwalk.data").joinpath("winter_appendixA_joint_angles_106frames.csv").open() as fh:
+        table = list(csv.DictReader(fh))
+
+    def pts(name: str) -> np.ndarray:
+        return np.array([[float(r[f"{name}_x_m"]), float(r[f"{name}_y_m"])] for r in rows])
+
+    knee, ankle, heel, toe = pts("knee"), pts("ankle"), pts("heel"), pts("toe")
+    pct = np.array([float(r["pct_stride_from_HCR28"]) for r in table])
+    winter = np.array([float(r["ankle_dorsiflexion_rad"]) for r in table])
+    tilt = np.arctan2(*(knee - ankle).T)  # the shank's forward tilt from the vertical
+    foot = np.arctan2((toe - heel)[:, 1], (toe - heel)[:, 0])
+    flat = (pct >= 0.0) & (pct <= 60.9) & (np.abs(foot) <= np.deg2rad(1.0))
+    off = np.rad2deg(winter - (tilt + foot))[flat]
+    return ["## 5. The ankle's zero (Winter's markers, the stance frames with the foot flat)",
+            f"{flat.sum()} frames ({pct[flat].min():.0f}-{pct[flat].max():.0f} % of the cycle): ankle (A.4) - "
+            f"(shank tilt + foot line's inclination) = {off.mean():+.1f} deg (sd {off.std():.1f})",
+            "so this body (ankle 0 with the shank upright over a flat sole) in Winter's posture would read "
+            f"{-np.deg2rad(off.mean()):+.3f} rad against App. A's ankle, as a constant"]
+
+
 def gait_row(job: tuple[str, str]) -> tuple[str, dict]:
     """One line of part 4 and the mean cycle, for ``(config, mode)``."""
     name, mode = job
@@ -219,7 +250,7 @@ def main(argv: list[str]) -> int:
     lines, floor = part_winter()
     lines += part_playback(floor)
     gl, cycles = part_gaits(names)
-    lines += gl
+    lines += gl + [""] + part_ankle_zero()
     print("\n".join(lines))
     plot(cycles, floor)
     return 0
