@@ -256,7 +256,8 @@ def playback_stride(q: np.ndarray, P: np.ndarray) -> float:
 
     Parameters
     ----------
-    q : (n, 9) postures (:data:`cpgwalk.sim.model.Q_NAMES` order; the hip position, columns 0-1, is ignored).
+    q : (n, 9) postures (the generalised coordinates, ``cpgwalk.core.layout.Q_NAMES`` order; the hip position,
+        columns 0-1, is ignored).
         Only the thigh angles from the vertical (trunk + hip), the knees and the ankles matter.
     P : (NP,) the kernel parameter vector (:func:`cpgwalk.params.build_params`), for the body's geometry.
 

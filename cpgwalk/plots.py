@@ -224,7 +224,8 @@ def segment_rms_vs_winter(cycle: dict) -> dict[str, float]:
 
     Returns
     -------
-    dict [rad], each sqrt(mean(d^2)) over the 101 samples (NaN where the cycle is missing):
+    dict [rad], each sqrt(mean(d^2)) over the 101 samples, as :func:`rms_vs_winter` (phase 0 counts twice; NaN
+    where the cycle is missing):
     ``thigh``: the thigh's angle from the vertical (``hip + trunk``) against Winter's thigh segment;
     ``trunk``: the trunk's pitch against Winter's trunk line (rib cage to greater trochanter);
     ``hip_symmetric_trunk``: the hip angle against the hip a left-right symmetric body would have with Winter's
@@ -234,9 +235,11 @@ def segment_rms_vs_winter(cycle: dict) -> dict[str, float]:
 
     w = winter_segments()
     hip, trunk = (np.asarray(cycle[k], float) for k in ("hip", "trunk"))
-    if hip.shape != w["pct"].shape or trunk.shape != w["pct"].shape:
-        raise ValueError(f"segment_rms_vs_winter needs hip and trunk on Winter's {len(w['pct'])}-point grid, got "
-                         f"{hip.shape} and {trunk.shape}")
+    pct = np.asarray(cycle.get("pct", w["pct"]), float)
+    if hip.shape != w["pct"].shape or trunk.shape != w["pct"].shape or pct.shape != w["pct"].shape or not \
+            np.allclose(pct, w["pct"]):
+        raise ValueError(f"segment_rms_vs_winter needs hip and trunk on Winter's {len(w['pct'])}-point 1 % grid, "
+                         f"got {hip.shape} and {trunk.shape} on {pct.shape[0]} points")
 
     def rms(d: np.ndarray) -> float:
         d = d[np.isfinite(d)]

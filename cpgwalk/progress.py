@@ -8,8 +8,11 @@ line of the log; there the bar writes its status as whole lines instead, at most
 
 from __future__ import annotations
 
+import re
 import sys
 from typing import IO, Any
+
+_ESCAPES = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")  # tqdm's cursor moves for nested bars
 
 LOG_INTERVAL_S = 30.0
 """Least time between two status lines of a bar written to a non-terminal stream [s]."""
@@ -22,7 +25,7 @@ class _Lines:
         self.stream = stream
 
     def write(self, text: str) -> None:
-        line = text.replace("\r", "").strip()
+        line = _ESCAPES.sub("", text).replace("\r", "").strip()
         if line:
             self.stream.write(line + "\n")
 
@@ -32,6 +35,11 @@ class _Lines:
     @property
     def encoding(self) -> str | None:
         return getattr(self.stream, "encoding", None)
+
+
+def _is_notebook(cls: type) -> bool:
+    """Whether a tqdm class draws a notebook widget (``tqdm.auto`` then subclasses ``tqdm.notebook.tqdm``)."""
+    return any(c.__module__.startswith("tqdm.notebook") for c in cls.__mro__)
 
 
 def _is_terminal(stream: Any) -> bool:
@@ -55,9 +63,9 @@ def bar(iterable=None, *, desc: str | None = None, total: float | None = None, f
 
     stream = sys.stderr if file is None else file
     kwargs.setdefault("leave", False)
-    if not _is_terminal(stream) and not tqdm.__module__.startswith("tqdm.notebook"):
-        kwargs.update(file=_Lines(stream), mininterval=max(LOG_INTERVAL_S, kwargs.get("mininterval", 0.0)),
-                      maxinterval=max(LOG_INTERVAL_S, kwargs.get("maxinterval", 0.0)), dynamic_ncols=False,
+    if not _is_terminal(stream) and not _is_notebook(tqdm):
+        kwargs.update(file=_Lines(stream), mininterval=max(LOG_INTERVAL_S, kwargs.get("mininterval") or 0.0),
+                      maxinterval=max(LOG_INTERVAL_S, kwargs.get("maxinterval") or 0.0), dynamic_ncols=False,
                       ncols=100)
     else:
         kwargs["file"] = stream

@@ -88,8 +88,9 @@ def winter_segments() -> dict[str, np.ndarray]:
     anticlockwise +, seen with progression to the right):
     ``thigh`` (Table A.3(c) minus 90 deg; flexion +), ``trunk`` (Table A.3(d) minus 90 deg; leaning back +),
     ``trunk_even`` (:func:`even_harmonics` of ``trunk`` less its drift: the trial's trunk line ends the cycle
-    0.026 rad above where it began, and that is taken out as a straight line first, our choice, so that the even
-    part is a smooth periodic curve) and ``hip_symmetric_trunk`` (``thigh - trunk_even``).
+    0.026 rad above where it began, and that is taken out first as a straight line that is 0 at mid-cycle, our
+    choice, so that the even part is a smooth periodic curve with the trunk line's mean) and
+    ``hip_symmetric_trunk`` (``thigh - trunk_even``).
     Sampled at the normalized file's ``frame_equiv`` (frame 28 + 0.69 per %) by linear interpolation of the
     106-frame table, as that file's angles were (``shared/reference/gait/README.md``).
     """
@@ -103,7 +104,8 @@ def winter_segments() -> dict[str, np.ndarray]:
 
     out = {"pct": np.array([float(r["pct_gait_cycle"]) for r in norm]),
            "thigh": seg("thigh_segment_deg_A3c"), "trunk": seg("half_HAT_segment_deg_A3d")}
-    drift = (out["trunk"][-1] - out["trunk"][0]) * out["pct"] / 100.0  # the trial's cycle does not close
+    # the trial's cycle does not close: take out a straight line through 0 at mid-cycle (the mean stays)
+    drift = (out["trunk"][-1] - out["trunk"][0]) * (out["pct"] / 100.0 - 0.5)
     out["trunk_even"] = even_harmonics(out["trunk"] - drift)
     out["hip_symmetric_trunk"] = out["thigh"] - out["trunk_even"]
     for v in out.values():

@@ -541,7 +541,8 @@ def main(argv: list[str] | None = None) -> int:
         if best is None:
             print("error: no accepted gait passes the final check", file=sys.stderr)
             return 1
-        how = "" if s.method == "lm" else f" --method {s.method}"
+        how = ("" if s.method == "lm" else f" --method {s.method}") + (
+            "" if s.hip_reference == "winter" else f" --hip-reference {s.hip_reference}")
         note = f"{a.config} fitted to Winter's cycle ({best.name} of python -m optimize.fit{how}, {wall / 60:.1f} min)"
         write_result(a.out, a.write, best_cfg, note, best.name)
     except (ConfigError, OSError, ValueError) as exc:

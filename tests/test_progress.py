@@ -38,12 +38,32 @@ def test_a_bar_on_a_terminal_is_tqdms_own():
     assert "\r" in tty.getvalue()
 
 
-def test_a_bar_updated_by_hand_and_a_closed_stream():
+def test_a_bar_updated_by_hand_with_tqdms_none_options(monkeypatch):
+    monkeypatch.setattr(progress, "LOG_INTERVAL_S", 0.0)
     log = io.StringIO()
-    b = progress.bar(total=2.0, desc="sim", file=log, unit="sim s")
+    b = progress.bar(total=2.0, desc="sim", file=log, unit="sim s", mininterval=None, maxinterval=None)
     b.update(2.0)
     b.close()
-    assert "\r" not in log.getvalue()
+    assert "\r" not in log.getvalue() and "sim:" in log.getvalue()
+
+
+def test_nested_bars_in_a_log_write_no_cursor_moves(monkeypatch):
+    monkeypatch.setattr(progress, "LOG_INTERVAL_S", 0.0)
+    log = io.StringIO()
+    for _ in progress.bar(range(2), desc="outer", file=log, miniters=1):
+        for _ in progress.bar(range(2), desc="inner", file=log, miniters=1):
+            pass
+    assert "\x1b" not in log.getvalue() and "\r" not in log.getvalue()
+    assert all(line.startswith(("outer:", "inner:")) for line in log.getvalue().splitlines())
+
+
+def test_notebook_bars_are_told_apart_by_their_class():
+    notebook = type("tqdm", (), {"__module__": "tqdm.notebook"})
+    auto = type("tqdm", (notebook,), {"__module__": "tqdm.auto"})  # what tqdm.auto makes in a notebook
+    assert progress._is_notebook(auto)
+    from tqdm.auto import tqdm
+
+    assert not progress._is_notebook(tqdm)  # pytest runs outside a notebook
     closed = io.StringIO()
     closed.close()
     assert not progress._is_terminal(closed)
