@@ -207,11 +207,13 @@ def rms_vs_winter(cycle: dict, source: str = "appendixA") -> dict[str, float]:
         ``{"hip": e, "knee": e, "ankle": e}``: sqrt(mean((sim - Winter)^2)) over the samples of Winter's 1 %
         grid [rad]; NaN when the simulated curve is missing or all NaN.
     """
-    out = {}
-    for j, d in winter_difference(cycle, source).items():
-        d = d[np.isfinite(d)] if d is not None else np.zeros(0)
-        out[j] = float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
-    return out
+    return {j: _finite_rms(d) for j, d in winter_difference(cycle, source).items()}
+
+
+def _finite_rms(d: np.ndarray | None) -> float:
+    """sqrt(mean(d^2)) over the finite samples of ``d``; NaN when there are none (or ``d`` is None)."""
+    d = d[np.isfinite(d)] if d is not None else np.zeros(0)
+    return float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
 
 
 def segment_rms_vs_winter(cycle: dict) -> dict[str, float]:
@@ -240,13 +242,8 @@ def segment_rms_vs_winter(cycle: dict) -> dict[str, float]:
             np.allclose(pct, w["pct"]):
         raise ValueError(f"segment_rms_vs_winter needs hip and trunk on Winter's {len(w['pct'])}-point 1 % grid, "
                          f"got {hip.shape} and {trunk.shape} on {pct.shape[0]} points")
-
-    def rms(d: np.ndarray) -> float:
-        d = d[np.isfinite(d)]
-        return float(np.sqrt(np.mean(d ** 2))) if len(d) else math.nan
-
-    return {"thigh": rms(hip + trunk - w["thigh"]), "trunk": rms(trunk - w["trunk"]),
-            "hip_symmetric_trunk": rms(hip - w["hip_symmetric_trunk"])}
+    return {"thigh": _finite_rms(hip + trunk - w["thigh"]), "trunk": _finite_rms(trunk - w["trunk"]),
+            "hip_symmetric_trunk": _finite_rms(hip - w["hip_symmetric_trunk"])}
 
 
 # ============================================================================================ drawing

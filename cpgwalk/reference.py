@@ -44,6 +44,34 @@ def winter_cycle(source: str = "appendixA") -> dict[str, np.ndarray]:
     return out
 
 
+MARKERS = ("rib_cage", "hip", "knee", "fibula", "ankle", "heel", "mt5", "toe")
+"""Winter's App. A markers, right side (Fig. A.1): rib cage, greater trochanter, lateral femoral epicondyle, head of
+fibula, lateral malleolus, heel, 5th metatarsal head, toe."""
+
+
+@lru_cache(maxsize=None)
+def winter_frames() -> dict[str, np.ndarray]:
+    """Winter's App. A trial frame by frame (``winter_appendixA_joint_angles_106frames.csv``): each numeric column
+    (106,) in the file's own units (``frame``, ``time_s``, ``pct_stride_from_HCR28``, Table A.4's angles in deg
+    and rad, Table A.3's segment angles in deg, ...; the ``event`` column is left out)."""
+    rows = _read_csv("winter_appendixA_joint_angles_106frames.csv")
+    out = {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k != "event"}
+    for v in out.values():
+        v.flags.writeable = False
+    return out
+
+
+@lru_cache(maxsize=None)
+def winter_markers() -> dict[str, np.ndarray]:
+    """Winter's App. A smoothed marker positions (``winter_appendixA_markers_smoothed_wn35b.csv``): for each of
+    :data:`MARKERS` a (106, 2) array of (x forward, y up) [m], one row per frame."""
+    rows = _read_csv("winter_appendixA_markers_smoothed_wn35b.csv")
+    out = {m: np.array([[float(r[f"{m}_x_m"]), float(r[f"{m}_y_m"])] for r in rows]) for m in MARKERS}
+    for v in out.values():
+        v.flags.writeable = False
+    return out
+
+
 def even_harmonics(x: np.ndarray) -> np.ndarray:
     """The mean and the even harmonics of one periodic cycle sampled on a closed grid.
 
@@ -94,13 +122,12 @@ def winter_segments() -> dict[str, np.ndarray]:
     Sampled at the normalized file's ``frame_equiv`` (frame 28 + 0.69 per %) by linear interpolation of the
     106-frame table, as that file's angles were (``shared/reference/gait/README.md``).
     """
-    frames = _read_csv("winter_appendixA_joint_angles_106frames.csv")
-    fr = np.array([float(r["frame"]) for r in frames])
+    frames = winter_frames()
     norm = _read_csv("winter_appendixA_normalized_1pct.csv")
     at = np.array([float(r["frame_equiv"]) for r in norm])
 
     def seg(key: str) -> np.ndarray:
-        return np.deg2rad(np.interp(at, fr, [float(r[key]) for r in frames]) - 90.0)
+        return np.deg2rad(np.interp(at, frames["frame"], frames[key]) - 90.0)
 
     out = {"pct": np.array([float(r["pct_gait_cycle"]) for r in norm]),
            "thigh": seg("thigh_segment_deg_A3c"), "trunk": seg("half_HAT_segment_deg_A3d")}
@@ -158,11 +185,7 @@ def winter_moments() -> dict[str, np.ndarray]:
 @lru_cache(maxsize=None)
 def winter_leg_length_m() -> float:
     """Thigh plus shank length of Winter's App. A subject [m]: the medians over the 106 frames of the distances
-    hip -> knee and knee -> ankle marker (``winter_appendixA_markers_smoothed_wn35b.csv``)."""
-    rows = _read_csv("winter_appendixA_markers_smoothed_wn35b.csv")
-
-    def pts(name: str) -> np.ndarray:
-        return np.array([[float(r[f"{name}_x_m"]), float(r[f"{name}_y_m"])] for r in rows])
-
-    hip, knee, ankle = pts("hip"), pts("knee"), pts("ankle")
+    hip -> knee and knee -> ankle marker (:func:`winter_markers`)."""
+    m = winter_markers()
+    hip, knee, ankle = m["hip"], m["knee"], m["ankle"]
     return float(np.median(np.linalg.norm(hip - knee, axis=1)) + np.median(np.linalg.norm(knee - ankle, axis=1)))

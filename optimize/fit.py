@@ -197,6 +197,7 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
     if tr.status != "walking":
         return None, info
     parts, rms = [], {}
+    hip_ref = winter_segments() if s.hip_reference == "symmetric_trunk" else None
     for leg, side in ((0, "right"), (1, "left")):
         cyc = leg_cycles(tr, s.transient, leg, fallback=False)
         if cyc.n < 2:
@@ -204,9 +205,8 @@ def residuals(cfg: Config, s: FitSettings) -> tuple[np.ndarray | None, dict]:
             return None, info
         mc = mean_joint_cycle(tr, leg=leg, cycles=cyc)
         d = winter_difference(mc)
-        if s.hip_reference == "symmetric_trunk":
-            d["hip"] = np.interp(winter_segments()["pct"], mc["pct"], mc["hip"]) - winter_segments()[
-                "hip_symmetric_trunk"]
+        if hip_ref is not None:
+            d["hip"] = np.interp(hip_ref["pct"], mc["pct"], mc["hip"]) - hip_ref["hip_symmetric_trunk"]
         rms[side] = rms_vs_winter(mc)
         parts += [s.joints.get(j, 0.0) * d[j] / math.sqrt(2 * len(d[j])) for j in JOINTS]
     late = tr.t >= tr.start_time + s.transient

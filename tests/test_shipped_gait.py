@@ -154,9 +154,10 @@ def _walk(job: tuple[Path, str]) -> dict:
     s = summarize(traj, transient_s=transient)
     pr = cfg.nervous.phase_reset
     s["reset_jump_rad"] = reset_jumps(traj, pr.phi_off_rad, pr.phi_contact_rad, t_from=transient)["mean_abs_rad"]
-    s["rms"] = rms_vs_winter(mean_joint_cycle(traj, transient))
+    right = mean_joint_cycle(traj, transient)
+    s["rms"] = rms_vs_winter(right)
     s["rms_left"] = rms_vs_winter(mean_joint_cycle(traj, transient, leg=1))
-    s["rms_segments"] = segment_rms_vs_winter(mean_joint_cycle(traj, transient))
+    s["rms_segments"] = segment_rms_vs_winter(right)
     s["asymmetry"] = leg_asymmetry(traj, cfg, SYMMETRY_FROM_S) if s["status"] == "walking" else {}
     s["swing_knee_peak_rad"] = float(np.mean(swing_knee_peaks(traj, 0, transient)))
     s["heel_midstance_m"] = heel_midstance(traj, build_params(cfg), transient)

@@ -35,7 +35,7 @@ from cpgwalk.experiments.neutral import walk_with_resets_on
 from cpgwalk.measures import playback_stride, steps
 from cpgwalk.params import build_params
 from cpgwalk.plots import mean_joint_cycle, rms_vs_winter, segment_rms_vs_winter
-from cpgwalk.reference import winter_cycle, winter_segments
+from cpgwalk.reference import winter_cycle, winter_frames, winter_markers, winter_segments
 
 GAITS = ("tuned", "tuned_symmetric", "tuned_compass", "tuned_window_effort", "tuned_effort", "tuned_fit", "tuned_vmax")
 SECONDS = 60.0  # each gait's walk in part 4, as docs/gait/measure_status.py
@@ -108,7 +108,7 @@ def part_winter() -> list[str]:
     ], floor
 
 
-def part_playback(floor: float) -> list[str]:
+def part_playback() -> list[str]:
     cfg = load_config("tuned", {"nervous.phase_reset.mode": "none"})
     P = build_params(cfg)
     t = walk_with_resets_on(cfg, 12.0, 0.0)
@@ -153,22 +153,11 @@ def part_playback(floor: float) -> list[str]:
 def part_ankle_zero() -> list[str]:
     """Whether Winter's ankle angle has a zero that differs from this body's (0 with the shank upright over a flat
     sole): over the stance frames where his foot is flat (the line from his heel marker to his toe marker within
-    1 deg of level; smoothed markers, ``winter_appendixA_markers_smoothed_wn35b.csv``), his Table A.4 ankle angle
+    1 deg of level; smoothed markers, :func:`cpgwalk.reference.winter_markers`), his Table A.4 ankle angle
     against the shank's forward tilt (knee marker over ankle marker) plus that line's small inclination."""
-    import csv
-    from importlib import resources
-
-    with resources.files("cpgwalk.data").joinpath("winter_appendixA_markers_smoothed_wn35b.csv").open() as fh:
-        rows = list(csv.DictReader(fh))
-    with resources.files("cpgwalk.data").joinpath("winter_appendixA_joint_angles_106frames.csv").open() as fh:
-        table = list(csv.DictReader(fh))
-
-    def pts(name: str) -> np.ndarray:
-        return np.array([[float(r[f"{name}_x_m"]), float(r[f"{name}_y_m"])] for r in rows])
-
-    knee, ankle, heel, toe = pts("knee"), pts("ankle"), pts("heel"), pts("toe")
-    pct = np.array([float(r["pct_stride_from_HCR28"]) for r in table])
-    winter = np.array([float(r["ankle_dorsiflexion_rad"]) for r in table])
+    m, frames = winter_markers(), winter_frames()
+    knee, ankle, heel, toe = m["knee"], m["ankle"], m["heel"], m["toe"]
+    pct, winter = frames["pct_stride_from_HCR28"], frames["ankle_dorsiflexion_rad"]
     tilt = np.arctan2(*(knee - ankle).T)  # the shank's forward tilt from the vertical
     foot = np.arctan2((toe - heel)[:, 1], (toe - heel)[:, 0])
     flat = (pct >= 0.0) & (pct <= 60.9) & (np.abs(foot) <= np.deg2rad(1.0))
@@ -248,7 +237,7 @@ def main(argv: list[str]) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     lines, floor = part_winter()
-    lines += part_playback(floor)
+    lines += part_playback()
     gl, cycles = part_gaits(names)
     lines += gl + [""] + part_ankle_zero()
     print("\n".join(lines))

@@ -98,11 +98,12 @@ def walk(args: tuple[str, str, float]) -> dict:
     pr = cfg.nervous.phase_reset
     j = reset_jumps(t, pr.phi_off_rad, pr.phi_contact_rad, t_from=t0)
     late = t.t >= t0
+    right = mean_joint_cycle(t, t0)
     return {"mode": mode, "status": s["status"], "walked": s["time_walked_s"], "dist": s["distance_m"],
             "speed": s["mean_speed_mps"], "cycle": s["gait_cycle_s"], "cycle_sd": s["gait_cycle_std_s"],
             "stance": s["stance_fraction"], "pitch": s["trunk_pitch_max_abs_rad"],
-            "rms": rms_vs_winter(mean_joint_cycle(t, t0)), "effort": s["mean_activation_sq"],
-            "rms_segments": segment_rms_vs_winter(mean_joint_cycle(t, t0)),
+            "rms": rms_vs_winter(right), "effort": s["mean_activation_sq"],
+            "rms_segments": segment_rms_vs_winter(right),
             "rms_left": rms_vs_winter(mean_joint_cycle(t, t0, leg=1)),
             "asymmetry": leg_asymmetry(t, cfg, max(t0, 30.0)) if s["status"] == "walking" else None,
             "knee_min": float(t.q[late, 4].min()) if late.any() else math.nan, "jump": j["mean_abs_rad"],
